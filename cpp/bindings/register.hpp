@@ -1,0 +1,7 @@
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace acoga::bindings {
+void register_grid(pybind11::module_& m);
+}

@@ -1,0 +1,14 @@
+// Everything in one include.
+#pragma once
+
+#include "acoga/astar.hpp"
+#include "acoga/diagonal_rule.hpp"
+#include "acoga/direction.hpp"
+#include "acoga/distance_matrix.hpp"
+#include "acoga/error.hpp"
+#include "acoga/grid.hpp"
+#include "acoga/io/movingai.hpp"
+#include "acoga/moves.hpp"
+#include "acoga/path.hpp"
+#include "acoga/problem.hpp"
+#include "acoga/version.hpp"

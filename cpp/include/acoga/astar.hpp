@@ -1,0 +1,89 @@
+// The exact optimum c* that the thesis's performance indexes compare against: A* with the
+// octile heuristic (Manhattan when diagonals are never allowed), both consistent for unit and
+// sqrt 2 step costs, so the first time the goal is popped its cost is optimal.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <queue>
+#include <vector>
+
+#include "acoga/grid.hpp"
+#include "acoga/moves.hpp"
+#include "acoga/path.hpp"
+
+namespace acoga {
+
+struct ShortestPath {
+  double length = std::numeric_limits<double>::infinity();  // infinity when unreachable
+  Path path;                                                // empty when unreachable
+  bool reachable() const noexcept { return !path.empty(); }
+};
+
+namespace detail {
+
+inline double octile(const Grid& grid, Cell a, Cell b, DiagonalRule rule) noexcept {
+  const int dx = std::abs(grid.x_of(a) - grid.x_of(b));
+  const int dy = std::abs(grid.y_of(a) - grid.y_of(b));
+  if (rule == DiagonalRule::never) return double(dx + dy);
+  return double(std::max(dx, dy) - std::min(dx, dy)) + sqrt2 * std::min(dx, dy);
+}
+
+}  // namespace detail
+
+inline ShortestPath shortest_path(const Grid& grid, const MoveTable& moves, Cell start, Cell goal) {
+  grid.require_free(start, "start");
+  grid.require_free(goal, "goal");
+  const auto n = static_cast<std::size_t>(grid.size());
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> g(n, inf);
+  std::vector<Cell> parent(n, -1);
+
+  struct Entry {
+    double f, g;
+    Cell cell;
+    // std::priority_queue pops the largest: smallest f first, then the deeper node, then the
+    // smaller index, so that ties resolve the same way on every platform.
+    bool operator<(const Entry& o) const noexcept {
+      if (f != o.f) return f > o.f;
+      if (g != o.g) return g < o.g;
+      return cell > o.cell;
+    }
+  };
+  std::priority_queue<Entry> open;
+  g[static_cast<std::size_t>(start)] = 0;
+  open.push({detail::octile(grid, start, goal, moves.rule()), 0, start});
+  while (!open.empty()) {
+    const Entry e = open.top();
+    open.pop();
+    if (e.g > g[static_cast<std::size_t>(e.cell)]) continue;  // stale entry
+    if (e.cell == goal) {
+      ShortestPath result;
+      result.length = e.g;
+      for (Cell c = goal; c != -1; c = parent[static_cast<std::size_t>(c)]) result.path.push_back(c);
+      std::reverse(result.path.begin(), result.path.end());
+      return result;
+    }
+    const std::uint8_t mask = moves.mask(e.cell);
+    for (int d = 0; d < direction_count; ++d) {
+      if (!((mask >> d) & 1u)) continue;
+      const Cell nb = moves.neighbor(e.cell, d);
+      const double ng = e.g + direction_cost[d];
+      if (ng < g[static_cast<std::size_t>(nb)]) {
+        g[static_cast<std::size_t>(nb)] = ng;
+        parent[static_cast<std::size_t>(nb)] = e.cell;
+        open.push({ng + detail::octile(grid, nb, goal, moves.rule()), ng, nb});
+      }
+    }
+  }
+  return {};
+}
+
+inline ShortestPath shortest_path(const Grid& grid, Cell start, Cell goal,
+                                  DiagonalRule rule = default_diagonal_rule) {
+  return shortest_path(grid, MoveTable(grid, rule), start, goal);
+}
+
+}  // namespace acoga

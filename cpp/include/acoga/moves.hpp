@@ -1,0 +1,68 @@
+// Legal moves under one diagonal rule, precomputed per cell: one byte each, bit d set when
+// direction d leads to a free cell the rule allows. "Where may I go from here" is then one load
+// and no bounds checks in the planners' inner loops.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <vector>
+
+#include "acoga/diagonal_rule.hpp"
+#include "acoga/direction.hpp"
+#include "acoga/grid.hpp"
+
+namespace acoga {
+
+class MoveTable {
+ public:
+  MoveTable(const Grid& grid, DiagonalRule rule) : rule_(rule), width_(grid.width()) {
+    mask_.assign(static_cast<std::size_t>(grid.size()), 0);
+    for (int d = 0; d < direction_count; ++d) offset_[d] = direction_dx[d] + direction_dy[d] * width_;
+    for (int y = 0; y < grid.height(); ++y)
+      for (int x = 0; x < grid.width(); ++x) {
+        const Cell c = grid.index(x, y);
+        if (grid.blocked(c)) continue;
+        std::uint8_t m = 0;
+        for (int d = 0; d < direction_count; ++d) {
+          const int dx = direction_dx[d], dy = direction_dy[d];
+          if (grid.blocked_at(x + dx, y + dy)) continue;
+          if (is_diagonal(d)) {
+            const int beside = int(grid.blocked_at(x + dx, y)) + int(grid.blocked_at(x, y + dy));
+            if (!diagonal_allowed(rule, beside)) continue;
+          }
+          m = static_cast<std::uint8_t>(m | (1u << d));
+        }
+        mask_[static_cast<std::size_t>(c)] = m;
+      }
+  }
+
+  DiagonalRule rule() const noexcept { return rule_; }
+  std::uint8_t mask(Cell c) const noexcept { return mask_[static_cast<std::size_t>(c)]; }
+  bool allows(Cell c, int d) const noexcept { return (mask(c) >> d) & 1u; }
+  // Only meaningful when allows(c, d).
+  Cell neighbor(Cell c, int d) const noexcept { return c + offset_[d]; }
+  int degree(Cell c) const noexcept { return popcount(mask(c)); }
+
+  // The direction leading from a to b when that is a legal move, else -1.
+  int direction_between(Cell a, Cell b) const noexcept {
+    const int ax = a % width_, ay = a / width_, bx = b % width_, by = b / width_;
+    const int d = direction_of(bx - ax, by - ay);
+    return (d >= 0 && allows(a, d)) ? d : -1;
+  }
+
+  static int popcount(std::uint8_t m) noexcept {
+    int n = 0;
+    for (; m; m = static_cast<std::uint8_t>(m & (m - 1))) ++n;
+    return n;
+  }
+
+ private:
+  DiagonalRule rule_;
+  int width_;
+  std::array<Cell, 8> offset_{};
+  std::vector<std::uint8_t> mask_;
+};
+
+}  // namespace acoga

@@ -1,0 +1,85 @@
+// Path utilities shared by every planner and check: length, validity under a rule, loop erasure.
+// A path is a sequence of cell indices from start to goal.
+#pragma once
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "acoga/grid.hpp"
+#include "acoga/moves.hpp"
+
+namespace acoga {
+
+using Path = std::vector<Cell>;
+
+// Euclidean distance between cell centres: the step cost (1 or sqrt 2) for a legal move, and
+// the thesis's DISTANCE (its Definition 3) for any two cells.
+inline double cell_distance(const Grid& grid, Cell a, Cell b) noexcept {
+  const int dx = std::abs(grid.x_of(a) - grid.x_of(b));
+  const int dy = std::abs(grid.y_of(a) - grid.y_of(b));
+  if (dx <= 1 && dy <= 1) return (dx & dy) ? sqrt2 : double(dx | dy);
+  return std::hypot(double(dx), double(dy));
+}
+
+// Sum of the distances between consecutive cells. Also defined for schematic sequences whose
+// consecutive cells are not adjacent (the thesis's worked examples measure those this way).
+inline double path_length(const Grid& grid, const Path& path) noexcept {
+  double length = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += cell_distance(grid, path[i - 1], path[i]);
+  return length;
+}
+
+struct PathCheck {
+  bool valid = true;
+  std::string reason;  // empty when valid
+  explicit operator bool() const noexcept { return valid; }
+};
+
+// Starts at start, ends at goal, every cell on the map and free, every step a legal move under
+// the move table's rule, no cell twice.
+inline PathCheck check_path(const Grid& grid, const MoveTable& moves, Cell start, Cell goal,
+                            const Path& path) {
+  auto fail = [](std::string why) { return PathCheck{false, std::move(why)}; };
+  auto serial = [](Cell c) { return std::to_string(Grid::serial_of(c)); };
+  if (path.empty()) return fail("path is empty");
+  if (path.front() != start) return fail("path starts at " + serial(path.front()) + ", not at start " + serial(start));
+  if (path.back() != goal) return fail("path ends at " + serial(path.back()) + ", not at goal " + serial(goal));
+  std::unordered_map<Cell, std::size_t> seen;
+  seen.reserve(path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Cell c = path[i];
+    if (!grid.contains(c)) return fail("cell " + serial(c) + " at position " + std::to_string(i) + " is off the map");
+    if (grid.blocked(c)) return fail("cell " + serial(c) + " at position " + std::to_string(i) + " is an obstacle");
+    if (!seen.emplace(c, i).second) return fail("cell " + serial(c) + " is visited twice");
+    if (i > 0 && moves.direction_between(path[i - 1], c) < 0)
+      return fail("step " + serial(path[i - 1]) + " -> " + serial(c) + " is not a legal move under rule " +
+                  std::string(to_string(moves.rule())));
+  }
+  return {};
+}
+
+// Chronological loop erasure: when a cell comes back, the segment between its two visits is cut
+// out (the thesis's deletion of repeated cells). The result visits each cell once.
+inline Path erase_loops(const Path& path) {
+  Path out;
+  out.reserve(path.size());
+  std::unordered_map<Cell, std::size_t> position;
+  position.reserve(path.size());
+  for (Cell c : path) {
+    auto it = position.find(c);
+    if (it == position.end()) {
+      position.emplace(c, out.size());
+      out.push_back(c);
+      continue;
+    }
+    const std::size_t keep = it->second + 1;
+    for (std::size_t j = keep; j < out.size(); ++j) position.erase(out[j]);
+    out.resize(keep);
+  }
+  return out;
+}
+
+}  // namespace acoga

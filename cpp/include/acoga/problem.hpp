@@ -1,0 +1,41 @@
+// One planning query: a grid, start, goal and diagonal rule, with what every planner derives
+// from them once: the legal-move table and each cell's distance to the goal.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "acoga/grid.hpp"
+#include "acoga/moves.hpp"
+
+namespace acoga {
+
+class Problem {
+ public:
+  // The grid must outlive the problem; it is not copied.
+  Problem(const Grid& grid, Cell start, Cell goal, DiagonalRule rule = default_diagonal_rule)
+      : grid_(&grid), start_(start), goal_(goal), moves_(grid, rule) {
+    grid.require_free(start, "start");
+    grid.require_free(goal, "goal");
+    const double gx = grid.x_of(goal), gy = grid.y_of(goal);
+    distance_to_goal_.resize(grid.size());
+    for (Cell c = 0; c < grid.size(); ++c)
+      distance_to_goal_[c] = std::hypot(grid.x_of(c) - gx, grid.y_of(c) - gy);
+  }
+
+  const Grid& grid() const noexcept { return *grid_; }
+  Cell start() const noexcept { return start_; }
+  Cell goal() const noexcept { return goal_; }
+  DiagonalRule rule() const noexcept { return moves_.rule(); }
+  const MoveTable& moves() const noexcept { return moves_; }
+  // Euclidean distance from each cell's centre to the goal's (the thesis's d_jn, eq. 5).
+  const Eigen::VectorXd& distance_to_goal() const noexcept { return distance_to_goal_; }
+
+ private:
+  const Grid* grid_;
+  Cell start_, goal_;
+  MoveTable moves_;
+  Eigen::VectorXd distance_to_goal_;
+};
+
+}  // namespace acoga

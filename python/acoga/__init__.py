@@ -1,0 +1,27 @@
+"""acoga: mobile-robot path planning on grid maps with ant colony optimization (ACA), a genetic
+algorithm (GA) and their hybrids (GA-ACA, ACA-GA), after C. Wang's 2017 thesis."""
+
+from ._core import __version__
+from .grid import Grid
+from .paths import (
+    DEFAULT_DIAGONAL_RULE,
+    DIAGONAL_RULES,
+    check_path,
+    erase_loops,
+    path_length,
+    shortest_path,
+)
+from .scenarios import Scenario, read_scenarios
+
+__all__ = [
+    "__version__",
+    "Grid",
+    "DIAGONAL_RULES",
+    "DEFAULT_DIAGONAL_RULE",
+    "shortest_path",
+    "check_path",
+    "path_length",
+    "erase_loops",
+    "Scenario",
+    "read_scenarios",
+]

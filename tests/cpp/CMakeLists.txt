@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+
+file(GLOB _acoga_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(acoga_tests ${_acoga_test_sources})
+target_link_libraries(acoga_tests PRIVATE acoga GTest::gtest GTest::gtest_main)
+# Tests find the repository's maps and the shared benchmarks (../shared beside the clone).
+target_compile_definitions(acoga_tests PRIVATE
+  ACOGA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ACOGA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+include(GoogleTest)
+gtest_discover_tests(acoga_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <string>
+
+#include "acoga/grid.hpp"
+#include "acoga/io/movingai.hpp"
+
+namespace acoga::test {
+
+inline std::string repo_path(const std::string& rel) { return std::string(ACOGA_SOURCE_DIR) + "/" + rel; }
+inline std::string shared_path(const std::string& rel) { return std::string(ACOGA_SHARED_DIR) + "/" + rel; }
+
+// A grid from rows drawn top row first, '#' or '@' blocked, anything else free.
+inline Grid drawn(std::initializer_list<const char*> rows_top_first) {
+  std::string text = "type octile\nheight " + std::to_string(rows_top_first.size()) + "\nwidth " +
+                     std::to_string(std::string(*rows_top_first.begin()).size()) + "\nmap\n";
+  for (const char* r : rows_top_first) {
+    std::string row(r);
+    for (char& ch : row) ch = (ch == '#' || ch == '@') ? '@' : '.';
+    text += row + "\n";
+  }
+  return io::parse_map(text, "<drawn>");
+}
+
+}  // namespace acoga::test
