@@ -21,4 +21,5 @@ PYBIND11_MODULE(_core, m) {
     }
   });
   acoga::bindings::register_grid(m);
+  acoga::bindings::register_planners(m);
 }

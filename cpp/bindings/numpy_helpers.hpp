@@ -20,4 +20,10 @@ py::array_t<T> to_numpy(std::vector<T>&& v) {
                         free_when_done);
 }
 
+// Marks an array read-only: views on a result or a grid must not change what they view.
+inline py::array read_only(py::array a) {
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
 }  // namespace acoga::bindings

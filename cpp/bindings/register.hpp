@@ -4,4 +4,5 @@
 
 namespace acoga::bindings {
 void register_grid(pybind11::module_& m);
+void register_planners(pybind11::module_& m);
 }

@@ -42,10 +42,8 @@ py::array top_first_view(const py::object& self) {
   const Grid& g = self.cast<const Grid&>();
   const auto w = static_cast<py::ssize_t>(g.width());
   const auto h = static_cast<py::ssize_t>(g.height());
-  py::array view(py::dtype::of<std::uint8_t>(), {h, w}, {-w, py::ssize_t{1}},
-                 g.data() + (h - 1) * w, self);
-  py::detail::array_proxy(view.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return view;
+  return read_only(py::array(py::dtype::of<std::uint8_t>(), {h, w}, {-w, py::ssize_t{1}},
+                             g.data() + (h - 1) * w, self));
 }
 
 Path cells_of(const Grid& g, const Serials& serials) {

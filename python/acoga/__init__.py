@@ -11,6 +11,18 @@ from .paths import (
     path_length,
     shortest_path,
 )
+from .planning import (
+    ALGORITHMS,
+    HISTORY_COLUMNS,
+    PRESETS,
+    History,
+    Parameter,
+    Result,
+    parameters,
+    plan,
+    plan_many,
+    resolve_params,
+)
 from .scenarios import Scenario, read_scenarios
 
 __all__ = [
@@ -22,6 +34,16 @@ __all__ = [
     "check_path",
     "path_length",
     "erase_loops",
+    "ALGORITHMS",
+    "PRESETS",
+    "HISTORY_COLUMNS",
+    "plan",
+    "plan_many",
+    "parameters",
+    "resolve_params",
+    "Parameter",
+    "Result",
+    "History",
     "Scenario",
     "read_scenarios",
 ]

@@ -12,3 +12,7 @@
 #include "acoga/path.hpp"
 #include "acoga/problem.hpp"
 #include "acoga/version.hpp"
+#include "acoga/params.hpp"
+#include "acoga/planner.hpp"
+#include "acoga/result.hpp"
+#include "acoga/rng.hpp"

@@ -61,9 +61,9 @@ inline ShortestPath shortest_path(const Grid& grid, const MoveTable& moves, Cell
     if (e.g > g[static_cast<std::size_t>(e.cell)]) continue;  // stale entry
     if (e.cell == goal) {
       ShortestPath result;
-      result.length = e.g;
       for (Cell c = goal; c != -1; c = parent[static_cast<std::size_t>(c)]) result.path.push_back(c);
       std::reverse(result.path.begin(), result.path.end());
+      result.length = path_length(grid, result.path);  // the canonical sum every length uses
       return result;
     }
     const std::uint8_t mask = moves.mask(e.cell);

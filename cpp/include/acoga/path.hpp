@@ -26,10 +26,20 @@ inline double cell_distance(const Grid& grid, Cell a, Cell b) noexcept {
 
 // Sum of the distances between consecutive cells. Also defined for schematic sequences whose
 // consecutive cells are not adjacent (the thesis's worked examples measure those this way).
+// Unit steps are counted and summed as orthogonal + diagonal * sqrt 2, so that two paths with
+// the same moves in another order have exactly the same length.
 inline double path_length(const Grid& grid, const Path& path) noexcept {
-  double length = 0;
-  for (std::size_t i = 1; i < path.size(); ++i) length += cell_distance(grid, path[i - 1], path[i]);
-  return length;
+  long long orthogonal = 0, diagonal = 0;
+  double other = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const int dx = std::abs(grid.x_of(path[i - 1]) - grid.x_of(path[i]));
+    const int dy = std::abs(grid.y_of(path[i - 1]) - grid.y_of(path[i]));
+    if (dx <= 1 && dy <= 1)
+      (dx & dy ? diagonal : orthogonal) += dx | dy;
+    else
+      other += std::hypot(double(dx), double(dy));
+  }
+  return double(orthogonal) + double(diagonal) * sqrt2 + other;
 }
 
 struct PathCheck {

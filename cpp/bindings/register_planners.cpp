@@ -1,0 +1,173 @@
+// The planners: plan, plan_many, the parameter table and the run result. Parameters cross as a
+// preset name plus a dict of overrides, set through the one C++ name table.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "acoga/planner.hpp"
+#include "numpy_helpers.hpp"
+#include "register.hpp"
+
+namespace acoga::bindings {
+
+namespace py = pybind11;
+
+namespace {
+
+Params params_from(const std::string& preset_name, const py::dict& overrides) {
+  Params p = preset(preset_name);
+  for (const auto& [key, value] : overrides) {
+    const auto name = key.cast<std::string>();
+    if (py::isinstance<py::bool_>(value)) throw InvalidArgument("parameter '" + name + "' must not be a bool");
+    if (py::isinstance<py::str>(value)) set_param(p, name, value.cast<std::string>());
+    else if (py::isinstance<py::int_>(value)) {
+      try {
+        set_param(p, name, value.cast<long long>());
+      } catch (const py::cast_error&) {
+        throw InvalidArgument("parameter '" + name + "' is out of range");
+      }
+    } else if (py::isinstance<py::float_>(value) || py::hasattr(value, "__float__")) set_param(p, name, value.cast<double>());
+    else throw InvalidArgument("parameter '" + name + "' must be a number or a name");
+  }
+  validate(p);
+  return p;
+}
+
+py::object param_value(const Params& p, const ParamSpec& s) {
+  switch (s.kind) {
+    case ParamSpec::Kind::choice: return py::str(param_to_string(p, s));
+    case ParamSpec::Kind::integer: return py::int_(static_cast<long long>(s.get(p)));
+    case ParamSpec::Kind::real: break;
+  }
+  return py::float_(s.get(p));
+}
+
+py::dict params_dict(const Params& p) {
+  py::dict d;
+  for (const auto& s : param_specs()) d[py::str(std::string(s.name))] = param_value(p, s);
+  return d;
+}
+
+// A 1-D array viewing one history column of the result that `owner` holds.
+template <class T>
+py::array column(const std::vector<T>& v, const py::object& owner) {
+  return read_only(py::array_t<T>({static_cast<py::ssize_t>(v.size())}, {static_cast<py::ssize_t>(sizeof(T))}, v.data(), owner));
+}
+
+struct Query {
+  const Grid& grid;
+  Cell start, goal;
+  DiagonalRule rule;
+};
+
+Query query(const Grid& g, long long start, long long goal, const std::string& diagonal) {
+  const DiagonalRule rule = parse_diagonal_rule(diagonal);
+  const Cell s = g.cell_of_serial(start, "start"), t = g.cell_of_serial(goal, "goal");
+  g.require_free(s, "start");
+  g.require_free(t, "goal");
+  return {g, s, t, rule};
+}
+
+}  // namespace
+
+void register_planners(py::module_& m) {
+  py::list algorithms;
+  for (Algorithm a : all_algorithms) algorithms.append(std::string(to_string(a)));
+  m.attr("ALGORITHMS") = py::tuple(algorithms);
+  py::list presets;
+  for (auto name : preset_names) presets.append(std::string(name));
+  m.attr("PRESETS") = py::tuple(presets);
+
+  m.def("param_specs", [] {
+    py::list out;
+    const Params defaults, thesis = preset("thesis");
+    for (const auto& s : param_specs()) {
+      py::dict d;
+      d["name"] = std::string(s.name);
+      d["kind"] = s.kind == ParamSpec::Kind::integer ? "int" : s.kind == ParamSpec::Kind::real ? "float" : "choice";
+      d["min"] = s.min;
+      d["max"] = s.max;
+      d["min_exclusive"] = s.min_exclusive;
+      py::list choices;
+      for (int i = 0; i < s.choice_count(); ++i) choices.append(std::string(s.choices[static_cast<std::size_t>(i)]));
+      d["choices"] = py::tuple(choices);
+      d["default"] = param_value(defaults, s);
+      d["thesis"] = param_value(thesis, s);
+      d["doc"] = std::string(s.doc);
+      out.append(d);
+    }
+    return out;
+  });
+  m.def("resolve_params", [](const std::string& preset_name, const py::dict& overrides) {
+    return params_dict(params_from(preset_name, overrides));
+  }, py::arg("preset"), py::arg("params"));
+
+  py::class_<PlanOutput>(m, "RunResult")
+      .def_property_readonly("status", [](const PlanOutput& o) { return std::string(to_string(o.result.status)); })
+      .def_property_readonly("path", [](const PlanOutput& o) {
+        std::vector<long long> s(o.result.path.size());
+        for (std::size_t i = 0; i < s.size(); ++i) s[i] = Grid::serial_of(o.result.path[i]);
+        return s;
+      })
+      .def_property_readonly("length", [](const PlanOutput& o) { return o.result.length; })
+      .def_property_readonly("optimal_length", [](const PlanOutput& o) { return o.result.optimal_length; })
+      .def_property_readonly("found_iteration", [](const PlanOutput& o) { return o.result.found_iteration; })
+      .def_property_readonly("ga_generations", [](const PlanOutput& o) { return o.result.ga_generations; })
+      .def_property_readonly("ants", [](const PlanOutput& o) { return o.result.ants; })
+      .def_property_readonly("seconds", [](const PlanOutput& o) { return o.result.seconds; })
+      .def_property_readonly("seed", [](const PlanOutput& o) { return o.result.seed; })
+      .def_property_readonly("diagonal", [](const PlanOutput& o) { return std::string(to_string(o.result.rule)); })
+      .def_property_readonly("params", [](const PlanOutput& o) { return params_dict(o.result.params); })
+      .def("history", [](const py::object& self) {
+        const History& h = self.cast<const PlanOutput&>().result.history;
+        py::dict d;
+        d["best"] = column(h.best, self);
+        d["iteration_best"] = column(h.iteration_best, self);
+        d["mean"] = column(h.mean, self);
+        d["arrived"] = column(h.arrived, self);
+        d["phase"] = column(h.phase, self);
+        return d;
+      }, "History columns as numpy views on the result.")
+      .def("pheromone", [](const py::object& self) -> py::object {
+        const auto& tau = self.cast<const PlanOutput&>().pheromone;
+        if (tau.size() == 0) return py::none();
+        return read_only(py::array_t<double>({static_cast<py::ssize_t>(tau.rows()), py::ssize_t{8}},
+                                             {static_cast<py::ssize_t>(8 * sizeof(double)), static_cast<py::ssize_t>(sizeof(double))},
+                                             tau.data(), self));
+      }, "The final pheromone field, cells x 8 directions (None unless kept).");
+
+  m.def(
+      "plan",
+      [](const Grid& g, long long start, long long goal, const std::string& algorithm, std::uint64_t seed,
+         const std::string& diagonal, const std::string& preset_name, const py::dict& overrides, bool keep_pheromone) {
+        const Query q = query(g, start, goal, diagonal);
+        const Algorithm a = parse_algorithm(algorithm);
+        const Params p = params_from(preset_name, overrides);
+        py::gil_scoped_release release;
+        const Problem problem(q.grid, q.start, q.goal, q.rule);
+        return plan_with(problem, a, p, seed, PlanOptions{keep_pheromone});
+      },
+      py::arg("grid"), py::arg("start"), py::arg("goal"), py::arg("algorithm"), py::arg("seed"), py::arg("diagonal"),
+      py::arg("preset"), py::arg("params"), py::arg("keep_pheromone"));
+
+  m.def(
+      "plan_many",
+      [](const Grid& g, long long start, long long goal, const std::string& algorithm,
+         const std::vector<std::uint64_t>& seeds, int workers, const std::string& diagonal,
+         const std::string& preset_name, const py::dict& overrides, bool keep_pheromone) {
+        const Query q = query(g, start, goal, diagonal);
+        const Algorithm a = parse_algorithm(algorithm);
+        const Params p = params_from(preset_name, overrides);
+        py::gil_scoped_release release;
+        const Problem problem(q.grid, q.start, q.goal, q.rule);
+        return plan_many(problem, a, p, seeds, workers, PlanOptions{keep_pheromone});
+      },
+      py::arg("grid"), py::arg("start"), py::arg("goal"), py::arg("algorithm"), py::arg("seeds"), py::arg("workers"),
+      py::arg("diagonal"), py::arg("preset"), py::arg("params"), py::arg("keep_pheromone"));
+}
+
+}  // namespace acoga::bindings

@@ -1,0 +1,95 @@
+// The ant colony algorithm (thesis 3.2.2), assembled from the transition rule, the colony's
+// construction, a pheromone update model and an optional improvement step that runs after each
+// iteration's construction (ACA-GA's crossover; nothing for plain ACA).
+#pragma once
+
+#include <Eigen/Core>
+#include <variant>
+
+#include "acoga/algorithms/recorder.hpp"
+#include "acoga/ops/colony.hpp"
+#include "acoga/ops/crossover.hpp"
+#include "acoga/ops/heuristic.hpp"
+#include "acoga/ops/pheromone.hpp"
+#include "acoga/ops/pheromone_update.hpp"
+#include "acoga/ops/transition.hpp"
+#include "acoga/params.hpp"
+#include "acoga/problem.hpp"
+#include "acoga/rng.hpp"
+
+namespace acoga::algorithms {
+
+// The improvement step of plain ACA: leaves the iteration's best as it is.
+struct NoImprovement {
+  bool operator()(const Problem&, const ops::Colony&, const ops::Construction&, Path&, double&, Rng&) const {
+    return false;
+  }
+};
+
+template <class Improve = NoImprovement>
+struct AntColony {
+  Improve improve{};
+
+  // Runs p.iterations iterations on `tau`, recording each as a history row of the ACA phase.
+  void iterate(const Problem& problem, const Params& p, Rng& rng, ops::PheromoneField& tau, Recorder& rec) const {
+    const ops::TransitionRule rule{p.alpha, p.q0};
+    const Eigen::VectorXd eta_beta = ops::heuristic_weights(problem, p.C, p.beta);
+    ops::Colony colony(problem, p.ants);
+    const ops::PheromoneUpdate update = ops::make_pheromone_update(p);
+    Path best;
+    std::visit(
+        [&](const auto& u) {
+          for (int it = 0; it < p.iterations; ++it) {
+            const ops::Construction c = colony.construct(
+                rule, tau, eta_beta, p.dead_end, rng, [&](const std::vector<ops::Move>& step) { u.after_step(tau, step); });
+            double best_length = c.best_length;
+            if (c.best >= 0) best = colony.ant(c.best).path;
+            improve(problem, colony, c, best, best_length, rng);
+            if (c.best >= 0) rec.offer(best, best_length);
+            const bool any = !rec.best_path().empty();
+            const ops::IterationPaths paths{colony,          c,
+                                            c.best >= 0 ? &best : nullptr,
+                                            best_length,     any ? &rec.best_path() : nullptr,
+                                            rec.best_length()};
+            u.after_iteration(tau, problem.moves(), paths);
+            rec.end_iteration(best_length, c.mean_length, static_cast<int>(c.arrived.size()), Phase::aca);
+          }
+        },
+        update);
+  }
+
+  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, ops::PheromoneField& tau) const {
+    Recorder rec(result);
+    iterate(problem, p, rng, tau, rec);
+    result.ants = p.ants;
+  }
+};
+
+// ACA-GA's step (thesis 4.3.2): the iteration's best path is crossed with another path of the
+// iteration drawn at random, with probability Pc; a child shorter than the best replaces it as
+// the path the global update reinforces.
+struct CrossBestWithRandomAnt {
+  ops::SinglePointCrossover crossover;
+  double rate = 0.8;
+
+  bool operator()(const Problem& problem, const ops::Colony& colony, const ops::Construction& c, Path& best,
+                  double& best_length, Rng& rng) const {
+    if (c.arrived.size() < 2 || !rng.chance(rate)) return false;
+    int other = c.arrived[static_cast<std::size_t>(rng.below(c.arrived.size() - 1))];
+    if (other == c.best) other = c.arrived.back();  // draw among the arrived ants but the best
+    auto children = crossover(best, colony.ant(other).path, rng);
+    if (!children) return false;
+    bool improved = false;
+    for (Path* child : {&children->first, &children->second}) {
+      const double len = path_length(problem.grid(), *child);
+      if (len < best_length - 1e-9) {
+        best = std::move(*child);
+        best_length = len;
+        improved = true;
+      }
+    }
+    return improved;
+  }
+};
+
+}  // namespace acoga::algorithms

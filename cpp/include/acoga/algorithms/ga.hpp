@@ -1,0 +1,83 @@
+// The genetic algorithm (thesis 4.1.2): an initial population of random walks, then per
+// generation fitness, roulette selection (with optional elitism), single-point crossover at a
+// shared cell with probability Pc for each pair, and mutation with probability Pm for each
+// individual. Every individual stays a valid path throughout: the operators repair or refuse.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "acoga/algorithms/recorder.hpp"
+#include "acoga/ops/crossover.hpp"
+#include "acoga/ops/fitness.hpp"
+#include "acoga/ops/mutation.hpp"
+#include "acoga/ops/population.hpp"
+#include "acoga/ops/selection.hpp"
+#include "acoga/params.hpp"
+#include "acoga/problem.hpp"
+#include "acoga/rng.hpp"
+
+namespace acoga::algorithms {
+
+struct GeneticAlgorithm {
+  ops::SinglePointCrossover crossover;
+  ops::Mutation mutation;
+
+  // Evolves `population` for `generations` generations, recording each as one history row of
+  // phase `phase`. Returns the final population.
+  std::vector<Path> evolve(const Problem& problem, const Params& p, int generations, Phase phase, Rng& rng,
+                           Recorder& rec) const {
+    const Grid& grid = problem.grid();
+    std::vector<Path> pop = ops::initial_population(problem, p.population, rng);
+    if (pop.empty()) return pop;
+    std::vector<double> lengths, fit;
+    std::vector<Path> next;
+    for (int g = 0; g < generations; ++g) {
+      lengths.resize(pop.size());
+      fit.resize(pop.size());
+      for (std::size_t i = 0; i < pop.size(); ++i) {
+        lengths[i] = path_length(grid, pop[i]);
+        fit[i] = ops::fitness(lengths[i], pop[i].size());
+      }
+      // Selection: the elite first, unchanged, then roulette draws for the rest.
+      const auto elite = ops::fittest(fit, static_cast<std::size_t>(p.elitism));
+      const ops::RouletteWheel wheel(fit);
+      next.clear();
+      for (std::size_t e : elite) next.push_back(pop[e]);
+      while (next.size() < pop.size()) next.push_back(pop[wheel.spin(rng)]);
+      const std::size_t first = elite.size();
+      for (std::size_t i = first; i + 1 < next.size(); i += 2) {
+        if (!rng.chance(p.crossover_rate)) continue;
+        if (auto children = crossover(next[i], next[i + 1], rng)) {
+          next[i] = std::move(children->first);
+          next[i + 1] = std::move(children->second);
+        }
+      }
+      for (std::size_t i = first; i < next.size(); ++i) {
+        if (!rng.chance(p.mutation_rate)) continue;
+        if (auto mutant = mutation(problem, next[i], rng)) next[i] = std::move(*mutant);
+      }
+      pop.swap(next);
+      double best = std::numeric_limits<double>::infinity(), total = 0;
+      std::size_t best_i = 0;
+      for (std::size_t i = 0; i < pop.size(); ++i) {
+        const double len = path_length(grid, pop[i]);
+        total += len;
+        if (len < best) best = len, best_i = i;
+      }
+      rec.offer(pop[best_i], best);
+      rec.end_iteration(best, total / double(pop.size()), static_cast<int>(pop.size()), phase);
+    }
+    return pop;
+  }
+
+  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result) const {
+    Recorder rec(result);
+    evolve(problem, p, p.iterations, Phase::ga, rng, rec);
+    result.ga_generations = p.iterations;
+    result.ants = p.population;
+  }
+};
+
+}  // namespace acoga::algorithms

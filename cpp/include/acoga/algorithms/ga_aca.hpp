@@ -1,0 +1,38 @@
+// GA-ACA (thesis 4.2.2): a GA phase of `generations` generations, whose final population lays
+// down the initial pheromone, then the ACA phase of `iterations` iterations.
+//
+// The initial pheromone is tau0 on every move plus, for each distinct path of the final GA
+// population, Q / (k L) on its moves (k distinct paths of lengths L): a move on every GA path
+// starts near the level the global update would give the best path (Q / L), a move on few of them
+// proportionally lower.
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+#include "acoga/algorithms/aca.hpp"
+#include "acoga/algorithms/ga.hpp"
+
+namespace acoga::algorithms {
+
+inline void lay_pheromone(ops::PheromoneField& tau, const Problem& problem, std::vector<Path> paths, double Q) {
+  std::sort(paths.begin(), paths.end());
+  paths.erase(std::unique(paths.begin(), paths.end()), paths.end());
+  const double k = double(paths.size());
+  for (const Path& path : paths) tau.deposit(problem.moves(), path, Q / (k * path_length(problem.grid(), path)));
+}
+
+struct GaAca {
+  GeneticAlgorithm ga;
+  AntColony<> colony;
+
+  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, ops::PheromoneField& tau) const {
+    Recorder rec(result);
+    lay_pheromone(tau, problem, ga.evolve(problem, p, p.generations, Phase::ga, rng, rec), p.Q);
+    result.ga_generations = p.generations;
+    colony.iterate(problem, p, rng, tau, rec);
+    result.ants = p.ants;
+  }
+};
+
+}  // namespace acoga::algorithms

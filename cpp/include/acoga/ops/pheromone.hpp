@@ -1,0 +1,100 @@
+// The pheromone field: one value per directed move (cell x 8 directions) and its updates.
+//
+// Values are stored divided by a global scale factor, so that evaporating every move (Ant
+// System, MMAS) is one multiplication instead of a pass over the whole field; the bounds
+// [tau_min, tau_max] are applied on every read and write. An iteration therefore costs what the
+// ants touch, not the size of the map.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "acoga/astar.hpp"
+#include "acoga/moves.hpp"
+#include "acoga/params.hpp"
+#include "acoga/path.hpp"
+#include "acoga/problem.hpp"
+
+namespace acoga::ops {
+
+struct PheromoneLevels {
+  double tau0, tau_min, tau_max;
+};
+
+// Resolves the automatic (0) levels against the octile distance from start to goal, a lower
+// bound of every path's length: tau0 = 0.1 / bound, tau_max = Q / (rho * bound), the MMAS
+// bound with the lower bound standing in for the best length, and tau_min = tau_max / 1000.
+inline PheromoneLevels resolve_levels(const Problem& problem, const Params& p) {
+  const double bound = std::max(1.0, detail::octile(problem.grid(), problem.start(), problem.goal(), problem.rule()));
+  PheromoneLevels l{};
+  l.tau0 = p.tau0 > 0 ? p.tau0 : 0.1 / bound;
+  l.tau_max = p.tau_max > 0 ? p.tau_max : p.Q / (std::max(p.rho, 1e-3) * bound);
+  l.tau_min = p.tau_min > 0 ? p.tau_min : l.tau_max / 1000;
+  if (l.tau_min > l.tau_max)
+    throw InvalidArgument("tau_min (" + detail::format_number(l.tau_min) + ") is above tau_max (" +
+                          detail::format_number(l.tau_max) + ") once the automatic levels are resolved");
+  l.tau0 = std::clamp(l.tau0, l.tau_min, l.tau_max);
+  return l;
+}
+
+class PheromoneField {
+ public:
+  using Array = Eigen::Array<double, Eigen::Dynamic, 8, Eigen::RowMajor>;
+
+  PheromoneField(Cell cells, PheromoneLevels levels) : levels_(levels), raw_(cells, 8) {
+    raw_.setConstant(levels.tau0);
+  }
+
+  const PheromoneLevels& levels() const noexcept { return levels_; }
+
+  double get(Cell c, int d) const noexcept { return clamp(raw_(c, d) * scale_); }
+  void set(Cell c, int d, double value) noexcept { raw_(c, d) = clamp(value) / scale_; }
+
+  // Thesis Step 4, eq. 6: tau <- (1 - rho) tau + rho * tau0 on a move just made.
+  void local_update(Cell c, int d, double rho) noexcept { set(c, d, (1 - rho) * get(c, d) + rho * levels_.tau0); }
+
+  // Thesis eq. 7 and 8 on every move of a path: tau <- (1 - rate) tau + rate * Q / L.
+  void reinforce(const MoveTable& moves, const Path& path, double length, double rate, double Q) {
+    for_each_move(moves, path, [&](Cell c, int d) { set(c, d, (1 - rate) * get(c, d) + rate * Q / length); });
+  }
+
+  // Ant System deposit: tau <- tau + amount on every move of a path.
+  void deposit(const MoveTable& moves, const Path& path, double amount) {
+    for_each_move(moves, path, [&](Cell c, int d) { set(c, d, get(c, d) + amount); });
+  }
+
+  // Every move at once: tau <- (1 - rho) tau, in O(1).
+  void evaporate_all(double rho) {
+    if (rho >= 1) {
+      raw_.setZero();
+      scale_ = 1;
+      return;
+    }
+    scale_ *= 1 - rho;
+    if (scale_ < 1e-150) {  // fold the scale back in before it underflows: rare, O(cells)
+      raw_ *= scale_;
+      scale_ = 1;
+    }
+  }
+
+  // The effective values (bounds applied), cells x 8, for analysis and plots.
+  Array values() const { return (raw_ * scale_).cwiseMax(levels_.tau_min).cwiseMin(levels_.tau_max); }
+
+  template <class F>
+  static void for_each_move(const MoveTable& moves, const Path& path, F&& f) {
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      const int d = moves.direction_between(path[i - 1], path[i]);
+      if (d >= 0) f(path[i - 1], d);
+    }
+  }
+
+ private:
+  double clamp(double v) const noexcept { return std::min(std::max(v, levels_.tau_min), levels_.tau_max); }
+
+  PheromoneLevels levels_;
+  Array raw_;
+  double scale_ = 1;
+};
+
+}  // namespace acoga::ops

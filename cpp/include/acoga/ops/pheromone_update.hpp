@@ -1,0 +1,87 @@
+// The pheromone update models, as operator roles an ant colony is assembled with. Each has
+// after_step (the moves of one synchronous step) and after_iteration (the iteration's paths).
+//   AcsUpdate (the thesis, Ant Colony System): local update on every move made (eq. 6), global
+//     update on one best path (eq. 7, 8).
+//   AntSystemUpdate: every move evaporates; every ant that arrived deposits Q / L_k.
+//   MaxMinUpdate: every move evaporates; one best path deposits Q / L; the bounds hold.
+#pragma once
+
+#include <variant>
+#include <vector>
+
+#include "acoga/moves.hpp"
+#include "acoga/ops/colony.hpp"
+#include "acoga/ops/pheromone.hpp"
+#include "acoga/params.hpp"
+
+namespace acoga::ops {
+
+// What an iteration produced, as the updates see it. `best` is the iteration's best path (ACA-GA
+// may have replaced it with a shorter crossover child), null when no ant arrived.
+struct IterationPaths {
+  const Colony& colony;
+  const Construction& construction;
+  const Path* best;
+  double best_length;
+  const Path* best_so_far;  // null before anything arrived
+  double best_so_far_length;
+
+  const Path* reinforced(Reinforce which, double& length) const {
+    if (which == Reinforce::best_so_far && best_so_far) {
+      length = best_so_far_length;
+      return best_so_far;
+    }
+    length = best_length;
+    return best;
+  }
+};
+
+struct AcsUpdate {
+  double rho, rate, Q;
+  Reinforce which;
+
+  void after_step(PheromoneField& tau, const std::vector<Move>& moves) const {
+    for (const Move& m : moves) tau.local_update(m.cell, m.direction, rho);
+  }
+  void after_iteration(PheromoneField& tau, const MoveTable& moves, const IterationPaths& it) const {
+    double length = 0;
+    if (const Path* p = it.reinforced(which, length)) tau.reinforce(moves, *p, length, rate, Q);
+  }
+};
+
+struct AntSystemUpdate {
+  double rho, Q;
+
+  void after_step(PheromoneField&, const std::vector<Move>&) const {}
+  void after_iteration(PheromoneField& tau, const MoveTable& moves, const IterationPaths& it) const {
+    tau.evaporate_all(rho);
+    for (int k : it.construction.arrived) tau.deposit(moves, it.colony.ant(k).path, Q / it.colony.ant(k).length);
+    // A crossover child better than every ant (ACA-GA) deposits too.
+    if (it.best && it.best_length < it.construction.best_length) tau.deposit(moves, *it.best, Q / it.best_length);
+  }
+};
+
+struct MaxMinUpdate {
+  double rho, Q;
+  Reinforce which;
+
+  void after_step(PheromoneField&, const std::vector<Move>&) const {}
+  void after_iteration(PheromoneField& tau, const MoveTable& moves, const IterationPaths& it) const {
+    tau.evaporate_all(rho);
+    double length = 0;
+    if (const Path* p = it.reinforced(which, length)) tau.deposit(moves, *p, Q / length);
+  }
+};
+
+using PheromoneUpdate = std::variant<AcsUpdate, AntSystemUpdate, MaxMinUpdate>;
+
+inline PheromoneUpdate make_pheromone_update(const Params& p) {
+  switch (p.pheromone) {
+    case PheromoneModel::as: return AntSystemUpdate{p.rho, p.Q};
+    case PheromoneModel::mmas: return MaxMinUpdate{p.rho, p.Q, p.reinforce};
+    case PheromoneModel::acs: break;
+  }
+  return AcsUpdate{p.rho, p.global_rate, p.Q, p.reinforce};
+}
+
+}  // namespace acoga::ops

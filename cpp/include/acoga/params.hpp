@@ -1,0 +1,269 @@
+// The planners' parameters: one struct with defaults, and one table that names every field
+// with its range, kind and meaning. Validation, the Python keyword arguments and the CLI's
+// --param all go through the table, so no name is spelled twice.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include "acoga/detail/text.hpp"
+#include "acoga/error.hpp"
+
+namespace acoga {
+
+enum class DeadEnd : std::uint8_t { drop, backtrack };
+enum class PheromoneModel : std::uint8_t { acs, as, mmas };
+enum class Reinforce : std::uint8_t { iteration_best, best_so_far };
+
+// Defaults are the library's documented choices (README, "Parameters"); the thesis preset
+// overrides the values the thesis prints.
+struct Params {
+  int ants = 40;
+  int iterations = 100;
+  double alpha = 1.0;
+  double beta = 3.0;
+  double rho = 0.5;
+  double global_rate = 0.5;
+  double q0 = 0.5;
+  double C = 1.0;
+  double Q = 1.0;
+  double tau0 = 0.0;     // 0: automatic, 0.1 / lower bound of the path length
+  double tau_min = 0.0;  // 0: automatic, tau_max / 1000
+  double tau_max = 0.0;  // 0: automatic, Q / (rho * lower bound of the path length)
+  double crossover_rate = 0.8;
+  double mutation_rate = 0.2;
+  int population = 40;
+  int generations = 20;
+  int elitism = 1;
+  DeadEnd dead_end = DeadEnd::backtrack;
+  PheromoneModel pheromone = PheromoneModel::acs;
+  Reinforce reinforce = Reinforce::best_so_far;
+
+  bool operator==(const Params& o) const;
+};
+
+using ParamValue = std::variant<long long, double, std::string>;
+
+struct ParamSpec {
+  enum class Kind { integer, real, choice };
+  std::string_view name;
+  Kind kind;
+  double min, max;      // inclusive bounds for numbers
+  bool min_exclusive;   // (min, max] instead of [min, max]
+  std::array<std::string_view, 3> choices;  // for Kind::choice; unused entries empty
+  std::string_view doc;
+  double (*get)(const Params&);             // a choice reads as its index
+  void (*set)(Params&, double);
+
+  int choice_count() const noexcept {
+    int n = 0;
+    for (auto c : choices) n += !c.empty();
+    return n;
+  }
+};
+
+namespace detail {
+
+template <auto Field>
+double get_field(const Params& p) {
+  return static_cast<double>(p.*Field);
+}
+
+template <auto Field>
+void set_field(Params& p, double v) {
+  using T = std::remove_reference_t<decltype(p.*Field)>;
+  if constexpr (std::is_floating_point_v<T>)
+    p.*Field = v;
+  else
+    p.*Field = static_cast<T>(static_cast<long long>(v));
+}
+
+template <auto Field>
+constexpr ParamSpec integer(std::string_view name, double min, double max, std::string_view doc) {
+  return {name, ParamSpec::Kind::integer, min, max, false, {}, doc, &get_field<Field>, &set_field<Field>};
+}
+
+template <auto Field>
+constexpr ParamSpec real(std::string_view name, double min, double max, bool min_exclusive, std::string_view doc) {
+  return {name, ParamSpec::Kind::real, min, max, min_exclusive, {}, doc, &get_field<Field>, &set_field<Field>};
+}
+
+template <auto Field>
+constexpr ParamSpec choice(std::string_view name, std::array<std::string_view, 3> choices, std::string_view doc) {
+  int n = 0;
+  for (auto c : choices) n += !c.empty();
+  return {name, ParamSpec::Kind::choice, 0, double(n - 1), false, choices, doc, &get_field<Field>, &set_field<Field>};
+}
+
+}  // namespace detail
+
+inline const std::vector<ParamSpec>& param_specs() {
+  using detail::choice;
+  using detail::integer;
+  using detail::real;
+  static const std::vector<ParamSpec> specs = {
+      integer<&Params::ants>("ants", 1, 1e6, "number of ants m per iteration"),
+      integer<&Params::iterations>("iterations", 1, 1e7,
+                                   "iterations of the main loop (generations for the GA; the ACA phase of GA-ACA)"),
+      real<&Params::alpha>("alpha", 0, 20, false, "weight of the pheromone, tau^alpha (thesis eq. 3)"),
+      real<&Params::beta>("beta", 0, 50, false, "weight of the heuristic, eta^beta (thesis eq. 3)"),
+      real<&Params::rho>("rho", 0, 1, false,
+                         "evaporation rate: local update (thesis eq. 6); AS and MMAS evaporate every move by it"),
+      real<&Params::global_rate>("global_rate", 0, 1, false,
+                                 "ACS global update rate, the alpha of thesis eq. 7 (a different alpha from eq. 3's)"),
+      real<&Params::q0>("q0", 0, 1, false, "probability of exploitation in the pseudo-random-proportional rule (eq. 4)"),
+      real<&Params::C>("C", 0, 1e12, true, "heuristic constant, eta = C / d_jn (eq. 5)"),
+      real<&Params::Q>("Q", 0, 1e12, true, "pheromone deposit constant: a path of length L deposits Q / L"),
+      real<&Params::tau0>("tau0", 0, 1e12, false,
+                          "initial pheromone and the local update's target; 0 = automatic: 0.1 / octile distance start-goal"),
+      real<&Params::tau_min>("tau_min", 0, 1e12, false, "lower pheromone bound; 0 = automatic: tau_max / 1000"),
+      real<&Params::tau_max>("tau_max", 0, 1e12, false,
+                             "upper pheromone bound; 0 = automatic: Q / (rho * octile distance start-goal)"),
+      real<&Params::crossover_rate>("crossover_rate", 0, 1, false, "crossover probability Pc (GA; ACA-GA's crossover)"),
+      real<&Params::mutation_rate>("mutation_rate", 0, 1, false, "mutation probability Pm per individual (GA)"),
+      integer<&Params::population>("population", 2, 1e6, "GA population size"),
+      integer<&Params::generations>("generations", 0, 1e7, "generations of GA-ACA's GA phase"),
+      integer<&Params::elitism>("elitism", 0, 1e6, "GA: best individuals copied unchanged into the next generation"),
+      choice<&Params::dead_end>("dead_end", {"drop", "backtrack", ""},
+                                "an ant with no legal move: drop it (textbook) or step back and go on"),
+      choice<&Params::pheromone>("pheromone", {"acs", "as", "mmas"},
+                                 "update model: acs (thesis: local + global on the best path), as (Ant System), "
+                                 "mmas (MAX-MIN Ant System)"),
+      choice<&Params::reinforce>("reinforce", {"iteration_best", "best_so_far", ""},
+                                 "which path the global update reinforces (acs, mmas)"),
+  };
+  return specs;
+}
+
+inline std::string param_names() {
+  std::string names;
+  for (const auto& s : param_specs()) {
+    if (!names.empty()) names += ", ";
+    names += s.name;
+  }
+  return names;
+}
+
+inline const ParamSpec& param_spec(std::string_view name) {
+  for (const auto& s : param_specs())
+    if (s.name == name) return s;
+  throw InvalidArgument("unknown parameter '" + std::string(name) + "' (known: " + param_names() + ", preset)");
+}
+
+inline bool Params::operator==(const Params& o) const {
+  for (const auto& s : param_specs())
+    if (s.get(*this) != s.get(o)) return false;
+  return true;
+}
+
+// The value of a parameter as text: a number, or a choice's name.
+inline std::string param_to_string(const Params& p, const ParamSpec& s) {
+  const double v = s.get(p);
+  if (s.kind == ParamSpec::Kind::choice) return std::string(s.choices[static_cast<std::size_t>(v)]);
+  if (s.kind == ParamSpec::Kind::integer) return std::to_string(static_cast<long long>(v));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+namespace detail {
+inline std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+}  // namespace detail
+
+// Each value inside its range, and the few rules that tie two parameters together.
+inline void validate(const Params& p) {
+  for (const auto& s : param_specs()) {
+    if (s.kind == ParamSpec::Kind::choice) continue;  // set only through the table
+    const double v = s.get(p);
+    const bool low_ok = s.min_exclusive ? v > s.min : v >= s.min;
+    if (std::isnan(v) || !low_ok || v > s.max)
+      throw InvalidArgument("parameter '" + std::string(s.name) + "' = " + param_to_string(p, s) +
+                            " is out of range " + (s.min_exclusive ? "(" : "[") + detail::format_number(s.min) +
+                            ", " + detail::format_number(s.max) + "]");
+  }
+  if (p.tau_min > 0 && p.tau_max > 0 && p.tau_min > p.tau_max)
+    throw InvalidArgument("parameter 'tau_min' = " + detail::format_number(p.tau_min) +
+                          " is above 'tau_max' = " + detail::format_number(p.tau_max));
+  if (p.elitism >= p.population)
+    throw InvalidArgument("parameter 'elitism' = " + std::to_string(p.elitism) +
+                          " must be smaller than 'population' = " + std::to_string(p.population));
+}
+
+inline void set_param(Params& p, std::string_view name, const ParamValue& value) {
+  const ParamSpec& s = param_spec(name);
+  const std::string n(name);
+  switch (s.kind) {
+    case ParamSpec::Kind::choice: {
+      const auto* text = std::get_if<std::string>(&value);
+      std::string options;
+      for (int i = 0; i < s.choice_count(); ++i) {
+        if (text && s.choices[static_cast<std::size_t>(i)] == *text) return s.set(p, i);
+        options += (i ? ", " : "") + std::string(s.choices[static_cast<std::size_t>(i)]);
+      }
+      throw InvalidArgument("parameter '" + n + "' must be one of: " + options +
+                            (text ? " (got '" + *text + "')" : " (got a number)"));
+    }
+    case ParamSpec::Kind::integer:
+      if (const auto* i = std::get_if<long long>(&value)) {
+        if (*i < s.min || *i > s.max)
+          throw InvalidArgument("parameter '" + n + "' = " + std::to_string(*i) + " is out of range [" +
+                                detail::format_number(s.min) + ", " + detail::format_number(s.max) + "]");
+        return s.set(p, double(*i));
+      }
+      throw InvalidArgument("parameter '" + n + "' must be a whole number");
+    case ParamSpec::Kind::real:
+      if (const auto* i = std::get_if<long long>(&value)) return s.set(p, double(*i));
+      if (const auto* d = std::get_if<double>(&value)) {
+        if (!std::isfinite(*d)) throw InvalidArgument("parameter '" + n + "' must be a finite number");
+        return s.set(p, *d);
+      }
+      throw InvalidArgument("parameter '" + n + "' must be a number");
+  }
+}
+
+// From command-line text: "7", "0.25", "backtrack".
+inline void set_param_from_text(Params& p, std::string_view name, std::string_view text) {
+  const ParamSpec& s = param_spec(name);
+  if (s.kind == ParamSpec::Kind::choice) return set_param(p, name, std::string(text));
+  if (s.kind == ParamSpec::Kind::integer) {
+    const bool negative = !text.empty() && text.front() == '-';
+    const auto v = detail::parse_count(negative ? text.substr(1) : text);
+    if (!v) throw InvalidArgument("parameter '" + std::string(name) + "' must be a whole number, got '" + std::string(text) + "'");
+    return set_param(p, name, negative ? -*v : *v);
+  }
+  const auto v = detail::parse_real(text);
+  if (!v) throw InvalidArgument("parameter '" + std::string(name) + "' must be a finite number, got '" + std::string(text) + "'");
+  set_param(p, name, *v);
+}
+
+inline constexpr std::array<std::string_view, 2> preset_names = {"default", "thesis"};
+
+// "default": the library's documented choices. "thesis": the values chapter 5.3 prints (m = 40,
+// 100 iterations, alpha = 1, beta = 0, rho = 0.5), the global update of eq. 7 with its alpha = 1
+// on the iteration's best (eq. 8), ants dropped in dead ends, no elitism; what the thesis leaves
+// open keeps the library's default.
+inline Params preset(std::string_view name) {
+  Params p;
+  if (name == "default") return p;
+  if (name == "thesis") {
+    p.beta = 0.0;
+    p.global_rate = 1.0;
+    p.reinforce = Reinforce::iteration_best;
+    p.dead_end = DeadEnd::drop;
+    p.elitism = 0;
+    return p;
+  }
+  throw InvalidArgument("unknown preset '" + std::string(name) + "' (known: default, thesis)");
+}
+
+}  // namespace acoga

@@ -1,0 +1,133 @@
+// One entry point for the four planners: plan(problem, algorithm, params, seed) returns a
+// RunResult with a status; plan_many runs independent seeds on threads, in seed order.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include "acoga/algorithms/aca.hpp"
+#include "acoga/algorithms/ga.hpp"
+#include "acoga/algorithms/ga_aca.hpp"
+#include "acoga/astar.hpp"
+#include "acoga/params.hpp"
+#include "acoga/problem.hpp"
+#include "acoga/result.hpp"
+#include "acoga/rng.hpp"
+
+namespace acoga {
+
+enum class Algorithm : std::uint8_t { ga, aca, ga_aca, aca_ga };
+
+inline constexpr std::array<Algorithm, 4> all_algorithms = {Algorithm::ga, Algorithm::aca, Algorithm::ga_aca,
+                                                            Algorithm::aca_ga};
+
+inline constexpr std::string_view to_string(Algorithm a) noexcept {
+  switch (a) {
+    case Algorithm::ga: return "ga";
+    case Algorithm::aca: return "aca";
+    case Algorithm::ga_aca: return "ga-aca";
+    case Algorithm::aca_ga: return "aca-ga";
+  }
+  return "?";
+}
+
+inline Algorithm parse_algorithm(std::string_view name) {
+  for (Algorithm a : all_algorithms)
+    if (to_string(a) == name) return a;
+  throw InvalidArgument("unknown algorithm '" + std::string(name) + "' (expected one of: ga, aca, ga-aca, aca-ga)");
+}
+
+struct PlanOptions {
+  bool keep_pheromone = false;  // copy the final pheromone field into the result (cells x 8)
+};
+
+struct PlanOutput {
+  RunResult result;
+  ops::PheromoneField::Array pheromone;  // empty unless asked for (and for the GA)
+};
+
+// `optimum` is the A* result for the problem, when the caller has it already (plan_many).
+inline PlanOutput plan_with(const Problem& problem, Algorithm algorithm, const Params& params, std::uint64_t seed,
+                            const PlanOptions& options = {}, const ShortestPath* optimum = nullptr) {
+  validate(params);
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanOutput out;
+  RunResult& r = out.result;
+  r.seed = seed;
+  r.rule = problem.rule();
+  r.params = params;
+  const ShortestPath own = optimum ? ShortestPath{} : shortest_path(problem.grid(), problem.moves(), problem.start(), problem.goal());
+  const ShortestPath& best = optimum ? *optimum : own;
+  r.optimal_length = best.length;
+  if (!best.reachable()) {
+    r.status = Status::unreachable;
+  } else if (problem.start() == problem.goal()) {
+    r.status = Status::solved;
+    r.path = {problem.start()};
+    r.length = 0;
+  } else {
+    Rng rng(seed);
+    if (algorithm == Algorithm::ga) {
+      algorithms::GeneticAlgorithm{}.run(problem, params, rng, r);
+    } else {
+      ops::PheromoneField tau(problem.grid().size(), ops::resolve_levels(problem, params));
+      if (algorithm == Algorithm::aca) algorithms::AntColony<>{}.run(problem, params, rng, r, tau);
+      if (algorithm == Algorithm::ga_aca) algorithms::GaAca{}.run(problem, params, rng, r, tau);
+      if (algorithm == Algorithm::aca_ga)
+        algorithms::AntColony<algorithms::CrossBestWithRandomAnt>{{{}, params.crossover_rate}}.run(problem, params, rng, r, tau);
+      if (options.keep_pheromone) out.pheromone = tau.values();
+    }
+    r.status = r.path.empty() ? Status::no_path : Status::solved;
+    if (!r.path.empty()) {
+      const PathCheck check = check_path(problem.grid(), problem.moves(), problem.start(), problem.goal(), r.path);
+      if (!check) throw std::logic_error("acoga internal error: " + std::string(to_string(algorithm)) +
+                                         " returned an invalid path: " + check.reason);
+    }
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+inline RunResult plan(const Problem& problem, Algorithm algorithm, const Params& params, std::uint64_t seed) {
+  return plan_with(problem, algorithm, params, seed).result;
+}
+
+// Independent runs, one per seed, on up to `threads` threads (0: the hardware's count); results
+// in seed order, each a function of its seed alone.
+inline std::vector<PlanOutput> plan_many(const Problem& problem, Algorithm algorithm, const Params& params,
+                                         const std::vector<std::uint64_t>& seeds, int threads = 0,
+                                         const PlanOptions& options = {}) {
+  validate(params);
+  const ShortestPath optimum = shortest_path(problem.grid(), problem.moves(), problem.start(), problem.goal());
+  std::vector<PlanOutput> out(seeds.size());
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(1, seeds.size())));
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::atomic<bool> failed{false};
+  auto worker = [&] {
+    for (std::size_t i; !failed && (i = next.fetch_add(1)) < seeds.size();) {
+      try {
+        out[i] = plan_with(problem, algorithm, params, seeds[i], options, &optimum);
+      } catch (...) {
+        if (!failed.exchange(true)) error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return out;
+}
+
+}  // namespace acoga

@@ -1,0 +1,69 @@
+// What one planner run returns: the best path with its length beside the exact optimum, and a
+// per-iteration history kept as one vector per column, cheap to hand to numpy.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string_view>
+#include <vector>
+
+#include "acoga/diagonal_rule.hpp"
+#include "acoga/params.hpp"
+#include "acoga/path.hpp"
+
+namespace acoga {
+
+enum class Status : std::uint8_t {
+  solved,       // a path was found
+  unreachable,  // the goal cannot be reached from the start (A* proves it); nothing was run
+  no_path,      // the goal is reachable but the run found no path (every ant died, say)
+};
+
+inline constexpr std::string_view to_string(Status s) noexcept {
+  switch (s) {
+    case Status::solved: return "solved";
+    case Status::unreachable: return "unreachable";
+    case Status::no_path: return "no_path";
+  }
+  return "?";
+}
+
+// Which phase of a hybrid an iteration belongs to.
+enum class Phase : std::uint8_t { ga = 0, aca = 1 };
+
+struct History {
+  std::vector<double> best;            // best-so-far length (inf before anything arrived)
+  std::vector<double> iteration_best;  // best length of this iteration (inf when none arrived)
+  std::vector<double> mean;            // mean length of this iteration's paths (NaN when none)
+  std::vector<std::int32_t> arrived;   // ants that reached the goal (GA: valid individuals)
+  std::vector<std::uint8_t> phase;     // Phase of each iteration
+
+  std::size_t size() const noexcept { return best.size(); }
+  bool operator==(const History& o) const {
+    auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
+      if (a.size() != b.size()) return false;
+      for (std::size_t i = 0; i < a.size(); ++i)
+        if (!(a[i] == b[i] || (a[i] != a[i] && b[i] != b[i]))) return false;  // NaN equals NaN here
+      return true;
+    };
+    return same(best, o.best) && same(iteration_best, o.iteration_best) && same(mean, o.mean) &&
+           arrived == o.arrived && phase == o.phase;
+  }
+};
+
+struct RunResult {
+  Status status = Status::no_path;
+  Path path;                                                 // best path found; empty if none
+  double length = std::numeric_limits<double>::infinity();   // its length
+  double optimal_length = std::numeric_limits<double>::infinity();  // c*, by A*
+  int found_iteration = 0;  // 1-based history index where `length` was first reached; 0 if none
+  int ga_generations = 0;   // GA phase length inside the history (GA-ACA; GA: all of it)
+  int ants = 0;             // ants (or individuals) per iteration, for arrival rates
+  double seconds = 0;       // wall time of the run
+  std::uint64_t seed = 0;
+  DiagonalRule rule = default_diagonal_rule;
+  Params params;
+  History history;
+};
+
+}  // namespace acoga

@@ -1,0 +1,231 @@
+"""The four planners behind one call: ``plan`` for one seeded run, ``plan_many`` for many."""
+
+from __future__ import annotations
+
+import math
+import numbers
+import os
+from dataclasses import dataclass
+from typing import Any, Dict, Iterable, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _core
+from .grid import Grid, _as_int
+from .paths import DEFAULT_DIAGONAL_RULE
+
+ALGORITHMS: Tuple[str, ...] = tuple(_core.ALGORITHMS)
+PRESETS: Tuple[str, ...] = tuple(_core.PRESETS)
+HISTORY_COLUMNS: Tuple[str, ...] = ("iteration", "best", "iteration_best", "mean", "arrived", "phase")
+PHASES: Tuple[str, ...] = ("ga", "aca")
+
+ParamValue = Union[int, float, str]
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One planner parameter as the C++ core declares it."""
+
+    name: str
+    kind: str  # "int", "float" or "choice"
+    min: float
+    max: float
+    min_exclusive: bool
+    choices: Tuple[str, ...]
+    default: ParamValue
+    thesis: ParamValue
+    doc: str
+
+    def range_text(self) -> str:
+        if self.kind == "choice":
+            return " | ".join(self.choices)
+        lo = "(" if self.min_exclusive else "["
+        fmt = (lambda v: str(int(v))) if self.kind == "int" else (lambda v: f"{v:g}")
+        return f"{lo}{fmt(self.min)}, {fmt(self.max)}]"
+
+
+def parameters() -> List[Parameter]:
+    """Every parameter: name, kind, range, default, the thesis preset's value, meaning."""
+    return [Parameter(**{**d, "choices": tuple(d["choices"])}) for d in _core.param_specs()]
+
+
+def resolve_params(preset: str = "default", **params: ParamValue) -> Dict[str, ParamValue]:
+    """The full parameter set a run would use: the preset with ``params`` applied, validated."""
+    return dict(_core.resolve_params(preset, params))
+
+
+class History(Mapping[str, np.ndarray]):
+    """A run's per-iteration record, one numpy array per column (read-only views, no copies):
+
+    ``iteration`` (1-based), ``best`` (best-so-far length), ``iteration_best``, ``mean`` (mean
+    length of the paths that reached the goal; NaN when none did), ``arrived`` (how many did),
+    ``phase`` (0 = GA, 1 = ACA; see ``PHASES``). Lengths are ``inf`` while nothing has arrived.
+    ``pandas.DataFrame(dict(history))`` makes a table of it.
+    """
+
+    __slots__ = ("_columns",)
+
+    def __init__(self, columns: Dict[str, np.ndarray]) -> None:
+        n = len(columns["best"])
+        self._columns = {"iteration": np.arange(1, n + 1), **columns}
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            return self._columns[name]
+        except KeyError:
+            raise KeyError(f"no history column {name!r} (columns: {', '.join(self._columns)})") from None
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._columns)
+
+    def __len__(self) -> int:
+        return len(self._columns)
+
+    @property
+    def iterations(self) -> int:
+        return len(self._columns["best"])
+
+    def __repr__(self) -> str:
+        return f"History({self.iterations} iterations, columns: {', '.join(self._columns)})"
+
+
+class Result:
+    """One run: ``path`` (serials), ``length``, ``optimal_length`` (c*, by A*),
+    ``found_iteration`` (1-based history row where ``length`` was first reached; 0 if never),
+    ``seconds``, ``status`` (``"solved"``, ``"unreachable"`` or ``"no_path"``), ``history``,
+    and what produced it: ``algorithm``, ``seed``, ``diagonal``, ``params``."""
+
+    __slots__ = ("_core", "algorithm", "start", "goal", "_history")
+
+    def __init__(self, core: _core.RunResult, algorithm: str, start: int, goal: int) -> None:
+        self._core = core
+        self.algorithm = algorithm
+        self.start = start
+        self.goal = goal
+        self._history: Optional[History] = None
+
+    status = property(lambda self: self._core.status)
+    path = property(lambda self: self._core.path, doc="the best path found, as serials")
+    length = property(lambda self: self._core.length)
+    optimal_length = property(lambda self: self._core.optimal_length)
+    found_iteration = property(lambda self: self._core.found_iteration)
+    ga_generations = property(lambda self: self._core.ga_generations, doc="GA rows at the head of the history")
+    ants = property(lambda self: self._core.ants, doc="ants (or GA individuals) per iteration")
+    seconds = property(lambda self: self._core.seconds)
+    seed = property(lambda self: self._core.seed)
+    diagonal = property(lambda self: self._core.diagonal)
+    params = property(lambda self: self._core.params, doc="every parameter value the run used")
+
+    @property
+    def history(self) -> History:
+        if self._history is None:
+            self._history = History(self._core.history())
+        return self._history
+
+    @property
+    def pheromone(self) -> Optional[np.ndarray]:
+        """The final pheromone field (cells x 8 directions, row = serial - 1), when the run was
+        asked to keep it (``keep_pheromone=True``); None otherwise and for the GA."""
+        return self._core.pheromone()
+
+    @property
+    def gap(self) -> float:
+        """(length - c*) / c*: 0 when the optimum was reached."""
+        if not self.path or not math.isfinite(self.optimal_length) or self.optimal_length == 0:
+            return math.nan if self.path else math.inf
+        return (self.length - self.optimal_length) / self.optimal_length
+
+    def to_dict(self) -> Dict[str, Any]:
+        """A flat record (JSON-ready) of the run: what produced it and what it found."""
+        return {
+            "algorithm": self.algorithm,
+            "seed": self.seed,
+            "start": self.start,
+            "goal": self.goal,
+            "diagonal": self.diagonal,
+            "status": self.status,
+            "length": self.length if self.path else None,
+            "optimal_length": self.optimal_length if math.isfinite(self.optimal_length) else None,
+            "found_iteration": self.found_iteration,
+            "seconds": self.seconds,
+            "path": self.path,
+            **{f"param_{k}": v for k, v in self.params.items()},
+        }
+
+    def __repr__(self) -> str:
+        return (
+            f"Result({self.algorithm}, status={self.status!r}, length={self.length:.4f}, "
+            f"optimal_length={self.optimal_length:.4f}, found_iteration={self.found_iteration}, "
+            f"seed={self.seed})"
+        )
+
+
+def _check_algorithm(algorithm: str) -> str:
+    if algorithm not in ALGORITHMS:
+        raise ValueError(f"unknown algorithm {algorithm!r} (expected one of: {', '.join(ALGORITHMS)})")
+    return algorithm
+
+
+def _check_seed(seed: Any) -> int:
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
+        raise TypeError(f"a seed must be an integer, got {type(seed).__name__}")
+    s = int(seed)
+    if not 0 <= s < 2**64:
+        raise ValueError(f"seed {s} is outside [0, 2**64)")
+    return s
+
+
+def plan(
+    grid: Grid,
+    start: int,
+    goal: int,
+    algorithm: str,
+    seed: int = 0,
+    diagonal: str = DEFAULT_DIAGONAL_RULE,
+    *,
+    preset: str = "default",
+    keep_pheromone: bool = False,
+    **params: ParamValue,
+) -> Result:
+    """Plan one path with ``algorithm`` (``"ga"``, ``"aca"``, ``"ga-aca"``, ``"aca-ga"``).
+
+    ``params`` set parameters by name over the ``preset`` (``"default"`` or ``"thesis"``); see
+    ``acoga.parameters()``. The run depends on ``seed`` alone. An unreachable goal gives a result
+    with status ``"unreachable"``, an empty path and ``length = inf``.
+    """
+    start, goal = _as_int(start, "start"), _as_int(goal, "goal")
+    core = _core.plan(
+        grid._core, start, goal, _check_algorithm(algorithm), _check_seed(seed), diagonal,
+        preset, params, bool(keep_pheromone),
+    )
+    return Result(core, algorithm, start, goal)
+
+
+def plan_many(
+    grid: Grid,
+    start: int,
+    goal: int,
+    algorithm: str,
+    seeds: Union[int, Iterable[int]],
+    workers: Optional[int] = None,
+    diagonal: str = DEFAULT_DIAGONAL_RULE,
+    *,
+    preset: str = "default",
+    keep_pheromone: bool = False,
+    **params: ParamValue,
+) -> List[Result]:
+    """Independent runs, one per seed (an int ``n`` means seeds 0..n-1), on ``workers`` C++
+    threads (default: every core) with the GIL released. Results come in seed order and each is
+    the same as ``plan`` with that seed gives, whatever the number of workers."""
+    seed_list = list(range(seeds)) if isinstance(seeds, numbers.Integral) else [_check_seed(s) for s in seeds]
+    if workers is None:
+        workers = os.cpu_count() or 1
+    workers = _as_int(workers, "workers")
+    if workers < 1:
+        raise ValueError(f"workers must be at least 1, got {workers}")
+    start, goal = _as_int(start, "start"), _as_int(goal, "goal")
+    cores = _core.plan_many(
+        grid._core, start, goal, _check_algorithm(algorithm), seed_list, workers, diagonal,
+        preset, params, bool(keep_pheromone),
+    )
+    return [Result(c, algorithm, start, goal) for c in cores]

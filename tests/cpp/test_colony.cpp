@@ -1,0 +1,103 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "acoga/ops/colony.hpp"
+#include "acoga/ops/heuristic.hpp"
+#include "test_support.hpp"
+
+using namespace acoga;
+
+namespace {
+struct Outcome {
+  ops::Construction construction;
+  int steps = 0;
+};
+
+Outcome construct(ops::Colony& colony, const Problem& problem, DeadEnd policy, std::uint64_t seed, double beta = 2) {
+  ops::PheromoneField tau(problem.grid().size(), {0.1, 1e-6, 1});
+  const Eigen::VectorXd eta = ops::heuristic_weights(problem, 1, beta);
+  Rng rng(seed);
+  Outcome r;
+  r.construction = colony.construct(ops::TransitionRule{1, 0.2}, tau, eta, policy, rng,
+                                    [&](const std::vector<ops::Move>& moves) {
+                                      ++r.steps;
+                                      EXPECT_LE(moves.size(), std::size_t(colony.size()));
+                                    });
+  return r;
+}
+}  // namespace
+
+// With backtracking an ant reaches every reachable goal (it is a depth-first search); dropped
+// ants can strand themselves even on an open grid, walled in by their own tabu cells.
+TEST(Colony, EveryBacktrackingAntArrivesOnAnOpenGridWithValidSimplePaths) {
+  const Grid g(6, 6);
+  const Problem problem(g, 0, 35, DiagonalRule::only_when_no_obstacle);
+  ops::Colony colony(problem, 10);
+  const Outcome r = construct(colony, problem, DeadEnd::backtrack, 1);
+  EXPECT_EQ(r.construction.arrived.size(), 10u);
+  for (int k : r.construction.arrived) {
+    const auto& ant = colony.ant(k);
+    EXPECT_TRUE(check_path(g, problem.moves(), 0, 35, ant.path)) << check_path(g, problem.moves(), 0, 35, ant.path).reason;
+    EXPECT_DOUBLE_EQ(ant.length, path_length(g, ant.path));
+    EXPECT_GE(ant.length, 5 * sqrt2 - 1e-12);
+  }
+  EXPECT_GE(r.construction.best_length, 5 * sqrt2 - 1e-12);
+  EXPECT_DOUBLE_EQ(r.construction.best_length, colony.ant(r.construction.best).length);
+}
+
+// A pocket that opens toward the start and leads nowhere: with beta high, ants walk in.
+const Grid& trap_map() {
+  static const Grid g = test::drawn({
+      "........",
+      ".######.",
+      ".#....#.",
+      ".#....#.",
+      ".#....#.",
+      "........",
+      "........",
+      "........",
+  });
+  return g;
+}
+
+TEST(Colony, DroppedAntsInDeadEndsDoNotArriveBacktrackingAntsDo) {
+  const Grid& g = trap_map();
+  const Problem problem(g, g.index(0, 0), g.index(7, 7), DiagonalRule::only_when_no_obstacle);
+  ops::Colony drop(problem, 40), back(problem, 40);
+  const Outcome dropped = construct(drop, problem, DeadEnd::drop, 3, 6);
+  const Outcome backtracked = construct(back, problem, DeadEnd::backtrack, 3, 6);
+  EXPECT_LT(dropped.construction.arrived.size(), 40u);
+  EXPECT_EQ(backtracked.construction.arrived.size(), 40u);
+  for (int k : backtracked.construction.arrived)
+    EXPECT_TRUE(check_path(g, problem.moves(), problem.start(), problem.goal(), back.ant(k).path));
+  for (int k = 0; k < drop.size(); ++k) {
+    if (!drop.ant(k).arrived) {
+      EXPECT_NE(drop.ant(k).path.back(), problem.goal());
+    }
+  }
+}
+
+TEST(Colony, NoAntArrivesWhenAllAreDroppedIsNotAnError) {
+  // The goal is walled off from the start's corner: every ant ends in a dead end.
+  const Grid g = test::drawn({"..#.", "..#.", "###.", "...."});
+  const Problem problem(g, g.index(0, 3), g.index(3, 3), DiagonalRule::only_when_no_obstacle);
+  ops::Colony colony(problem, 5);
+  const Outcome r = construct(colony, problem, DeadEnd::drop, 4);
+  EXPECT_TRUE(r.construction.arrived.empty());
+  EXPECT_EQ(r.construction.best, -1);
+  EXPECT_TRUE(std::isnan(r.construction.mean_length));
+}
+
+TEST(Colony, TabuListsAreClearedBetweenIterations) {
+  const Grid g(5, 5);
+  const Problem problem(g, 0, 24, DiagonalRule::always);
+  ops::Colony colony(problem, 4);
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    const Outcome r = construct(colony, problem, DeadEnd::backtrack, seed);
+    EXPECT_EQ(r.construction.arrived.size(), 4u);  // stale tabu bits would strand ants
+    for (int k = 0; k < colony.size(); ++k) {
+      for (Cell c : colony.ant(k).path) EXPECT_TRUE(colony.ant(k).tabu.contains(c));
+    }
+  }
+}

@@ -1,0 +1,148 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "acoga/ops/crossover.hpp"
+#include "acoga/ops/fitness.hpp"
+#include "acoga/ops/mutation.hpp"
+#include "acoga/ops/population.hpp"
+#include "acoga/ops/repair.hpp"
+#include "acoga/ops/selection.hpp"
+#include "test_support.hpp"
+
+using namespace acoga;
+
+namespace {
+Path serials(std::initializer_list<int> s) {
+  Path p;
+  for (int v : s) p.push_back(v - 1);
+  return p;
+}
+const Grid open10(10, 10);
+}  // namespace
+
+TEST(Fitness, ThesisFormula) {
+  // f = 1 / ((1 + 1 / sqrt(N - 1)) d)
+  EXPECT_DOUBLE_EQ(ops::fitness(13.8995, 12), 1.0 / ((1 + 1 / std::sqrt(11.0)) * 13.8995));
+  EXPECT_GT(ops::fitness(10, 5), ops::fitness(11, 5));
+  EXPECT_TRUE(std::isinf(ops::fitness(0, 1)));
+}
+
+TEST(Selection, RouletteFollowsTheThesisExample) {
+  // Fitness 2, 3, 5: drawn with probabilities 0.2, 0.3, 0.5.
+  const ops::RouletteWheel wheel({2, 3, 5});
+  Rng rng(9);
+  int counts[3] = {0, 0, 0};
+  const int n = 30000;
+  for (int i = 0; i < n; ++i) ++counts[wheel.spin(rng)];
+  EXPECT_NEAR(counts[0] / double(n), 0.2, 0.01);
+  EXPECT_NEAR(counts[1] / double(n), 0.3, 0.01);
+  EXPECT_NEAR(counts[2] / double(n), 0.5, 0.01);
+  EXPECT_EQ(ops::fittest({2, 5, 3, 5}, 2), (std::vector<std::size_t>{1, 3}));
+}
+
+TEST(Crossover, ThesisExampleAtSixtySix) {
+  const Path a = serials({1, 4, 14, 25, 45, 56, 66, 99, 100});
+  const Path b = serials({1, 4, 14, 15, 65, 66, 76, 80, 100});
+  const auto shared = ops::shared_cells(a, b);
+  ASSERT_EQ(shared.size(), 3u);  // 4, 14 and 66; never the start or the goal
+  const auto at66 = shared[2];
+  EXPECT_EQ(at66.cell, 65);
+  const auto [c1, c2] = ops::cross_at(a, b, at66);
+  EXPECT_EQ(c1, serials({1, 4, 14, 25, 45, 56, 66, 76, 80, 100}));
+  EXPECT_EQ(c2, serials({1, 4, 14, 15, 65, 66, 99, 100}));
+}
+
+TEST(Crossover, AcaGaExampleInThesisSection432) {
+  const Path best = serials({1, 2, 3, 14, 25, 35, 45, 55, 65, 66, 77, 88, 99, 100});
+  const Path other = serials({1, 2, 3, 4, 14, 25, 35, 45, 56, 66, 77, 88, 99, 100});
+  EXPECT_NEAR(path_length(open10, best), 15.0711, 1e-4);
+  EXPECT_NEAR(path_length(open10, other), 15.0711, 1e-4);
+  const auto shared = ops::shared_cells(best, other);
+  const auto at45 = *std::find_if(shared.begin(), shared.end(), [](const auto& s) { return s.cell == 44; });
+  const auto [c1, c2] = ops::cross_at(best, other, at45);
+  EXPECT_EQ(c1, serials({1, 2, 3, 14, 25, 35, 45, 56, 66, 77, 88, 99, 100}));
+  EXPECT_EQ(c2, serials({1, 2, 3, 4, 14, 25, 35, 45, 55, 65, 66, 77, 88, 99, 100}));
+  EXPECT_NEAR(path_length(open10, c1), 14.4853, 1e-4);
+  EXPECT_NEAR(path_length(open10, c2), 15.6569, 1e-4);
+}
+
+TEST(Crossover, NoSharedInteriorCellMeansNoCrossoverAndChildrenLoseLoops) {
+  Rng rng(1);
+  const ops::SinglePointCrossover cross;
+  EXPECT_FALSE(cross(serials({1, 2, 3, 10}), serials({1, 5, 6, 10}), rng));
+  // Parents crossing twice: the children would revisit a cell; deletion removes the loop.
+  const Path a = serials({1, 2, 3, 4, 5});
+  const Path b = serials({1, 4, 7, 3, 5});
+  for (int i = 0; i < 20; ++i) {
+    auto kids = cross(a, b, rng);
+    ASSERT_TRUE(kids);
+    for (const Path* k : {&kids->first, &kids->second}) {
+      EXPECT_EQ(erase_loops(*k), *k);
+      EXPECT_EQ(k->front(), 0);
+      EXPECT_EQ(k->back(), 4);
+    }
+  }
+}
+
+TEST(Mutation, ThesisExampleReplacesOneCell) {
+  const Path p = serials({1, 4, 14, 25, 45, 56, 66, 99, 100});
+  EXPECT_EQ(ops::replace_cell(p, 5, 54), serials({1, 4, 14, 25, 45, 55, 66, 99, 100}));
+}
+
+TEST(Mutation, MutantsAreValidPathsOrNothing) {
+  const Grid g = test::drawn({"..........", "..##......", "..#....##.", ".......#..", "....##....",
+                              "...###....", "..........", ".#.....##.", ".#......#.", ".........."});
+  const Problem problem(g, 0, 99, DiagonalRule::only_when_no_obstacle);
+  const auto optimum = shortest_path(g, problem.moves(), 0, 99);
+  Rng rng(5);
+  const ops::Mutation mutate;
+  int changed = 0;
+  for (int i = 0; i < 200; ++i) {
+    auto m = mutate(problem, optimum.path, rng);
+    if (!m) continue;
+    EXPECT_TRUE(check_path(g, problem.moves(), 0, 99, *m)) << check_path(g, problem.moves(), 0, 99, *m).reason;
+    changed += *m != optimum.path;
+  }
+  EXPECT_GT(changed, 50);
+}
+
+TEST(Deletion, RemovesObstacleCellsAndLoops) {
+  const Grid g = test::drawn({"...", ".#.", "..."});
+  // 5 is the obstacle; 2 comes back after 3.
+  EXPECT_EQ(ops::deletion(g, serials({1, 2, 5, 3, 2, 6, 9})), serials({1, 2, 6, 9}));
+}
+
+TEST(Insertion, ReconnectsWithLegalMovesOrReportsFailure) {
+  const Grid g = test::drawn({".....", ".###.", ".#...", ".#.#.", "....."});
+  const Problem problem(g, 0, 24, DiagonalRule::only_when_no_obstacle);
+  Rng rng(3);
+  const ops::Insertion insert;
+  for (int i = 0; i < 50; ++i) {
+    const auto bridge = insert(problem, 0, 4, rng);  // along the bottom row
+    ASSERT_TRUE(bridge);
+    Path full{0};
+    full.insert(full.end(), bridge->begin(), bridge->end());
+    full.push_back(4);
+    EXPECT_TRUE(check_path(g, problem.moves(), 0, 4, full)) << check_path(g, problem.moves(), 0, 4, full).reason;
+  }
+  // A cell walled in on every side cannot be reached: failure, not an invalid path.
+  const Grid walled = test::drawn({"...", ".#.", "#.#", ".#."});
+  const Problem w(walled, walled.index(0, 3), walled.index(1, 1), DiagonalRule::only_when_no_obstacle);
+  EXPECT_FALSE(insert(w, w.start(), w.goal(), rng));
+  const auto fixed = ops::reconnect(problem, serials({1, 3, 5, 25}), insert, rng);
+  ASSERT_TRUE(fixed);
+  EXPECT_TRUE(check_path(g, problem.moves(), 0, 24, *fixed));
+}
+
+TEST(Population, RandomWalksAreValidAndUnreachableGivesNone) {
+  const Grid g = test::drawn({"......", ".####.", ".#..#.", ".#..#.", ".#....", "......"});
+  const Problem problem(g, 0, g.index(3, 3), DiagonalRule::only_when_no_obstacle);
+  Rng rng(11);
+  const auto pop = ops::initial_population(problem, 30, rng);
+  ASSERT_EQ(pop.size(), 30u);
+  for (const Path& p : pop) EXPECT_TRUE(check_path(g, problem.moves(), problem.start(), problem.goal(), p));
+  const Grid cut = test::drawn({"..#..", "..#..", "..#.."});
+  const Problem none(cut, 0, 4, DiagonalRule::always);
+  EXPECT_TRUE(ops::initial_population(none, 5, rng).empty());
+}

@@ -1,0 +1,62 @@
+#include <gtest/gtest.h>
+
+#include "acoga/ops/heuristic.hpp"
+#include "acoga/ops/transition.hpp"
+#include "acoga/problem.hpp"
+
+using namespace acoga;
+
+namespace {
+struct Fixture {
+  Grid grid{3, 3};
+  Problem problem{grid, 4, 8, DiagonalRule::always};  // from the centre to the top-right corner
+  ops::PheromoneField tau{grid.size(), {1.0, 1e-6, 1e6}};
+};
+}  // namespace
+
+TEST(TransitionRule, NoCandidateAndSingleCandidate) {
+  Fixture f;
+  Rng rng(1);
+  const Eigen::VectorXd eta = ops::heuristic_weights(f.problem, 1, 2);
+  const ops::TransitionRule rule{1, 0.5};
+  EXPECT_EQ(rule(4, 0, f.tau, f.problem.moves(), eta, rng), -1);
+  EXPECT_EQ(rule(4, 1u << 5, f.tau, f.problem.moves(), eta, rng), 5);
+}
+
+TEST(TransitionRule, ExploitationTakesTheLargestWeight) {
+  Fixture f;
+  Rng rng(1);
+  const Eigen::VectorXd eta = ops::heuristic_weights(f.problem, 1, 2);
+  const ops::TransitionRule greedy{1, 1.0};
+  // Toward the goal (north-east, direction 1) the heuristic is largest.
+  for (int i = 0; i < 50; ++i) EXPECT_EQ(greedy(4, 0xff, f.tau, f.problem.moves(), eta, rng), 1);
+  // Enough pheromone on west outweighs the heuristic.
+  f.tau.set(4, 4, 1e4);
+  EXPECT_EQ(greedy(4, 0xff, f.tau, f.problem.moves(), eta, rng), 4);
+  // Tabu (masked out) candidates are never chosen.
+  EXPECT_EQ(greedy(4, 0xff & ~(1u << 4), f.tau, f.problem.moves(), eta, rng), 1);
+}
+
+TEST(TransitionRule, ExplorationDrawsInProportionToTauAlphaEtaBeta) {
+  Fixture f;
+  Rng rng(2);
+  const Eigen::VectorXd eta = ops::heuristic_weights(f.problem, 1, 0);  // beta = 0: eta^beta = 1
+  f.tau.set(4, 0, 1.0);  // east
+  f.tau.set(4, 2, 3.0);  // north
+  const ops::TransitionRule roulette{2.0, 0.0};  // weights 1 and 9
+  const std::uint8_t candidates = (1u << 0) | (1u << 2);
+  int north = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) north += roulette(4, candidates, f.tau, f.problem.moves(), eta, rng) == 2;
+  EXPECT_NEAR(double(north) / n, 0.9, 0.01);
+}
+
+TEST(Heuristic, EtaIsCOverDistanceToGoalWithTheGoalAtHalfACell) {
+  Fixture f;
+  const Eigen::VectorXd w = ops::heuristic_weights(f.problem, 2.0, 1.0);
+  EXPECT_DOUBLE_EQ(w[8], 2.0 / 0.5);                 // the goal
+  EXPECT_DOUBLE_EQ(w[5], 2.0 / 1.0);                 // one below the goal
+  EXPECT_DOUBLE_EQ(w[0], 2.0 / (2 * std::sqrt(2.0)));  // the opposite corner
+  const Eigen::VectorXd flat = ops::heuristic_weights(f.problem, 2.0, 0.0);
+  EXPECT_TRUE((flat.array() == 1.0).all());
+}
