@@ -37,10 +37,11 @@ if(NOT Eigen3_FOUND)
                       "(or pass -DCMAKE_PREFIX_PATH=<an Eigen install prefix>).")
 endif()
 
+find_package(Threads REQUIRED)
 add_library(acoga INTERFACE)
 add_library(acoga::acoga ALIAS acoga)
 target_include_directories(acoga INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/cpp/include")
-target_link_libraries(acoga INTERFACE Eigen3::Eigen)
+target_link_libraries(acoga INTERFACE Eigen3::Eigen Threads::Threads)
 target_compile_features(acoga INTERFACE cxx_std_17)
 
 if(SKBUILD)

@@ -1,181 +1,198 @@
-// acoga-bench: runs acoga's planners on grid maps and writes one JSON line per run.
+// acoga-bench: runs acoga's planners on Moving AI maps and writes one record per run.
 // Errors in the input end the program with one line on stderr and exit status 2.
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "acoga/acoga.hpp"
+#include "host_info.hpp"
+#include "json_writer.hpp"
+#include "options.hpp"
 
+namespace acoga::bench {
 namespace {
 
-const char* usage = R"(usage: acoga-bench --map FILE [--scen FILE [--scenarios A:B] | --start S --goal G]
-                   [--algorithm astar] [--diagonal RULE] [--format jsonl|csv]
-
-Plan on a Moving AI .map and write one line per run to stdout (JSON Lines, or CSV).
-
-  --map FILE        Moving AI .map file
-  --scen FILE       Moving AI .scen file: plan its scenarios and compare with their optima
-  --scenarios A:B   the scenarios with index A <= i < B (0-based, file order; default all)
-  --start S         start cell: a serial (1 = bottom-left) or x,y (y = 0 the bottom row)
-  --goal G          goal cell, as --start
-  --algorithm NAME  planner (default astar)
-  --diagonal RULE   always | if_at_most_one_obstacle | only_when_no_obstacle | never
-                    (default only_when_no_obstacle, the Moving AI rule)
-  --format F        jsonl (default) or csv
-  -h, --help        this text
-)";
-
-struct Options {
-  std::string map, scen, algorithm = "astar", format = "jsonl", start, goal, scenarios;
-  acoga::DiagonalRule rule = acoga::default_diagonal_rule;
+struct Case {
+  Cell start, goal;
+  std::optional<double> listed_optimum;  // from the scenario file
+  long line = 0;
+  long long bucket = -1;
 };
 
-[[noreturn]] void fail(const std::string& msg) {
-  throw acoga::InvalidArgument(msg);
-}
-
-Options parse_args(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "-h" || a == "--help") {
-      std::cout << usage;
-      std::exit(0);
-    }
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) fail("option " + a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--map") o.map = value();
-    else if (a == "--scen") o.scen = value();
-    else if (a == "--scenarios") o.scenarios = value();
-    else if (a == "--start") o.start = value();
-    else if (a == "--goal") o.goal = value();
-    else if (a == "--algorithm") o.algorithm = value();
-    else if (a == "--diagonal") o.rule = acoga::parse_diagonal_rule(value());
-    else if (a == "--format") o.format = value();
-    else fail("unknown option '" + a + "' (see --help)");
-  }
-  if (o.map.empty()) fail("--map is required (see --help)");
-  if (o.scen.empty() == (o.start.empty() || o.goal.empty()))
-    fail("give either --scen or both --start and --goal");
-  if (o.algorithm != "astar") fail("unknown algorithm '" + o.algorithm + "' (available: astar)");
-  if (o.format != "jsonl" && o.format != "csv") fail("unknown format '" + o.format + "' (jsonl or csv)");
-  return o;
-}
-
-long long parse_int(const std::string& s, const std::string& what) {
-  const auto v = acoga::detail::parse_count(s);
-  if (!v) fail(what + " '" + s + "' is not a non-negative whole number");
-  return *v;
-}
-
-acoga::Cell parse_cell(const acoga::Grid& g, const std::string& s, const char* what) {
+Cell parse_cell(const Grid& g, const std::string& s, const char* what) {
   const auto comma = s.find(',');
-  if (comma == std::string::npos) return g.cell_of_serial(parse_int(s, what), what);
-  const long long x = parse_int(s.substr(0, comma), std::string(what) + " x");
-  const long long y = parse_int(s.substr(comma + 1), std::string(what) + " y");
+  if (comma == std::string::npos) return g.cell_of_serial(parse_whole(s, what), what);
+  const long long x = parse_whole(s.substr(0, comma), std::string(what) + " x");
+  const long long y = parse_whole(s.substr(comma + 1), std::string(what) + " y");
   if (x >= g.width() || y >= g.height())
     fail(std::string(what) + " (" + s + ") is off the " + std::to_string(g.width()) + " x " +
          std::to_string(g.height()) + " map");
   return g.index(int(x), int(y));
 }
 
-struct Case {
-  acoga::Cell start, goal;
-  std::optional<double> optimum;  // from the scenario file
-  long line = 0;
+std::vector<Case> cases_of(const Options& o, const Grid& grid) {
+  std::vector<Case> cases;
+  if (o.scen.empty()) {
+    cases.push_back({parse_cell(grid, o.start, "start"), parse_cell(grid, o.goal, "goal"), std::nullopt, 0, -1});
+    return cases;
+  }
+  const auto scen = io::read_scenarios(o.scen);
+  std::size_t first = 0, last = scen.size();
+  if (!o.scenarios.empty()) {
+    const auto colon = o.scenarios.find(':');
+    if (colon == std::string::npos) fail("--scenarios takes A:B, got '" + o.scenarios + "'");
+    if (colon > 0) first = std::size_t(parse_whole(o.scenarios.substr(0, colon), "--scenarios start"));
+    if (colon + 1 < o.scenarios.size()) last = std::size_t(parse_whole(o.scenarios.substr(colon + 1), "--scenarios end"));
+    if (first >= last || last > scen.size())
+      fail("--scenarios " + o.scenarios + " is not a range inside the file's " + std::to_string(scen.size()) +
+           " scenarios (0:" + std::to_string(scen.size()) + ")");
+  }
+  for (std::size_t i = first; i < last; ++i) {
+    const auto& s = scen[i];
+    if (o.bucket >= 0 && s.bucket != o.bucket) continue;
+    Case c{s.start_cell(grid), s.goal_cell(grid), s.optimal_length, s.line, s.bucket};
+    if (s.marked_unreachable()) c.listed_optimum = std::nullopt;
+    cases.push_back(c);
+  }
+  if (cases.empty()) fail("no scenario of " + o.scen + " matches the selection");
+  return cases;
+}
+
+struct Summary {
+  int runs = 0, solved = 0, optimal = 0, invalid = 0;
+  double gap_sum = 0;
+  std::vector<double> seconds;
 };
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    if (static_cast<unsigned char>(ch) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", ch);
-      out += buf;
-    } else {
-      out += ch;
-    }
+class Progress {
+ public:
+  Progress(bool on, long long total) : on_(on), total_(total) {}
+  void advance(const std::string& label, long long by) {
+    done_ += by;
+    if (!on_) return;
+    std::fprintf(stderr, "\r%-10s %lld/%lld runs", label.c_str(), done_, total_);
+    std::fflush(stderr);
   }
-  return out + "\"";
-}
+  ~Progress() {
+    if (on_) std::fprintf(stderr, "\n");
+  }
 
-std::string number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+ private:
+  bool on_;
+  long long total_, done_ = 0;
+};
 
 int run(const Options& o) {
-  const acoga::Grid grid = acoga::io::read_map(o.map);
-  std::vector<Case> cases;
-  if (!o.scen.empty()) {
-    const auto scen = acoga::io::read_scenarios(o.scen);
-    std::size_t first = 0, last = scen.size();
-    if (!o.scenarios.empty()) {
-      const auto colon = o.scenarios.find(':');
-      if (colon == std::string::npos) fail("--scenarios takes A:B, got '" + o.scenarios + "'");
-      first = std::size_t(parse_int(o.scenarios.substr(0, colon), "--scenarios start"));
-      if (colon + 1 < o.scenarios.size()) last = std::size_t(parse_int(o.scenarios.substr(colon + 1), "--scenarios end"));
-      if (first >= last || last > scen.size())
-        fail("--scenarios " + o.scenarios + " is not a range inside the file's " + std::to_string(scen.size()) + " scenarios");
-    }
-    for (std::size_t i = first; i < last; ++i) {
-      const auto& s = scen[i];
-      Case c{s.start_cell(grid), s.goal_cell(grid), s.optimal_length, s.line};
-      if (s.marked_unreachable()) c.optimum = std::nullopt;
-      cases.push_back(c);
-    }
-  } else {
-    cases.push_back({parse_cell(grid, o.start, "start"), parse_cell(grid, o.goal, "goal"), std::nullopt, 0});
-  }
+  const Grid grid = io::read_map(o.map);
+  const std::vector<Case> cases = cases_of(o, grid);
+  const Params params = params_of(o);
+  const std::string host = host_name(), cpu = cpu_model(), date = utc_now(), rule(to_string(o.rule));
+  std::vector<std::uint64_t> seeds;
+  for (long long r = 0; r < o.runs; ++r) seeds.push_back(o.seed + static_cast<std::uint64_t>(r));
 
-  const acoga::MoveTable moves(grid, o.rule);
   const bool csv = o.format == "csv";
-  if (csv) std::cout << "tool,version,map,scenario_line,algorithm,diagonal,start,goal,length,optimal_length,gap,valid,seconds\n";
+  bool header_written = false;
+  std::map<std::string, Summary> summary;
+  Progress progress(o.progress == 1 || (o.progress < 0 && isatty(STDERR_FILENO)),
+                    static_cast<long long>(cases.size() * o.algorithms.size()) * o.runs);
   int invalid = 0;
   for (const Case& c : cases) {
     grid.require_free(c.start, "start");
     grid.require_free(c.goal, "goal");
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto sp = acoga::shortest_path(grid, moves, c.start, c.goal);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const bool valid = !sp.reachable() || acoga::check_path(grid, moves, c.start, c.goal, sp.path).valid;
-    invalid += !valid;
-    const double opt = c.optimum.value_or(std::nan(""));
-    const double gap = c.optimum && *c.optimum > 0 ? (sp.length - opt) / opt : std::nan("");
-    const std::string rule(acoga::to_string(o.rule));
-    if (csv) {
-      std::cout << "acoga-bench," << acoga::version << ',' << o.map << ',' << c.line << ',' << o.algorithm << ','
-                << rule << ',' << acoga::Grid::serial_of(c.start) << ',' << acoga::Grid::serial_of(c.goal) << ','
-                << (sp.reachable() ? number(sp.length) : "") << ',' << (c.optimum ? number(opt) : "") << ','
-                << (std::isfinite(gap) ? number(gap) : "") << ',' << (valid ? "true" : "false") << ','
-                << number(seconds) << '\n';
-    } else {
-      std::cout << "{\"tool\":\"acoga-bench\",\"version\":" << json_string(acoga::version)
-                << ",\"map\":" << json_string(o.map) << ",\"scenario_line\":" << c.line
-                << ",\"algorithm\":" << json_string(o.algorithm) << ",\"diagonal\":" << json_string(rule)
-                << ",\"start\":" << acoga::Grid::serial_of(c.start) << ",\"goal\":" << acoga::Grid::serial_of(c.goal)
-                << ",\"length\":" << number(sp.length) << ",\"optimal_length\":" << number(opt)
-                << ",\"gap\":" << number(gap) << ",\"valid\":" << (valid ? "true" : "false")
-                << ",\"seconds\":" << number(seconds) << "}\n";
+    const Problem problem(grid, c.start, c.goal, o.rule);
+    for (const std::string& name : o.algorithms) {
+      std::vector<PlanOutput> outs;
+      if (name == "astar") {
+        for (std::uint64_t s : seeds) {
+          const auto t0 = std::chrono::steady_clock::now();
+          const auto sp = shortest_path(grid, problem.moves(), c.start, c.goal);
+          PlanOutput out;
+          out.result.path = sp.path;
+          out.result.length = out.result.optimal_length = sp.length;
+          out.result.status = sp.reachable() ? Status::solved : Status::unreachable;
+          out.result.seed = s;
+          out.result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          outs.push_back(std::move(out));
+        }
+      } else {
+        outs = plan_many(problem, parse_algorithm(name), params, seeds, static_cast<int>(o.threads));
+      }
+      progress.advance(name, static_cast<long long>(outs.size()));
+      Summary& sum = summary[name];
+      for (const PlanOutput& out : outs) {
+        const RunResult& r = out.result;
+        const bool valid = r.path.empty() || check_path(grid, problem.moves(), c.start, c.goal, r.path).valid;
+        invalid += !valid;
+        const double gap = r.path.empty() || !(r.optimal_length > 0) ? std::nan("") : (r.length - r.optimal_length) / r.optimal_length;
+        double arrival = std::nan("");
+        if (!r.history.arrived.empty() && r.ants > 0) {
+          double total = 0;
+          for (auto n : r.history.arrived) total += n;
+          arrival = total / (double(r.ants) * double(r.history.arrived.size()));
+        }
+        Record rec;
+        rec.add("tool", "acoga-bench").add("version", version).add("git_commit", git_commit())
+            .add("host", host).add("cpu", cpu).add("date", date).add("map", o.map);
+        if (c.line) rec.add("scenario_line", static_cast<long long>(c.line)).add("bucket", c.bucket);
+        else rec.null("scenario_line").null("bucket");
+        rec.add("start", Grid::serial_of(c.start)).add("goal", Grid::serial_of(c.goal))
+            .add("start_x", grid.x_of(c.start)).add("start_y", grid.y_of(c.start))
+            .add("goal_x", grid.x_of(c.goal)).add("goal_y", grid.y_of(c.goal))
+            .add("diagonal", rule).add("algorithm", name).add("preset", o.preset)
+            .add("seed", static_cast<unsigned long long>(r.seed));
+        for (const auto& s : param_specs()) {
+          const std::string key = "param_" + std::string(s.name);
+          if (s.kind == ParamSpec::Kind::choice) rec.add(key, param_to_string(params, s));
+          else rec.add(key, s.get(params));
+        }
+        rec.add("status", std::string(to_string(r.status))).add("length", r.length)
+            .add("optimal_length", r.optimal_length).add("gap", gap)
+            .add("listed_optimal_length", c.listed_optimum.value_or(std::nan("")))
+            .add("found_iteration", r.found_iteration).add("iterations", static_cast<long long>(r.history.size()))
+            .add("ga_generations", r.ga_generations).add("arrival_rate", arrival).add("seconds", r.seconds)
+            .add("valid", valid);
+        if (o.history) rec.add_array("history_best", r.history.best).add_array("history_mean", r.history.mean)
+                          .add_array("history_arrived", r.history.arrived);
+        if (csv) {
+          if (!header_written) rec.write_csv_header(std::cout);
+          header_written = true;
+          rec.write_csv(std::cout);
+        } else {
+          rec.write_json(std::cout);
+        }
+        ++sum.runs;
+        sum.solved += r.status == Status::solved;
+        sum.optimal += r.status == Status::solved && std::abs(r.length - r.optimal_length) < 1e-9;
+        sum.invalid += !valid;
+        if (std::isfinite(gap)) sum.gap_sum += gap;
+        sum.seconds.push_back(r.seconds);
+      }
     }
+  }
+  std::fprintf(stderr, "%-8s %7s %8s %8s %10s %12s\n", "planner", "runs", "solved", "optimal", "mean gap", "median ms");
+  for (auto& [name, s] : summary) {
+    std::sort(s.seconds.begin(), s.seconds.end());
+    const double median = s.seconds.empty() ? 0 : s.seconds[s.seconds.size() / 2];
+    std::fprintf(stderr, "%-8s %7d %7.1f%% %7.1f%% %9.3f%% %12.3f\n", name.c_str(), s.runs, 100.0 * s.solved / s.runs,
+                 100.0 * s.optimal / s.runs, s.solved ? 100.0 * s.gap_sum / s.solved : std::nan(""), median * 1e3);
   }
   return invalid ? 1 : 0;
 }
 
 }  // namespace
+}  // namespace acoga::bench
 
 int main(int argc, char** argv) {
   try {
-    return run(parse_args(argc, argv));
+    return acoga::bench::run(acoga::bench::parse_options(argc, argv));
   } catch (const std::exception& e) {
     std::cerr << "acoga-bench: error: " << e.what() << '\n';
     return 2;

@@ -5,11 +5,12 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from typing import List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence
 
 from . import __version__
 from .grid import Grid
 from .paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES, check_path, shortest_path
+from .planning import ALGORITHMS, PRESETS, ParamValue, parameters, plan
 
 
 def ascii_map(grid: Grid, path: Sequence[int] = ()) -> str:
@@ -36,31 +37,53 @@ def _cell(grid: Grid, text: Optional[str], default: int, what: str) -> int:
         raise ValueError(f"{what} {text!r}: expected a serial or x,y ({e})") from None
 
 
+def parse_param_options(items: Sequence[str]) -> Dict[str, ParamValue]:
+    """``NAME=VALUE`` strings to typed parameter values, by the parameter table."""
+    kinds = {p.name: p.kind for p in parameters()}
+    out: Dict[str, ParamValue] = {}
+    for item in items:
+        name, sep, text = item.partition("=")
+        if not sep or not name:
+            raise ValueError(f"--param takes NAME=VALUE, got {item!r}")
+        if name not in kinds:
+            raise ValueError(f"unknown parameter {name!r} (known: {', '.join(kinds)})")
+        try:
+            out[name] = int(text) if kinds[name] == "int" else float(text) if kinds[name] == "float" else text
+        except ValueError:
+            raise ValueError(f"parameter {name!r}: {text!r} is not a valid {kinds[name]}") from None
+    return out
+
+
 def _cmd_plan(args: argparse.Namespace) -> int:
     grid = Grid.from_file(args.map)
     start = _cell(grid, args.start, 1, "--start")
     goal = _cell(grid, args.goal, grid.size, "--goal")
-    length, path = shortest_path(grid, start, goal, args.diagonal)
+    record: Dict[str, object] = {"map": str(args.map)}
+    if args.algorithm == "astar":
+        length, path = shortest_path(grid, start, goal, args.diagonal)
+        optimum = length
+        record.update(algorithm="astar", diagonal=args.diagonal, start=start, goal=goal, path=path,
+                      status="solved" if path else "unreachable")
+    else:
+        overrides: Dict[str, ParamValue] = parse_param_options(args.param)
+        r = plan(grid, start, goal, args.algorithm, args.seed, args.diagonal, preset=args.preset,
+                 **overrides)  # type: ignore[arg-type]
+        length, path, optimum = r.length, r.path, r.optimal_length
+        record.update(r.to_dict())
+        record["found_iteration"] = r.found_iteration
     valid = bool(path) and check_path(grid, start, goal, path, args.diagonal)[0]
+    record.update(length=length if path else None, optimal_length=optimum if path else None, valid=valid)
     if args.json:
-        record = {
-            "map": str(args.map),
-            "algorithm": args.algorithm,
-            "diagonal": args.diagonal,
-            "start": start,
-            "goal": goal,
-            "length": length if path else None,
-            "path": path,
-            "valid": valid,
-        }
         print(json.dumps(record))
         return 0 if path else 1
     print(f"map {args.map}: {grid.width} x {grid.height}, {grid.obstacle_count} obstacles")
-    print(f"{args.algorithm}, diagonal rule {args.diagonal}, {start} -> {goal}")
+    extra = "" if args.algorithm == "astar" else f", seed {args.seed}, preset {args.preset}"
+    print(f"{args.algorithm}, diagonal rule {args.diagonal}{extra}, {start} -> {goal}")
     if not path:
-        print("no path: the goal cannot be reached from the start")
+        print(f"no path: {record['status']}")
         return 1
-    print(f"length {length:.4f}, {len(path)} cells")
+    gap = "" if args.algorithm == "astar" else f" (optimum {optimum:.4f}, gap {100 * (length - optimum) / optimum:.2f}%)"
+    print(f"length {length:.4f}{gap}, {len(path)} cells")
     print("path " + "-".join(map(str, path)))
     print(ascii_map(grid, path))
     return 0
@@ -84,10 +107,15 @@ def _parser() -> argparse.ArgumentParser:
     plan.add_argument("--goal", help="goal cell: serial or x,y (default the last serial, top-right)")
     plan.add_argument(
         "--algorithm",
-        default="astar",
-        choices=["astar"],
-        help="planner (default astar, the exact optimum)",
+        default="aca-ga",
+        choices=("astar",) + ALGORITHMS,
+        help="planner (default aca-ga; astar gives the exact optimum)",
     )
+    plan.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    plan.add_argument("--preset", default="default", choices=PRESETS,
+                      help="parameter preset (default: the documented defaults; thesis: as printed)")
+    plan.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                      help="set a parameter, e.g. --param beta=7 (repeatable; see `acoga params`)")
     plan.add_argument(
         "--diagonal",
         default=DEFAULT_DIAGONAL_RULE,
@@ -96,7 +124,18 @@ def _parser() -> argparse.ArgumentParser:
     )
     plan.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     plan.set_defaults(run=_cmd_plan)
+
+    params = sub.add_parser("params", help="list the planner parameters",
+                            description="Every planner parameter: range, default, thesis value, meaning.")
+    params.set_defaults(run=_cmd_params)
     return p
+
+
+def _cmd_params(args: argparse.Namespace) -> int:
+    for p in parameters():
+        print(f"{p.name:15} {p.range_text():32} default {p.default!s:15} thesis {p.thesis}")
+        print(f"{'':15} {p.doc}")
+    return 0
 
 
 def main(argv: Optional[List[str]] = None) -> int:

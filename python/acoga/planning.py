@@ -217,7 +217,10 @@ def plan_many(
     """Independent runs, one per seed (an int ``n`` means seeds 0..n-1), on ``workers`` C++
     threads (default: every core) with the GIL released. Results come in seed order and each is
     the same as ``plan`` with that seed gives, whatever the number of workers."""
-    seed_list = list(range(seeds)) if isinstance(seeds, numbers.Integral) else [_check_seed(s) for s in seeds]
+    if isinstance(seeds, numbers.Integral):
+        seed_list = list(range(int(seeds)))
+    else:
+        seed_list = [_check_seed(s) for s in seeds]  # type: ignore[union-attr]
     if workers is None:
         workers = os.cpu_count() or 1
     workers = _as_int(workers, "workers")

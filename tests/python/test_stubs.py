@@ -13,3 +13,10 @@ def test_core_stubs_match_the_module():
         text=True,
     )
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_package_type_checks():
+    """The public Python API is typed; mypy checks it against the stubs of _core."""
+    package = Path(__file__).resolve().parents[2] / "python" / "acoga"
+    r = subprocess.run([sys.executable, "-m", "mypy", str(package)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr

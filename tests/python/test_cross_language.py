@@ -1,0 +1,61 @@
+"""The same seed gives the same run from the C++ CLI (acoga-bench) and from Python."""
+
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import acoga
+from conftest import REPO
+
+BENCH = Path(os.environ.get("ACOGA_BENCH", REPO / "build" / "cpp" / "bench" / "acoga-bench"))
+
+
+def _bench(*args: str) -> subprocess.CompletedProcess:
+    if not BENCH.exists():
+        pytest.skip(f"acoga-bench is not built at {BENCH} (tests/run_all.sh builds it)")
+    return subprocess.run([str(BENCH), *args], capture_output=True, text=True, timeout=120)
+
+
+@pytest.mark.parametrize("algorithm", acoga.ALGORITHMS)
+def test_cli_and_python_agree_run_for_run(algorithm):
+    args = ["--map", str(REPO / "maps" / "map03.map"), "--start", "1", "--goal", "100", "--diagonal", "always",
+            "--algorithm", algorithm, "--runs", "4", "--seed", "10", "--threads", "2", "--history",
+            "--param", "iterations=20", "--param", "beta=2.5", "--no-progress"]
+    out = _bench(*args)
+    assert out.returncode == 0, out.stderr
+    records = [json.loads(line) for line in out.stdout.splitlines()]
+    assert [r["seed"] for r in records] == [10, 11, 12, 13]
+    grid = acoga.Grid.from_file(REPO / "maps" / "map03.map")
+    for rec in records:
+        r = acoga.plan(grid, 1, 100, algorithm, seed=rec["seed"], diagonal="always", iterations=20, beta=2.5)
+        assert rec["length"] == r.length  # numbers are written with 17 digits: bit-identical
+        assert rec["found_iteration"] == r.found_iteration
+        assert rec["valid"] is True and rec["status"] == "solved"
+        np.testing.assert_array_equal(rec["history_best"], r.history["best"])
+        mean = np.array([np.nan if v is None else v for v in rec["history_mean"]], dtype=float)
+        np.testing.assert_array_equal(mean, r.history["mean"])
+        assert rec["history_arrived"] == r.history["arrived"].tolist()
+        assert rec["param_beta"] == 2.5 and rec["param_iterations"] == 20
+
+
+def test_cli_bad_input_is_one_line_and_exit_2(tmp_path):
+    cases = [
+        ["--map", str(tmp_path / "none.map"), "--start", "1", "--goal", "2"],
+        ["--map", str(REPO / "maps" / "map01.map"), "--start", "1", "--goal", "100", "--algorithm", "pso"],
+        ["--map", str(REPO / "maps" / "map01.map"), "--start", "1", "--goal", "100", "--param", "betta=1"],
+        ["--map", str(REPO / "maps" / "map01.map"), "--start", "1", "--goal", "100", "--param", "rho=2"],
+        ["--map", str(REPO / "maps" / "map01.map"), "--start", "0", "--goal", "100"],
+        ["--map", str(REPO / "maps" / "map01.map"), "--scen", str(tmp_path / "none.scen")],
+        ["--map", str(REPO / "maps" / "map01.map")],
+        ["--bogus"],
+    ]
+    for args in cases:
+        out = _bench(*args)
+        assert out.returncode == 2, (args, out.stdout, out.stderr)
+        assert out.stdout == ""
+        lines = out.stderr.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("acoga-bench: error: "), out.stderr
