@@ -160,12 +160,6 @@ class Result:
         )
 
 
-def _check_algorithm(algorithm: str) -> str:
-    if algorithm not in ALGORITHMS:
-        raise ValueError(f"unknown algorithm {algorithm!r} (expected one of: {', '.join(ALGORITHMS)})")
-    return algorithm
-
-
 def _check_seed(seed: Any) -> int:
     if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
         raise TypeError(f"a seed must be an integer, got {type(seed).__name__}")
@@ -195,7 +189,7 @@ def plan(
     """
     start, goal = _as_int(start, "start"), _as_int(goal, "goal")
     core = _core.plan(
-        grid._core, start, goal, _check_algorithm(algorithm), _check_seed(seed), diagonal,
+        grid._core, start, goal, algorithm, _check_seed(seed), diagonal,
         preset, params, bool(keep_pheromone),
     )
     return Result(core, algorithm, start, goal)
@@ -228,7 +222,7 @@ def plan_many(
         raise ValueError(f"workers must be at least 1, got {workers}")
     start, goal = _as_int(start, "start"), _as_int(goal, "goal")
     cores = _core.plan_many(
-        grid._core, start, goal, _check_algorithm(algorithm), seed_list, workers, diagonal,
+        grid._core, start, goal, algorithm, seed_list, workers, diagonal,
         preset, params, bool(keep_pheromone),
     )
     return [Result(c, algorithm, start, goal) for c in cores]

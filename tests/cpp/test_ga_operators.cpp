@@ -13,11 +13,6 @@
 using namespace acoga;
 
 namespace {
-Path serials(std::initializer_list<int> s) {
-  Path p;
-  for (int v : s) p.push_back(v - 1);
-  return p;
-}
 const Grid open10(10, 10);
 }  // namespace
 
@@ -42,27 +37,27 @@ TEST(Selection, RouletteFollowsTheThesisExample) {
 }
 
 TEST(Crossover, ThesisExampleAtSixtySix) {
-  const Path a = serials({1, 4, 14, 25, 45, 56, 66, 99, 100});
-  const Path b = serials({1, 4, 14, 15, 65, 66, 76, 80, 100});
+  const Path a = test::serials({1, 4, 14, 25, 45, 56, 66, 99, 100});
+  const Path b = test::serials({1, 4, 14, 15, 65, 66, 76, 80, 100});
   const auto shared = ops::shared_cells(a, b);
   ASSERT_EQ(shared.size(), 3u);  // 4, 14 and 66; never the start or the goal
   const auto at66 = shared[2];
   EXPECT_EQ(at66.cell, 65);
   const auto [c1, c2] = ops::cross_at(a, b, at66);
-  EXPECT_EQ(c1, serials({1, 4, 14, 25, 45, 56, 66, 76, 80, 100}));
-  EXPECT_EQ(c2, serials({1, 4, 14, 15, 65, 66, 99, 100}));
+  EXPECT_EQ(c1, test::serials({1, 4, 14, 25, 45, 56, 66, 76, 80, 100}));
+  EXPECT_EQ(c2, test::serials({1, 4, 14, 15, 65, 66, 99, 100}));
 }
 
 TEST(Crossover, AcaGaExampleInThesisSection432) {
-  const Path best = serials({1, 2, 3, 14, 25, 35, 45, 55, 65, 66, 77, 88, 99, 100});
-  const Path other = serials({1, 2, 3, 4, 14, 25, 35, 45, 56, 66, 77, 88, 99, 100});
+  const Path best = test::serials({1, 2, 3, 14, 25, 35, 45, 55, 65, 66, 77, 88, 99, 100});
+  const Path other = test::serials({1, 2, 3, 4, 14, 25, 35, 45, 56, 66, 77, 88, 99, 100});
   EXPECT_NEAR(path_length(open10, best), 15.0711, 1e-4);
   EXPECT_NEAR(path_length(open10, other), 15.0711, 1e-4);
   const auto shared = ops::shared_cells(best, other);
   const auto at45 = *std::find_if(shared.begin(), shared.end(), [](const auto& s) { return s.cell == 44; });
   const auto [c1, c2] = ops::cross_at(best, other, at45);
-  EXPECT_EQ(c1, serials({1, 2, 3, 14, 25, 35, 45, 56, 66, 77, 88, 99, 100}));
-  EXPECT_EQ(c2, serials({1, 2, 3, 4, 14, 25, 35, 45, 55, 65, 66, 77, 88, 99, 100}));
+  EXPECT_EQ(c1, test::serials({1, 2, 3, 14, 25, 35, 45, 56, 66, 77, 88, 99, 100}));
+  EXPECT_EQ(c2, test::serials({1, 2, 3, 4, 14, 25, 35, 45, 55, 65, 66, 77, 88, 99, 100}));
   EXPECT_NEAR(path_length(open10, c1), 14.4853, 1e-4);
   EXPECT_NEAR(path_length(open10, c2), 15.6569, 1e-4);
 }
@@ -70,10 +65,10 @@ TEST(Crossover, AcaGaExampleInThesisSection432) {
 TEST(Crossover, NoSharedInteriorCellMeansNoCrossoverAndChildrenLoseLoops) {
   Rng rng(1);
   const ops::SinglePointCrossover cross;
-  EXPECT_FALSE(cross(serials({1, 2, 3, 10}), serials({1, 5, 6, 10}), rng));
+  EXPECT_FALSE(cross(test::serials({1, 2, 3, 10}), test::serials({1, 5, 6, 10}), rng));
   // Parents crossing twice: the children would revisit a cell; deletion removes the loop.
-  const Path a = serials({1, 2, 3, 4, 5});
-  const Path b = serials({1, 4, 7, 3, 5});
+  const Path a = test::serials({1, 2, 3, 4, 5});
+  const Path b = test::serials({1, 4, 7, 3, 5});
   for (int i = 0; i < 20; ++i) {
     auto kids = cross(a, b, rng);
     ASSERT_TRUE(kids);
@@ -86,8 +81,8 @@ TEST(Crossover, NoSharedInteriorCellMeansNoCrossoverAndChildrenLoseLoops) {
 }
 
 TEST(Mutation, ThesisExampleReplacesOneCell) {
-  const Path p = serials({1, 4, 14, 25, 45, 56, 66, 99, 100});
-  EXPECT_EQ(ops::replace_cell(p, 5, 54), serials({1, 4, 14, 25, 45, 55, 66, 99, 100}));
+  const Path p = test::serials({1, 4, 14, 25, 45, 56, 66, 99, 100});
+  EXPECT_EQ(ops::replace_cell(p, 5, 54), test::serials({1, 4, 14, 25, 45, 55, 66, 99, 100}));
 }
 
 TEST(Mutation, MutantsAreValidPathsOrNothing) {
@@ -110,7 +105,7 @@ TEST(Mutation, MutantsAreValidPathsOrNothing) {
 TEST(Deletion, RemovesObstacleCellsAndLoops) {
   const Grid g = test::drawn({"...", ".#.", "..."});
   // 5 is the obstacle; 2 comes back after 3.
-  EXPECT_EQ(ops::deletion(g, serials({1, 2, 5, 3, 2, 6, 9})), serials({1, 2, 6, 9}));
+  EXPECT_EQ(ops::deletion(g, test::serials({1, 2, 5, 3, 2, 6, 9})), test::serials({1, 2, 6, 9}));
 }
 
 TEST(Insertion, ReconnectsWithLegalMovesOrReportsFailure) {
@@ -130,7 +125,7 @@ TEST(Insertion, ReconnectsWithLegalMovesOrReportsFailure) {
   const Grid walled = test::drawn({"...", ".#.", "#.#", ".#."});
   const Problem w(walled, walled.index(0, 3), walled.index(1, 1), DiagonalRule::only_when_no_obstacle);
   EXPECT_FALSE(insert(w, w.start(), w.goal(), rng));
-  const auto fixed = ops::reconnect(problem, serials({1, 3, 5, 25}), insert, rng);
+  const auto fixed = ops::reconnect(problem, test::serials({1, 3, 5, 25}), insert, rng);
   ASSERT_TRUE(fixed);
   EXPECT_TRUE(check_path(g, problem.moves(), 0, 24, *fixed));
 }

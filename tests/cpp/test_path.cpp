@@ -7,21 +7,14 @@
 
 using namespace acoga;
 
-namespace {
-Path from_serials(std::initializer_list<int> s) {
-  Path p;
-  for (int v : s) p.push_back(v - 1);
-  return p;
-}
-}  // namespace
 
 TEST(Path, LengthOfThesisExamples) {
   const Grid g(10, 10);
   // Thesis 4.3.2: both paths are 15.0711 long; crossing them at 45 gives 14.4853 and 15.6569.
-  EXPECT_NEAR(path_length(g, from_serials({1, 2, 3, 14, 25, 35, 45, 55, 65, 66, 77, 88, 99, 100})), 15.0711, 1e-4);
-  EXPECT_NEAR(path_length(g, from_serials({1, 2, 3, 4, 14, 25, 35, 45, 56, 66, 77, 88, 99, 100})), 15.0711, 1e-4);
-  EXPECT_NEAR(path_length(g, from_serials({1, 2, 3, 14, 25, 35, 45, 56, 66, 77, 88, 99, 100})), 14.4853, 1e-4);
-  EXPECT_NEAR(path_length(g, from_serials({1, 2, 3, 4, 14, 25, 35, 45, 55, 65, 66, 77, 88, 99, 100})), 15.6569, 1e-4);
+  EXPECT_NEAR(path_length(g, test::serials({1, 2, 3, 14, 25, 35, 45, 55, 65, 66, 77, 88, 99, 100})), 15.0711, 1e-4);
+  EXPECT_NEAR(path_length(g, test::serials({1, 2, 3, 4, 14, 25, 35, 45, 56, 66, 77, 88, 99, 100})), 15.0711, 1e-4);
+  EXPECT_NEAR(path_length(g, test::serials({1, 2, 3, 14, 25, 35, 45, 56, 66, 77, 88, 99, 100})), 14.4853, 1e-4);
+  EXPECT_NEAR(path_length(g, test::serials({1, 2, 3, 4, 14, 25, 35, 45, 55, 65, 66, 77, 88, 99, 100})), 15.6569, 1e-4);
   EXPECT_EQ(path_length(g, Path{}), 0.0);
   EXPECT_EQ(path_length(g, Path{5}), 0.0);
 }
@@ -30,17 +23,17 @@ TEST(Path, CheckAcceptsAValidPathAndNamesEachDefect) {
   const Grid g = test::drawn({"...", ".#.", "..."});
   const MoveTable m(g, DiagonalRule::only_when_no_obstacle);
   const Cell s = 0, t = 8;
-  EXPECT_TRUE(check_path(g, m, s, t, from_serials({1, 2, 3, 6, 9})));
+  EXPECT_TRUE(check_path(g, m, s, t, test::serials({1, 2, 3, 6, 9})));
   EXPECT_EQ(check_path(g, m, s, t, Path{}).reason, "path is empty");
-  EXPECT_NE(check_path(g, m, s, t, from_serials({2, 3, 6, 9})).reason.find("starts at 2"), std::string::npos);
-  EXPECT_NE(check_path(g, m, s, t, from_serials({1, 2, 3, 6})).reason.find("ends at 6"), std::string::npos);
-  EXPECT_NE(check_path(g, m, s, t, from_serials({1, 5, 9})).reason.find("obstacle"), std::string::npos);
-  EXPECT_NE(check_path(g, m, s, t, from_serials({1, 2, 1, 2, 3, 6, 9})).reason.find("twice"), std::string::npos);
-  EXPECT_NE(check_path(g, m, s, t, from_serials({1, 3, 6, 9})).reason.find("not a legal move"), std::string::npos);
+  EXPECT_NE(check_path(g, m, s, t, test::serials({2, 3, 6, 9})).reason.find("starts at 2"), std::string::npos);
+  EXPECT_NE(check_path(g, m, s, t, test::serials({1, 2, 3, 6})).reason.find("ends at 6"), std::string::npos);
+  EXPECT_NE(check_path(g, m, s, t, test::serials({1, 5, 9})).reason.find("obstacle"), std::string::npos);
+  EXPECT_NE(check_path(g, m, s, t, test::serials({1, 2, 1, 2, 3, 6, 9})).reason.find("twice"), std::string::npos);
+  EXPECT_NE(check_path(g, m, s, t, test::serials({1, 3, 6, 9})).reason.find("not a legal move"), std::string::npos);
   // 2 -> 6 cuts the corner of the centre obstacle: legal under `always` only.
-  EXPECT_FALSE(check_path(g, m, s, t, from_serials({1, 2, 6, 9})));
-  EXPECT_TRUE(check_path(g, MoveTable(g, DiagonalRule::always), s, t, from_serials({1, 2, 6, 9})));
-  Path off = from_serials({1, 2, 3, 6, 9});
+  EXPECT_FALSE(check_path(g, m, s, t, test::serials({1, 2, 6, 9})));
+  EXPECT_TRUE(check_path(g, MoveTable(g, DiagonalRule::always), s, t, test::serials({1, 2, 6, 9})));
+  Path off = test::serials({1, 2, 3, 6, 9});
   off[2] = 99;
   EXPECT_NE(check_path(g, m, s, t, off).reason.find("off the map"), std::string::npos);
 }

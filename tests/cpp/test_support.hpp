@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "acoga/grid.hpp"
 #include "acoga/io/movingai.hpp"
@@ -20,6 +21,13 @@ inline Grid drawn(std::initializer_list<const char*> rows_top_first) {
     text += row + "\n";
   }
   return io::parse_map(text, "<drawn>");
+}
+
+// A path written in the thesis's serials (1-based), as cell indices.
+inline std::vector<Cell> serials(std::initializer_list<int> s) {
+  std::vector<Cell> p;
+  for (int v : s) p.push_back(v - 1);
+  return p;
 }
 
 }  // namespace acoga::test

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "acoga/error.hpp"
+#include "acoga/detail/names.hpp"
 
 namespace acoga {
 
@@ -35,15 +35,7 @@ inline constexpr std::string_view to_string(DiagonalRule rule) noexcept {
 }
 
 inline DiagonalRule parse_diagonal_rule(std::string_view name) {
-  for (DiagonalRule rule : all_diagonal_rules)
-    if (to_string(rule) == name) return rule;
-  std::string known;
-  for (DiagonalRule rule : all_diagonal_rules) {
-    if (!known.empty()) known += ", ";
-    known += to_string(rule);
-  }
-  throw InvalidArgument("unknown diagonal rule '" + std::string(name) + "' (expected one of: " +
-                        known + ")");
+  return detail::parse_name<DiagonalRule>(name, all_diagonal_rules, "diagonal rule");
 }
 
 // Whether a diagonal step is allowed, given how many of the two orthogonal cells beside it

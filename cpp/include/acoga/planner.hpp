@@ -17,6 +17,7 @@
 #include "acoga/algorithms/ga.hpp"
 #include "acoga/algorithms/ga_aca.hpp"
 #include "acoga/astar.hpp"
+#include "acoga/detail/names.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
 #include "acoga/result.hpp"
@@ -40,9 +41,7 @@ inline constexpr std::string_view to_string(Algorithm a) noexcept {
 }
 
 inline Algorithm parse_algorithm(std::string_view name) {
-  for (Algorithm a : all_algorithms)
-    if (to_string(a) == name) return a;
-  throw InvalidArgument("unknown algorithm '" + std::string(name) + "' (expected one of: ga, aca, ga-aca, aca-ga)");
+  return detail::parse_name<Algorithm>(name, all_algorithms, "algorithm");
 }
 
 struct PlanOptions {
