@@ -53,6 +53,9 @@ if(SKBUILD)
   target_link_libraries(_core PRIVATE acoga)
   target_compile_definitions(_core PRIVATE ACOGA_VERSION_INFO="${PROJECT_VERSION}")
   install(TARGETS _core DESTINATION acoga)
+  # The thesis's maps and numbers travel with the package, so that `acoga reproduce` runs anywhere.
+  file(GLOB _acoga_thesis_maps CONFIGURE_DEPENDS maps/map*.map)
+  install(FILES ${_acoga_thesis_maps} maps/thesis.toml maps/thesis_tables.csv DESTINATION acoga/thesis)
 else()
   # Plain CMake: the benchmark CLI and the C++ tests.
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from pathlib import Path
 from typing import Dict, List, Optional, Sequence
 
 from . import __version__
@@ -73,6 +74,11 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         record["found_iteration"] = r.found_iteration
     valid = bool(path) and check_path(grid, start, goal, path, args.diagonal)[0]
     record.update(length=length if path else None, optimal_length=optimum if path else None, valid=valid)
+    if args.plot:
+        from .plots import plot_path
+
+        title = f"{args.algorithm.upper()} on {Path(args.map).name}: " + (f"{length:.4f}" if path else "no path")
+        plot_path(grid, path, args.plot, title=title, start=start, goal=goal)
     if args.json:
         print(json.dumps(record))
         return 0 if path else 1
@@ -86,6 +92,67 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     print(f"length {length:.4f}{gap}, {len(path)} cells")
     print("path " + "-".join(map(str, path)))
     print(ascii_map(grid, path))
+    return 0
+
+
+def _add_planner_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--diagonal", default=DEFAULT_DIAGONAL_RULE, choices=DIAGONAL_RULES,
+                   help=f"when a diagonal move may pass an obstacle corner (default {DEFAULT_DIAGONAL_RULE}; "
+                        "the thesis's maps use always)")
+    p.add_argument("--preset", default="default", choices=PRESETS,
+                   help="parameter preset (default: the documented defaults; thesis: as the thesis prints)")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="set a parameter, e.g. --param beta=7 (repeatable; see `acoga params`)")
+
+
+def _cmd_experiment(args: argparse.Namespace) -> int:
+    from .experiment import Case, index_rows, run_experiment, write_jsonl
+    from .plots import plot_distribution, plot_evolution, plot_paths_grid
+    from .report import index_markdown, write_table_csv
+
+    grid = Grid.from_file(args.map)
+    algorithms = [a.strip() for a in args.algorithms.split(",") if a.strip()]
+    for a in algorithms:
+        if a not in ALGORITHMS:
+            raise ValueError(f"unknown algorithm {a!r} (expected one of: {', '.join(ALGORITHMS)})")
+    case = Case(id=Path(args.map).stem, map=Path(args.map), start=_cell(grid, args.start, 1, "--start"),
+                goal=_cell(grid, args.goal, grid.size, "--goal"), diagonal=args.diagonal)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    overrides: Dict[str, ParamValue] = parse_param_options(args.param)
+    exp = run_experiment(case, algorithms, runs=args.runs, seed=args.seed, preset=args.preset,
+                         workers=args.workers, **overrides)  # type: ignore[arg-type]
+    write_jsonl(exp.records, out / "runs.jsonl")
+    rows = index_rows(exp.records)
+    write_table_csv(rows, out / "indexes.csv")
+    table = index_markdown(rows)
+    (out / "indexes.md").write_text(table + "\n")
+    by_alg = {a: exp.by_algorithm(a) for a in algorithms}
+    optimum = exp.records[0]["optimal_length"]
+    plot_evolution(by_alg, out / "evolution.png", title=f"{case.id}: median over {args.runs} runs", optimum=optimum)
+    plot_distribution(by_alg, out / "lengths.png", title=case.id, optimum=optimum)
+    best = {}
+    for a in algorithms:
+        found = [r for r in exp.results if r.algorithm == a and r.path]
+        best[a] = min(found, key=lambda r: (r.length, r.seed)).path if found else []
+    plot_paths_grid(grid, best, out / "paths.png", title=f"{case.id}: best path of each algorithm")
+    print(table)
+    print(f"wrote {out}/runs.jsonl, indexes.csv, indexes.md, evolution.png, lengths.png, paths.png")
+    return 0
+
+
+def _cmd_reproduce(args: argparse.Namespace) -> int:
+    from .report import reproduce
+
+    presets = [p.strip() for p in args.presets.split(",") if p.strip()]
+    for p in presets:
+        if p not in PRESETS:
+            raise ValueError(f"unknown preset {p!r} (expected one of: {', '.join(PRESETS)})")
+    if args.runs < 1:
+        raise ValueError("--runs must be at least 1")
+    path = reproduce(Path(args.out), presets=presets, runs=args.runs, workers=args.workers,
+                     progress=not args.no_progress)
+    print(f"wrote {path}")
     return 0
 
 
@@ -123,7 +190,41 @@ def _parser() -> argparse.ArgumentParser:
         help=f"when a diagonal move may pass an obstacle corner (default {DEFAULT_DIAGONAL_RULE})",
     )
     plan.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    plan.add_argument("--plot", metavar="FILE", help="also draw the path on the map into FILE (PNG)")
     plan.set_defaults(run=_cmd_plan)
+
+    exp = sub.add_parser(
+        "experiment",
+        help="many seeded runs of several algorithms on one case, with indexes and plots",
+        description="Runs each algorithm RUNS times (seeds SEED..SEED+RUNS-1) on one map and writes "
+                    "DIR/runs.jsonl (one run a line), DIR/indexes.csv and .md (the thesis's indexes and "
+                    "more), and the plots.",
+    )
+    exp.add_argument("map", help="map file")
+    exp.add_argument("--start", help="start cell: serial or x,y (default 1)")
+    exp.add_argument("--goal", help="goal cell: serial or x,y (default the last serial)")
+    exp.add_argument("--algorithms", default=",".join(ALGORITHMS),
+                     help="comma-separated planners (default all four)")
+    exp.add_argument("--runs", type=int, default=100, help="seeded runs per algorithm (default 100)")
+    exp.add_argument("--seed", type=int, default=0, help="first seed (default 0)")
+    exp.add_argument("--workers", type=int, default=None, help="threads (default: every core)")
+    exp.add_argument("--out", required=True, metavar="DIR", help="output directory")
+    _add_planner_options(exp)
+    exp.set_defaults(run=_cmd_experiment)
+
+    rep = sub.add_parser(
+        "reproduce",
+        help="rerun the thesis's experiments and write a report beside its numbers",
+        description="Runs every thesis case (maps/thesis.toml) with all four algorithms under the thesis "
+                    "preset and the documented defaults, and writes DIR/report.md with tables beside the "
+                    "thesis's, figures, the runs as JSON Lines and the indexes as CSV.",
+    )
+    rep.add_argument("--out", required=True, metavar="DIR", help="output directory")
+    rep.add_argument("--runs", type=int, default=100, help="runs per case, algorithm and preset (default 100)")
+    rep.add_argument("--presets", default="thesis,default", help="comma-separated presets (default thesis,default)")
+    rep.add_argument("--workers", type=int, default=None, help="threads (default: every core)")
+    rep.add_argument("--no-progress", action="store_true", help="no progress bar")
+    rep.set_defaults(run=_cmd_reproduce)
 
     params = sub.add_parser("params", help="list the planner parameters",
                             description="Every planner parameter: range, default, thesis value, meaning.")
@@ -142,9 +243,15 @@ def main(argv: Optional[List[str]] = None) -> int:
     args = _parser().parse_args(argv)
     try:
         return int(args.run(args))
-    except (ValueError, OSError) as e:
+    except (ValueError, OSError) as e:  # bad input: a file, a value, a name
         print(f"acoga: error: {e}", file=sys.stderr)
         return 2
+    except RuntimeError as e:  # a run failed
+        print(f"acoga: error: {e}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("acoga: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":
