@@ -179,16 +179,7 @@ def _parser() -> argparse.ArgumentParser:
         help="planner (default aca-ga; astar gives the exact optimum)",
     )
     plan.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    plan.add_argument("--preset", default="default", choices=PRESETS,
-                      help="parameter preset (default: the documented defaults; thesis: as printed)")
-    plan.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
-                      help="set a parameter, e.g. --param beta=7 (repeatable; see `acoga params`)")
-    plan.add_argument(
-        "--diagonal",
-        default=DEFAULT_DIAGONAL_RULE,
-        choices=DIAGONAL_RULES,
-        help=f"when a diagonal move may pass an obstacle corner (default {DEFAULT_DIAGONAL_RULE})",
-    )
+    _add_planner_options(plan)
     plan.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     plan.add_argument("--plot", metavar="FILE", help="also draw the path on the map into FILE (PNG)")
     plan.set_defaults(run=_cmd_plan)

@@ -21,7 +21,7 @@ def test_records_carry_the_case_parameters_and_history(case):
     assert len(exp.records) == 8 and exp.algorithms() == ["aca", "ga-aca"]
     r = exp.records[0]
     assert (r["case"], r["algorithm"], r["seed"], r["diagonal"], r["preset"]) == ("map02", "aca", 5, "always", "default")
-    assert r["param_ants"] == 10 and r["param_beta"] == 3.0
+    assert r["param_ants"] == 10 and r["param_beta"] == 5.0
     assert len(r["history"]["best"]) == r["iterations"] == 12
     assert len(exp.by_algorithm("ga-aca")[0]["history"]["mean"]) == 16
     # The same run as plan() gives for that seed.

@@ -134,7 +134,7 @@ def test_pheromone_is_kept_on_request(map04):
 def test_result_records_load_into_tables(map04):
     rs = plan_many(map04, 1, 100, "aca-ga", 3, diagonal="always", **QUICK)
     rec = rs[0].to_dict()
-    assert rec["algorithm"] == "aca-ga" and rec["param_beta"] == 3.0 and rec["diagonal"] == "always"
+    assert rec["algorithm"] == "aca-ga" and rec["param_beta"] == 5.0 and rec["diagonal"] == "always"
     assert rs[0].gap >= 0
     table = {k: np.array([r.to_dict()[k] for r in rs]) for k in ("seed", "length")}
     assert table["seed"].tolist() == [0, 1, 2]

@@ -20,6 +20,7 @@ namespace acoga {
 enum class DeadEnd : std::uint8_t { drop, backtrack };
 enum class PheromoneModel : std::uint8_t { acs, as, mmas };
 enum class Reinforce : std::uint8_t { iteration_best, best_so_far };
+enum class Switch : std::uint8_t { off, on };
 
 // Defaults are the library's documented choices (README, "Parameters"); the thesis preset
 // overrides the values the thesis prints.
@@ -27,7 +28,7 @@ struct Params {
   int ants = 40;
   int iterations = 100;
   double alpha = 1.0;
-  double beta = 3.0;
+  double beta = 5.0;
   double rho = 0.5;
   double global_rate = 0.5;
   double q0 = 0.5;
@@ -37,13 +38,14 @@ struct Params {
   double tau_min = 0.0;  // 0: automatic, tau_max / 1000
   double tau_max = 0.0;  // 0: automatic, Q / (rho * lower bound of the path length)
   double crossover_rate = 0.8;
-  double mutation_rate = 0.2;
+  double mutation_rate = 0.5;
   int population = 40;
   int generations = 20;
   int elitism = 1;
   DeadEnd dead_end = DeadEnd::backtrack;
   PheromoneModel pheromone = PheromoneModel::acs;
-  Reinforce reinforce = Reinforce::best_so_far;
+  Reinforce reinforce = Reinforce::iteration_best;
+  Switch shortcut = Switch::on;
 
   bool operator==(const Params& o) const;
 };
@@ -137,6 +139,9 @@ inline const std::vector<ParamSpec>& param_specs() {
                                  "mmas (MAX-MIN Ant System)"),
       choice<&Params::reinforce>("reinforce", {"iteration_best", "best_so_far", ""},
                                  "which path the global update reinforces (acs, mmas)"),
+      choice<&Params::shortcut>("shortcut", {"off", "on", ""},
+                                "cut out the cells between two cells of a path that are one legal move apart, on "
+                                "every ant's path and GA individual (beyond the thesis)"),
   };
   return specs;
 }
@@ -261,6 +266,7 @@ inline Params preset(std::string_view name) {
     p.reinforce = Reinforce::iteration_best;
     p.dead_end = DeadEnd::drop;
     p.elitism = 0;
+    p.shortcut = Switch::off;
     return p;
   }
   throw InvalidArgument("unknown preset '" + std::string(name) + "' (known: default, thesis)");

@@ -12,6 +12,7 @@
 #include "acoga/ops/heuristic.hpp"
 #include "acoga/ops/pheromone.hpp"
 #include "acoga/ops/pheromone_update.hpp"
+#include "acoga/ops/shortcut.hpp"
 #include "acoga/ops/transition.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
@@ -29,6 +30,7 @@ struct NoImprovement {
 template <class Improve = NoImprovement>
 struct AntColony {
   Improve improve{};
+  ops::Shortcut shortcut{};
 
   // Runs p.iterations iterations on `tau`, recording each as a history row of the ACA phase.
   void iterate(const Problem& problem, const Params& p, Rng& rng, ops::PheromoneField& tau, Recorder& rec) const {
@@ -40,8 +42,9 @@ struct AntColony {
     std::visit(
         [&](const auto& u) {
           for (int it = 0; it < p.iterations; ++it) {
-            const ops::Construction c = colony.construct(
+            ops::Construction c = colony.construct(
                 rule, tau, eta_beta, p.dead_end, rng, [&](const std::vector<ops::Move>& step) { u.after_step(tau, step); });
+            if (p.shortcut == Switch::on) c = colony.refine(c, [&](Path& path) { return shortcut(problem, path); });
             double best_length = c.best_length;
             if (c.best >= 0) best = colony.ant(c.best).path;
             improve(problem, colony, c, best, best_length, rng);

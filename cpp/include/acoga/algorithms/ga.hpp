@@ -14,6 +14,7 @@
 #include "acoga/ops/mutation.hpp"
 #include "acoga/ops/population.hpp"
 #include "acoga/ops/selection.hpp"
+#include "acoga/ops/shortcut.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
 #include "acoga/rng.hpp"
@@ -23,6 +24,7 @@ namespace acoga::algorithms {
 struct GeneticAlgorithm {
   ops::SinglePointCrossover crossover;
   ops::Mutation mutation;
+  ops::Shortcut shortcut;
 
   // Evolves `population` for `generations` generations, recording each as one history row of
   // phase `phase`. Returns the final population.
@@ -31,6 +33,9 @@ struct GeneticAlgorithm {
     const Grid& grid = problem.grid();
     std::vector<Path> pop = ops::initial_population(problem, p.population, rng);
     if (pop.empty()) return pop;
+    const bool cut = p.shortcut == Switch::on;
+    if (cut)
+      for (Path& x : pop) shortcut(problem, x);
     std::vector<double> lengths, fit;
     std::vector<Path> next;
     for (int g = 0; g < generations; ++g) {
@@ -55,8 +60,9 @@ struct GeneticAlgorithm {
         }
       }
       for (std::size_t i = first; i < next.size(); ++i) {
-        if (!rng.chance(p.mutation_rate)) continue;
-        if (auto mutant = mutation(problem, next[i], rng)) next[i] = std::move(*mutant);
+        if (rng.chance(p.mutation_rate))
+          if (auto mutant = mutation(problem, next[i], rng)) next[i] = std::move(*mutant);
+        if (cut) shortcut(problem, next[i]);
       }
       pop.swap(next);
       double best = std::numeric_limits<double>::infinity(), total = 0;

@@ -108,6 +108,16 @@ class Colony {
     return summarize();
   }
 
+  // Applies `improve(Path&)` to every arrived ant's path and summarizes again.
+  template <class Improve>
+  Construction refine(const Construction& c, Improve&& improve) {
+    for (int k : c.arrived) {
+      Ant& a = ants_[static_cast<std::size_t>(k)];
+      if (improve(a.path)) a.length = path_length(problem_->grid(), a.path);
+    }
+    return summarize();
+  }
+
  private:
   Construction summarize() const {
     Construction c;
