@@ -2,7 +2,9 @@
 algorithm (GA) and their hybrids (GA-ACA, ACA-GA), after C. Wang's 2017 thesis."""
 
 from ._core import __version__
+from .configspace import coarsen, inflate
 from .grid import Grid
+from .maps import LoadedMap, detect_format, load_map
 from .paths import (
     DEFAULT_DIAGONAL_RULE,
     DIAGONAL_RULES,
@@ -12,6 +14,7 @@ from .paths import (
     shortest_path,
 )
 from .scenarios import Scenario, read_scenarios
+from .world import MapInfo
 
 __all__ = [
     "__version__",
@@ -24,4 +27,10 @@ __all__ = [
     "erase_loops",
     "Scenario",
     "read_scenarios",
+    "load_map",
+    "detect_format",
+    "LoadedMap",
+    "MapInfo",
+    "inflate",
+    "coarsen",
 ]

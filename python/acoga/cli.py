@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from typing import List, Optional, Sequence
 
-from . import __version__
+from . import __version__, cli_maps
 from .grid import Grid
 from .paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES, check_path, shortest_path
 
@@ -37,12 +36,27 @@ def _cell(grid: Grid, text: Optional[str], default: int, what: str) -> int:
 
 
 def _cmd_plan(args: argparse.Namespace) -> int:
-    grid = Grid.from_file(args.map)
-    start = _cell(grid, args.start, 1, "--start")
-    goal = _cell(grid, args.goal, grid.size, "--goal")
+    loaded = cli_maps.load(args)
+    grid = loaded.grid
+    for a, b in (("--start", "--start-world"), ("--goal", "--goal-world")):
+        if getattr(args, a[2:]) is not None and getattr(args, b[2:].replace("-", "_")) is not None:
+            raise ValueError(f"give {a} or {b}, not both")
+    start = cli_maps.endpoint(loaded, args.start_world, "--start-world")
+    if start is None:
+        start = _cell(grid, args.start, 1, "--start")
+    goal = cli_maps.endpoint(loaded, args.goal_world, "--goal-world")
+    if goal is None:
+        goal = _cell(grid, args.goal, grid.size, "--goal")
     length, path = shortest_path(grid, start, goal, args.diagonal)
     valid = bool(path) and check_path(grid, start, goal, path, args.diagonal)[0]
-    if args.json:
+    output = args.output_format or ("json" if args.json else "text")
+    if output == "csv":
+        if not path:
+            print("acoga: no path: the goal cannot be reached from the start", file=sys.stderr)
+            return 1
+        sys.stdout.write(cli_maps.path_csv(loaded, path))
+        return 0
+    if output == "json":
         record = {
             "map": str(args.map),
             "algorithm": args.algorithm,
@@ -52,8 +66,9 @@ def _cmd_plan(args: argparse.Namespace) -> int:
             "length": length if path else None,
             "path": path,
             "valid": valid,
+            **cli_maps.world_record(loaded, start, goal, path, length),
         }
-        print(json.dumps(record))
+        print(cli_maps.dumps(record))
         return 0 if path else 1
     print(f"map {args.map}: {grid.width} x {grid.height}, {grid.obstacle_count} obstacles")
     print(f"{args.algorithm}, diagonal rule {args.diagonal}, {start} -> {goal}")
@@ -79,7 +94,7 @@ def _parser() -> argparse.ArgumentParser:
         help="plan one path on a map and print it",
         description="Plan one path on a map and print it with a picture of the map.",
     )
-    plan.add_argument("map", help="map file (Moving AI .map)")
+    plan.add_argument("map", help="map file: ROS .yaml, PGM / PNG, .npy, Moving AI .map, 0/1 text")
     plan.add_argument("--start", help="start cell: serial (1 = bottom-left) or x,y (default 1)")
     plan.add_argument("--goal", help="goal cell: serial or x,y (default the last serial, top-right)")
     plan.add_argument(
@@ -94,13 +109,14 @@ def _parser() -> argparse.ArgumentParser:
         choices=DIAGONAL_RULES,
         help=f"when a diagonal move may pass an obstacle corner (default {DEFAULT_DIAGONAL_RULE})",
     )
-    plan.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    plan.add_argument("--json", action="store_true", help="print one JSON object (--output-format json)")
+    cli_maps.add_map_arguments(plan)
     plan.set_defaults(run=_cmd_plan)
     return p
 
 
 def main(argv: Optional[List[str]] = None) -> int:
-    args = _parser().parse_args(argv)
+    args = _parser().parse_args(cli_maps.join_negative_values(sys.argv[1:] if argv is None else argv))
     try:
         return int(args.run(args))
     except (ValueError, OSError) as e:

@@ -52,15 +52,15 @@ class Grid:
         return cls(_core.Grid(np.ascontiguousarray(a != 0, dtype=np.uint8)))
 
     @classmethod
-    def from_file(cls, path: PathLike) -> "Grid":
-        """Read a map file. Supported: Moving AI ``.map``."""
-        p = Path(path)
-        if not p.exists():
-            raise FileNotFoundError(f"no such file: {p}")
-        suffix = p.suffix.lower()
-        if suffix == ".map":
-            return cls(_core.read_map(str(p)))
-        raise ValueError(f"{p}: unknown map format {suffix!r} (supported: .map)")
+    def from_file(cls, path: PathLike, **options: Any) -> "Grid":
+        """Read a map file of any supported format: ROS map_server ``.yaml`` (+ its image),
+        PGM / PNG images, numpy ``.npy``, Moving AI ``.map`` and 0/1 text matrices. The format
+        comes from the file's first bytes; ``options`` are those of :func:`acoga.load_map`
+        (``unknown="free"``, ``threshold`` ...). Use ``load_map`` to get the resolution and
+        origin too."""
+        from .maps import load_map  # maps builds on Grid
+
+        return load_map(path, **options).grid
 
     @classmethod
     def from_movingai(cls, text: str, source: str = "<string>") -> "Grid":

@@ -1,13 +1,13 @@
 // Small strict text helpers for the file parsers.
 #pragma once
 
-#include <cerrno>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "acoga/error.hpp"
@@ -50,15 +50,19 @@ inline std::optional<long long> parse_count(std::string_view s) {
   return v;
 }
 
-// A finite decimal number, the whole field.
+// A finite decimal number, the whole field. std::from_chars, not strtod: strtod skips leading
+// white space (so "\v1" would pass), reads hex floats and follows the C locale's decimal point.
 inline std::optional<double> parse_real(std::string_view s) {
   if (s.empty() || s.size() > 64) return std::nullopt;
-  const std::string buf(s);
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(buf.c_str(), &end);
-  if (end != buf.c_str() + buf.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
+  double v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
   return v;
+}
+
+// A UTF-8 byte order mark, which some editors put at the start of a text file, is not text.
+inline void strip_bom(std::string& line) {
+  if (line.size() >= 3 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
 }
 
 inline std::ifstream open_input(const std::string& path) {

@@ -36,6 +36,7 @@ inline Grid parse_map(std::istream& in, const std::string& source) {
   while (!have_map && std::getline(in, line)) {
     ++line_no;
     detail::strip_cr(line);
+    if (line_no == 1) detail::strip_bom(line);
     const auto fields = detail::split_fields(line);
     if (fields.empty()) throw fail("blank line in the header");
     const std::string_view key = fields[0];
@@ -166,6 +167,7 @@ inline std::vector<Scenario> parse_scenarios(std::istream& in, const std::string
   while (std::getline(in, line)) {
     ++line_no;
     detail::strip_cr(line);
+    if (line_no == 1) detail::strip_bom(line);
     const auto f = detail::split_fields(line);
     if (f.empty()) continue;
     if (!have_version) {

@@ -1,0 +1,99 @@
+"""Grids derived for planning: obstacles inflated by a robot's radius, and coarser cells.
+
+Inflation builds the configuration space of a round robot so that a path of cell centres
+planned on it as for a point is safe for the robot: a cell is blocked when a disc of the
+robot's radius centred on the cell's centre overlaps (not merely touches) an obstacle cell's
+square. So a radius of 0.5 cells (a robot as wide as a cell) blocks nothing new, a radius of 1
+blocks the 8 neighbours of each obstacle. Cells off the map count as obstacles unless
+``outside="free"``. Moves between two free cells of the inflated grid keep the robot clear when
+diagonal steps may not cut corners (rule ``only_when_no_obstacle``, the default): along a
+straight or diagonal step the robot is never closer to an obstacle square than at an end or at
+one of the two cells beside the step, which that rule also requires free.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .grid import Grid
+from .world import _check_factor
+
+OUTSIDE_POLICIES = ("obstacle", "free")
+_FAR = np.int32(1 << 30)
+
+
+def _reach(r: float, ey: float) -> int:
+    """The largest dx >= 0 for which the square at (dx, dy) overlaps the disc of radius r at the
+    origin, where ey = max(|dy| - 0.5, 0); -1 when none does. Exact in the squares."""
+    if ey * ey >= r * r:
+        return -1
+    d = max(0, math.ceil(math.sqrt(r * r - ey * ey) + 0.5) - 1)
+
+    def overlaps(dx: int) -> bool:
+        ex = max(dx - 0.5, 0.0)
+        return ex * ex + ey * ey < r * r
+
+    while d > 0 and not overlaps(d):
+        d -= 1
+    while overlaps(d + 1):
+        d += 1
+    return d
+
+
+def _row_distance(blocked: np.ndarray) -> np.ndarray:
+    """For each cell, the horizontal distance |dx| to the nearest obstacle in its row."""
+    w = blocked.shape[1]
+    idx = np.arange(w, dtype=np.int32)
+    left = np.where(blocked, idx, -_FAR)
+    np.maximum.accumulate(left, axis=1, out=left)
+    right = np.where(blocked, idx, _FAR)
+    right = np.minimum.accumulate(right[:, ::-1], axis=1)[:, ::-1]
+    return np.minimum(idx - left, right - idx)
+
+
+def inflate(grid: Grid, radius_cells: float, *, outside: str = "obstacle") -> Grid:
+    """The grid with obstacles grown by a round robot's radius, given in cells (divide metres
+    by the resolution, or use :meth:`LoadedMap.inflated`). See the module's docstring."""
+    if isinstance(radius_cells, bool) or not isinstance(radius_cells, (int, float)):
+        raise ValueError(f"robot radius must be a number of cells, got {radius_cells!r}")
+    r = float(radius_cells)
+    if not math.isfinite(r) or r < 0:
+        raise ValueError(f"robot radius must be finite and non-negative, got {radius_cells!r}")
+    if outside not in OUTSIDE_POLICIES:
+        raise ValueError(f"outside={outside!r}: cells off the map are 'obstacle' or 'free'")
+    a = grid.to_array().astype(bool)
+    h, w = a.shape
+    # No two cells, the ring outside included, are farther apart than this: a larger radius
+    # gives the same result, and clamping keeps the padding small.
+    r = min(r, float(w + h + 4))
+    if r <= 0.5:  # the disc stays inside its own cell
+        return Grid.from_array(a)
+    reach = math.ceil(r + 0.5) - 1  # the largest |dy| that can overlap
+    pad = reach + 1
+    padded = np.pad(a, pad, constant_values=(outside == "obstacle"))
+    dist = _row_distance(padded)
+    out = np.zeros((h, w), dtype=bool)
+    for dy in range(-reach, reach + 1):
+        dx = _reach(r, max(abs(dy) - 0.5, 0.0))
+        if dx < 0:
+            continue
+        out |= dist[pad + dy : pad + dy + h, pad : pad + w] <= dx
+    return Grid.from_array(out | a)
+
+
+def coarsen(grid: Grid, factor: int) -> Grid:
+    """A grid ``factor`` times coarser: coarse cell (X, Y) covers fine cells x in
+    [X*f, X*f + f), y in [Y*f, Y*f + f) (y up, so the origin stays the lower-left corner) and
+    is blocked if any of them is. When the size is not a multiple of the factor, the last
+    coarse column and top coarse row reach past the map, and the part outside counts as
+    blocked: a coarse cell is free only where the whole of it is known to be free."""
+    f = _check_factor(factor)
+    bottom_first = grid.to_array()[::-1].astype(bool)
+    h, w = bottom_first.shape
+    hc, wc = -(-h // f), -(-w // f)
+    padded = np.ones((hc * f, wc * f), dtype=bool)
+    padded[:h, :w] = bottom_first
+    coarse = padded.reshape(hc, f, wc, f).any(axis=(1, 3))
+    return Grid.from_array(coarse[::-1])

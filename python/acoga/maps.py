@@ -1,0 +1,277 @@
+"""Reading maps of every supported format into a :class:`Grid` with its :class:`MapInfo`.
+
+``load_map`` picks the format from the file's first bytes (its name only breaks ties among
+text formats):
+
+====================  ==================================================================
+format                recognised by
+====================  ==================================================================
+ROS map_server        a ``.yaml`` / ``.yml`` file (see :mod:`acoga.ros`)
+PGM, PNG, PBM, PPM    the image's magic bytes (``P5``/``P2``, ``\\x89PNG`` ...); read as
+                      map_server reads an image without a yaml, or with ``threshold``
+numpy ``.npy``        ``\\x93NUMPY``; row 0 = the top row, non-zero = obstacle
+Moving AI ``.map``    the ``.map`` name, or a first line ``type ...``
+text matrix           rows of 0/1 separated by spaces or commas, row 0 the top
+                      (the MATLAB ant-colony maps' ``G`` matrices)
+====================  ==================================================================
+
+Errors are ``FileNotFoundError`` for a missing file and ``ValueError`` starting with the file
+name (and ``:line`` for text formats) for everything malformed. Sizes are checked against
+``MAX_GRID_CELLS`` before anything that large is allocated.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+from typing import NamedTuple, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _core
+from .configspace import coarsen, inflate
+from .grid import Grid, PathLike
+from .images import PNG_MAGIC, Raster, read_image
+from .ros import MapServerParams, blocked_of, check_unknown, occupancy, read_yaml
+from .world import MapInfo
+
+NPY_MAGIC = b"\x93NUMPY"
+YAML_SUFFIXES = (".yaml", ".yml")
+FORMATS = ("ros", "image", "npy", "movingai", "text")
+MAX_TEXT_BYTES = 1 << 28  # a text matrix of MAX_GRID_CELLS cells is about this large
+
+
+class LoadedMap(NamedTuple):
+    """A grid with its world metadata and, for image maps, map_server's occupancy values.
+
+    ``occupancy`` is the (H, W) int8 occupancy grid (row 0 the top row; -1 unknown, 0..100)
+    before the unknown policy and the lethal threshold made it one bit per cell, or ``None``
+    for formats that have only free and blocked cells."""
+
+    grid: Grid
+    info: MapInfo
+    occupancy: Optional[np.ndarray] = None
+
+    def inflated(
+        self, radius_m: Optional[float] = None, *, radius_cells: Optional[float] = None
+    ) -> "LoadedMap":
+        """The configuration space of a round robot: see :func:`acoga.inflate`. Give the radius
+        in metres (converted with the map's resolution) or in cells."""
+        if (radius_m is None) == (radius_cells is None):
+            raise ValueError("give the robot radius either in metres or in cells")
+        r = self.info.cells(radius_m) if radius_m is not None else float(radius_cells)  # type: ignore[arg-type]
+        return self._replace(grid=inflate(self.grid, r), occupancy=None)
+
+    def coarsened(self, factor: int) -> "LoadedMap":
+        """Downsampled by an integer factor: see :func:`acoga.coarsen`."""
+        return LoadedMap(coarsen(self.grid, factor), self.info.coarsened(factor), None)
+
+
+# dispatch -------------------------------------------------------------------------------------
+
+
+def detect_format(path: PathLike) -> str:
+    """The format of a map file (one of ``FORMATS``), from its first bytes and its name."""
+    p = Path(path)
+    with open(p, "rb") as f:
+        head = f.read(512)
+    if head.startswith(PNG_MAGIC) or (head[:1] == b"P" and head[1:2] in b"123456" and len(head) > 2
+                                      and head[2:3] in b" \t\r\n#"):
+        return "image"
+    if head.startswith(NPY_MAGIC):
+        return "npy"
+    suffix = p.suffix.lower()
+    if suffix == ".map":
+        return "movingai"
+    if suffix in YAML_SUFFIXES:
+        return "ros"
+    text = head.lstrip(b"\xef\xbb\xbf").lstrip()
+    if text.startswith(b"type ") or text.startswith(b"type\t"):
+        return "movingai"
+    if text[:1] in (b"0", b"1"):
+        return "text"
+    if b"image:" in head and b"resolution:" in head:
+        return "ros"
+    raise ValueError(
+        f"{p}: unknown map format {suffix!r} (supported: ROS map_server .yaml, PGM / PNG images, "
+        f"numpy .npy, Moving AI .map, text matrices of 0/1)"
+    )
+
+
+def load_map(
+    path: PathLike,
+    *,
+    unknown: str = "obstacle",
+    threshold: Optional[float] = None,
+    negate: bool = False,
+    resolution: Optional[float] = None,
+    origin: Optional[Sequence[float]] = None,
+    lethal: int = 100,
+) -> LoadedMap:
+    """Read a map file of any supported format.
+
+    - ``unknown``: ``"obstacle"`` (default) or ``"free"``, for cells map_server calls unknown
+      (ROS maps and images).
+    - ``threshold``, ``negate``: for an image without a yaml. By default it is read as
+      map_server's old ``map_server image.pgm RESOLUTION`` form reads it (trinary, 0.65 /
+      0.196, see :mod:`acoga.ros`). With ``threshold`` a pixel is an obstacle exactly when
+      its occupancy ``p = 1 - shade`` (``shade`` with ``negate``) exceeds it, with no unknowns.
+    - ``resolution`` (metres per cell) and ``origin`` (``x, y`` or ``x, y, yaw``): for files
+      that do not state them (every format but a ROS yaml); default 1 and (0, 0, 0).
+    - ``lethal``: the occupancy value (1..100) from which a cell is an obstacle; the default 100
+      is Nav2's.
+    """
+    p = Path(path)
+    if not p.exists():
+        raise FileNotFoundError(f"no such file: {p}")
+    if p.is_dir():
+        raise ValueError(f"{p}: is a folder, not a map file")
+    check_unknown(unknown)
+    fmt = detect_format(p)
+    if fmt == "ros":
+        for name, value in (("resolution", resolution), ("origin", origin), ("threshold", threshold)):
+            if value is not None:
+                raise ValueError(f"{p}: {name} comes from the yaml; do not pass it as well")
+        if negate:
+            raise ValueError(f"{p}: negate comes from the yaml; do not pass it as well")
+        params = read_yaml(p)
+        assert params.image is not None
+        return _from_image(p, read_image(params.image), params, unknown, lethal, None)
+    if threshold is not None or negate:
+        if fmt != "image":
+            raise ValueError(f"{p}: threshold and negate apply only to images")
+    res = 1.0 if resolution is None else resolution
+    org = _origin(origin)
+    if fmt == "image":
+        params = MapServerParams(resolution=res, origin=org, negate=bool(negate))
+        params.check(f"{p}: ")
+        return _from_image(p, read_image(p), params, unknown, lethal, threshold)
+    if fmt == "npy":
+        try:
+            grid = Grid.from_array(read_npy(p))
+        except ValueError as e:
+            raise ValueError(e.args[0] if str(e).startswith(str(p)) else f"{p}: {e}") from None
+    elif fmt == "movingai":
+        grid = Grid(_core.read_map(str(p)))
+    else:
+        grid = Grid.from_array(read_text_matrix(p))
+    return LoadedMap(grid, MapInfo(grid.width, grid.height, res, org, str(p), fmt))
+
+
+def _origin(origin: Optional[Sequence[float]]) -> Tuple[float, float, float]:
+    if origin is None:
+        return (0.0, 0.0, 0.0)
+    values = [float(v) for v in origin]
+    if len(values) == 2:
+        values.append(0.0)
+    if len(values) != 3 or not all(math.isfinite(v) for v in values):
+        raise ValueError(f"origin {tuple(origin)!r} must be finite (x, y) or (x, y, yaw)")
+    return values[0], values[1], values[2]
+
+
+def _from_image(
+    source: Path,
+    raster: Raster,
+    params: MapServerParams,
+    unknown: str,
+    lethal: int,
+    threshold: Optional[float],
+) -> LoadedMap:
+    if threshold is not None:
+        t = float(threshold)
+        if not (math.isfinite(t) and 0.0 <= t <= 1.0):
+            raise ValueError(f"{source}: threshold {threshold!r} is not a probability between 0 and 1")
+        # One cut, no unknowns: occupied_thresh = t, and everything else free.
+        params = MapServerParams(resolution=params.resolution, origin=params.origin,
+                                 negate=params.negate, occupied_thresh=t, free_thresh=t)
+        occ = occupancy(raster, params)
+        occ[occ < 0] = 0
+    else:
+        occ = occupancy(raster, params)
+    grid = Grid.from_array(blocked_of(occ, unknown, lethal))
+    fmt = "ros" if source.suffix.lower() in YAML_SUFFIXES else "image"
+    info = MapInfo(grid.width, grid.height, params.resolution, params.origin, str(source), fmt,
+                   int(np.count_nonzero(occ < 0)))
+    return LoadedMap(grid, info, occ)
+
+
+# numpy ----------------------------------------------------------------------------------------
+
+
+def read_npy(path: Path) -> np.ndarray:
+    """A 2-D boolean or numeric ``.npy`` array, its header checked before its data is read:
+    the shape must fit ``MAX_GRID_CELLS`` and the file must hold all of it."""
+    with open(path, "rb") as f:
+        try:
+            version = np.lib.format.read_magic(f)
+            if version == (1, 0):
+                shape, fortran, dtype = np.lib.format.read_array_header_1_0(f)
+            elif version in ((2, 0), (3, 0)):
+                shape, fortran, dtype = np.lib.format.read_array_header_2_0(f)
+            else:
+                raise ValueError(f"npy version {version} is not supported")
+        except ValueError as e:
+            raise ValueError(f"{path}: bad npy header: {e}") from None
+        offset = f.tell()
+    if len(shape) != 2:
+        raise ValueError(f"{path}: a map needs a 2-D array, the file holds shape {shape}")
+    if dtype.hasobject or dtype.kind not in "biuf" or dtype.fields is not None:
+        raise ValueError(f"{path}: a map needs a boolean or numeric array, the file holds {dtype}")
+    h, w = shape
+    if h <= 0 or w <= 0:
+        raise ValueError(f"{path}: array shape {shape} has no cells")
+    if h * w > _core.MAX_GRID_CELLS:
+        raise ValueError(
+            f"{path}: array of {w} x {h} cells is larger than the limit of {_core.MAX_GRID_CELLS} cells"
+        )
+    need = h * w * dtype.itemsize
+    have = os.path.getsize(path) - offset
+    if have < need:
+        raise ValueError(f"{path}: truncated npy: shape {shape} of {dtype} needs {need} bytes, the file has {have}")
+    a = np.fromfile(path, dtype=dtype, count=h * w, offset=offset)
+    return a.reshape(shape, order="F" if fortran else "C")
+
+
+# text matrices --------------------------------------------------------------------------------
+
+
+def read_text_matrix(path: Path) -> np.ndarray:
+    """Rows of 0 (free) and 1 (obstacle), top row first, separated by spaces, tabs or commas.
+    Blank lines and lines starting with ``#`` are skipped."""
+    size = os.path.getsize(path)
+    if size > MAX_TEXT_BYTES:
+        raise ValueError(f"{path}: {size} bytes is too large for a text map")
+    rows: list[bytes] = []
+    width = -1
+    cells = 0
+    with open(path, "rb") as f:
+        for line_no, raw in enumerate(f, start=1):
+            line = raw.strip()
+            if line_no == 1:
+                line = line.lstrip(b"\xef\xbb\xbf")
+            if not line or line.startswith(b"#"):
+                continue
+            fields = line.replace(b",", b" ").split()
+            for col, v in enumerate(fields, start=1):
+                if v not in (b"0", b"1"):
+                    shown = v[:20].decode("latin-1")
+                    raise ValueError(f"{path}:{line_no}: value {shown!r} in column {col} is not 0 or 1")
+            if width < 0:
+                width = len(fields)
+            elif len(fields) != width:
+                raise ValueError(
+                    f"{path}:{line_no}: row has {len(fields)} values, expected {width} (as the first row)"
+                )
+            cells += width
+            if cells > _core.MAX_GRID_CELLS:
+                raise ValueError(f"{path}:{line_no}: more than the limit of {_core.MAX_GRID_CELLS} cells")
+            rows.append(b"".join(fields))
+    if not rows:
+        raise ValueError(f"{path}:1: no rows of 0/1 values")
+    return (np.frombuffer(b"".join(rows), dtype=np.uint8).reshape(len(rows), width) - ord("0")).astype(np.uint8)
+
+
+def load_grid(path: PathLike, **options: Union[str, float, bool, Sequence[float], None]) -> Grid:
+    """Only the grid of :func:`load_map` (``Grid.from_file`` calls this)."""
+    return load_map(path, **options).grid  # type: ignore[arg-type]

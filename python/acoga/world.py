@@ -1,0 +1,171 @@
+"""Where a grid lies in the world: resolution and origin, metres to cells and back.
+
+The convention is ROS's (map_server, ``nav_msgs/MapMetaData``): ``origin`` is the pose
+``(x, y, yaw)`` in metres and radians of the lower-left corner of the bottom-left cell, x points
+right and y up, and cell (x, y) (y = 0 the bottom row, as in the thesis's numbering) has its
+centre at ``origin + R(yaw) @ ((x + 0.5) * resolution, (y + 0.5) * resolution)``. With the
+defaults (resolution 1, origin 0) a cell's world centre is the thesis's rectangular coordinate
+``(x + 0.5, y + 0.5)``. Real maps almost always have yaw 0; a non-zero yaw rotates the grid
+about the origin, counter-clockwise, as the ROS message defines it.
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+from dataclasses import dataclass, replace
+from typing import Iterable, List, Sequence, Tuple
+
+Point = Tuple[float, float]
+
+
+def _finite(value: object, what: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{what} must be a number, got {value!r}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"{what} must be finite, got {value!r}")
+    return v
+
+
+@dataclass(frozen=True)
+class MapInfo:
+    """A grid's size and its place in the world, and where it was read from.
+
+    ``resolution`` is metres per cell; ``origin`` is ``(x, y, yaw)`` of the grid's lower-left
+    corner; ``unknown_count`` is how many cells the file marked unknown (map_server's -1),
+    counted before the unknown policy made them obstacles or free; ``format`` names the loader
+    that read the file (``ros``, ``image``, ``npy``, ``movingai``, ``text`` or ``array``).
+    """
+
+    width: int
+    height: int
+    resolution: float = 1.0
+    origin: Tuple[float, float, float] = (0.0, 0.0, 0.0)
+    source: str = ""
+    format: str = "array"
+    unknown_count: int = 0
+
+    def __post_init__(self) -> None:
+        for name in ("width", "height"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v <= 0:
+                raise ValueError(f"map {name} must be a positive integer, got {v!r}")
+        res = _finite(self.resolution, "resolution")
+        if res <= 0:
+            raise ValueError(f"resolution must be positive (metres per cell), got {self.resolution!r}")
+        if len(self.origin) != 3:
+            raise ValueError(f"origin must be (x, y, yaw), got {self.origin!r}")
+        origin = tuple(_finite(v, "origin") for v in self.origin)
+        object.__setattr__(self, "resolution", res)
+        object.__setattr__(self, "origin", origin)
+
+    # cells and metres ---------------------------------------------------------------------
+
+    def _rotate(self, x: float, y: float, sign: float) -> Point:
+        yaw = self.origin[2]
+        if yaw == 0.0:
+            return x, y
+        c, s = math.cos(yaw), sign * math.sin(yaw)
+        return c * x - s * y, s * x + c * y
+
+    def cell_centre(self, x: int, y: int) -> Point:
+        """World coordinates (metres) of the centre of cell (x, y), y = 0 the bottom row."""
+        x, y = operator.index(x), operator.index(y)
+        if not (0 <= x < self.width and 0 <= y < self.height):
+            raise ValueError(f"cell ({x}, {y}) is off the {self.width} x {self.height} map")
+        dx, dy = self._rotate((x + 0.5) * self.resolution, (y + 0.5) * self.resolution, 1.0)
+        return self.origin[0] + dx, self.origin[1] + dy
+
+    def cell_at(self, wx: float, wy: float) -> Tuple[int, int]:
+        """The cell (x, y) holding the world point (wx, wy); ``ValueError`` when it is off the map.
+
+        A point on the border between two cells belongs to the upper / right one, as with
+        ``floor``; the map's own top and right edges are off the map."""
+        wx, wy = _finite(wx, "world x"), _finite(wy, "world y")
+        lx, ly = self._rotate(wx - self.origin[0], wy - self.origin[1], -1.0)
+        fx, fy = math.floor(lx / self.resolution), math.floor(ly / self.resolution)
+        if not (0 <= fx < self.width and 0 <= fy < self.height):
+            raise ValueError(
+                f"world point ({wx:g}, {wy:g}) is off the map, which covers "
+                f"{self._extent_text()}"
+            )
+        return int(fx), int(fy)
+
+    def serial_at(self, wx: float, wy: float) -> int:
+        """The thesis serial (1 = bottom-left) of the cell holding the world point (wx, wy)."""
+        x, y = self.cell_at(wx, wy)
+        return y * self.width + x + 1
+
+    def serial_centre(self, serial: int) -> Point:
+        """World coordinates of the centre of the cell with this serial."""
+        s = operator.index(serial)
+        if not 1 <= s <= self.width * self.height:
+            raise ValueError(
+                f"serial {s} is off the map (serials run from 1 to {self.width * self.height})"
+            )
+        return self.cell_centre((s - 1) % self.width, (s - 1) // self.width)
+
+    def path_to_world(self, path: Iterable[int]) -> List[Point]:
+        """A path of serials as the world coordinates of its cell centres."""
+        return [self.serial_centre(s) for s in path]
+
+    def cells(self, metres: float) -> float:
+        """A length in metres as a (fractional) number of cells."""
+        return _finite(metres, "length") / self.resolution
+
+    @property
+    def size_metres(self) -> Point:
+        """Width and height of the map in metres."""
+        return self.width * self.resolution, self.height * self.resolution
+
+    def _extent_text(self) -> str:
+        w, h = self.size_metres
+        ox, oy, yaw = self.origin
+        text = f"x {ox:g}..{ox + w:g}, y {oy:g}..{oy + h:g}"
+        return text + (f" before its yaw of {yaw:g} rad" if yaw else "")
+
+    # derived maps -------------------------------------------------------------------------
+
+    def coarsened(self, factor: int) -> "MapInfo":
+        """The info of the map coarsened by ``factor`` (see :func:`acoga.coarsen`): same origin,
+        cells ``factor`` times larger, the size rounded up."""
+        f = _check_factor(factor)
+        return replace(
+            self,
+            width=-(-self.width // f),
+            height=-(-self.height // f),
+            resolution=self.resolution * f,
+            unknown_count=0,
+        )
+
+
+def _check_factor(factor: object) -> int:
+    if isinstance(factor, bool):
+        raise ValueError(f"coarsening factor must be a positive integer, got {factor!r}")
+    try:
+        f = operator.index(factor)  # type: ignore[arg-type]
+    except TypeError:
+        raise ValueError(f"coarsening factor must be a positive integer, got {factor!r}") from None
+    if f < 1:
+        raise ValueError(f"coarsening factor must be a positive integer, got {f}")
+    return f
+
+
+def parse_point(text: str, what: str) -> Point:
+    """``"X,Y"`` (metres) as a point, for command lines."""
+    parts = text.split(",")
+    if len(parts) != 2:
+        raise ValueError(f"{what} {text!r}: expected X,Y in metres")
+    try:
+        x, y = (float(p) for p in parts)
+    except ValueError:
+        raise ValueError(f"{what} {text!r}: expected X,Y in metres") from None
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise ValueError(f"{what} {text!r}: coordinates must be finite")
+    return x, y
+
+
+def format_points(points: Sequence[Point]) -> List[List[float]]:
+    """Points as JSON-ready ``[x, y]`` lists, rounded to a micrometre to hide float noise."""
+    return [[round(x, 6), round(y, 6)] for x, y in points]
