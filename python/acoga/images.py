@@ -137,6 +137,7 @@ def read_with_pillow(path: Path) -> Raster:
     except ImportError as e:  # pragma: no cover - Pillow is a dependency
         raise ValueError(f"{path}: reading this image needs Pillow ({e})") from None
     Image.LOAD_TRUNCATED_IMAGES = False  # a short file is an error, not a grey bottom half
+    _check_png_header(path)
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("error", Image.DecompressionBombWarning)
@@ -152,6 +153,15 @@ def read_with_pillow(path: Path) -> Raster:
         # Pillow reports a truncated or corrupt file as OSError ("image file is truncated",
         # "broken data stream", ...), a bad header as SyntaxError or UnidentifiedImageError.
         raise ValueError(f"{path}: cannot read image: {e}") from None
+
+
+def _check_png_header(path: Path) -> None:
+    """The size in a PNG's IHDR checked against our limit, before Pillow (whose own bomb check
+    has a larger limit and another message) sees the file."""
+    with open(path, "rb") as f:
+        head = f.read(24)
+    if head.startswith(PNG_MAGIC) and len(head) == 24 and head[12:16] == b"IHDR":
+        check_image_size(path, int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big"))
 
 
 def _raster_of(im: "PILImage", path: Path) -> Raster:

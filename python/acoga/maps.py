@@ -89,6 +89,9 @@ def detect_format(path: PathLike) -> str:
     text = head.lstrip(b"\xef\xbb\xbf").lstrip()
     if text.startswith(b"type ") or text.startswith(b"type\t"):
         return "movingai"
+    # A text matrix may open with comment lines.
+    while text.startswith(b"#") and b"\n" in text:
+        text = text[text.index(b"\n") + 1 :].lstrip()
     if text[:1] in (b"0", b"1"):
         return "text"
     if b"image:" in head and b"resolution:" in head:
@@ -137,7 +140,11 @@ def load_map(
             raise ValueError(f"{p}: negate comes from the yaml; do not pass it as well")
         params = read_yaml(p)
         assert params.image is not None
-        return _from_image(p, read_image(params.image), params, unknown, lethal, None)
+        try:
+            raster = read_image(params.image)
+        except ValueError as e:
+            raise ValueError(f"{p}: image {e}") from None
+        return _from_image(p, raster, params, unknown, lethal, None)
     if threshold is not None or negate:
         if fmt != "image":
             raise ValueError(f"{p}: threshold and negate apply only to images")
