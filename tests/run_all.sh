@@ -1,18 +1,26 @@
 #!/usr/bin/env bash
-# Sets up and runs every test: installs what they need (GoogleTest from Debian when missing,
-# Eigen and the package with its test extras from PyPI), builds and runs the C++ suite under
-# ctest, then runs the Python suite under pytest. The README's test command; CI runs it too.
+# Sets up and runs every test: installs what they need (GoogleTest, clang and its runtime from
+# Debian when missing, Eigen and the package with its test extras from PyPI), builds and runs
+# the C++ suite under ctest, again built with AddressSanitizer and UndefinedBehaviorSanitizer,
+# runs the parser fuzz target for a short while, then runs the Python suite under pytest. The
+# README's test command; CI runs it too. FUZZ_SECONDS (default 45) sets the fuzz run's length.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
 export PIP_ROOT_USER_ACTION=ignore PIP_DISABLE_PIP_VERSION_CHECK=1
 
-if [ ! -f /usr/include/gtest/gtest.h ]; then
-  echo "== installing libgtest-dev (GoogleTest) with apt-get"
-  SUDO=""
-  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+apt_packages=()
+[ -f /usr/include/gtest/gtest.h ] || apt_packages+=(libgtest-dev)
+# libFuzzer comes with clang's runtime (Debian: libclang-rt-<version>-dev).
+if ! command -v clang++ >/dev/null || [ ! -f "$(clang++ -print-resource-dir)/lib/linux/libclang_rt.fuzzer-x86_64.a" ]; then
+  apt_packages+=(clang libclang-rt-dev)
+fi
+if [ ${#apt_packages[@]} -gt 0 ]; then
+  echo "== installing ${apt_packages[*]} with apt-get"
   $SUDO apt-get update -q >/dev/null
-  $SUDO apt-get install -y -q libgtest-dev >/dev/null
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q "${apt_packages[@]}" >/dev/null
 fi
 
 echo "== installing acoga and its test dependencies"
@@ -27,6 +35,33 @@ cmake --build build/cpp -j 2
 
 echo "== C++ tests (ctest)"
 ctest --test-dir build/cpp --output-on-failure -j 2
+
+echo "== C++ tests built with AddressSanitizer + UndefinedBehaviorSanitizer (build/asan)"
+cmake -S . -B build/asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACOGA_SANITIZE=ON \
+  -DPython3_EXECUTABLE="$(command -v "$PY")" >/dev/null
+cmake --build build/asan -j 2 --target acoga_tests
+# Any report fails the test that triggered it (-fno-sanitize-recover=all aborts on UB too).
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build/asan --output-on-failure -j 2
+
+echo "== fuzzing the .map / .scen parsers for ${FUZZ_SECONDS:-45} s (build/fuzz, clang + libFuzzer)"
+cmake -S . -B build/fuzz "${generator[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DACOGA_FUZZ=ON -DBUILD_TESTING=OFF -DPython3_EXECUTABLE="$(command -v "$PY")" >/dev/null
+cmake --build build/fuzz -j 2 --target fuzz_movingai
+mkdir -p build/fuzz/corpus build/fuzz/artifacts
+# Seeds: the real benchmark files, the kept regression inputs and the thesis maps. A crash,
+# a sanitizer report, a leak, a 10 s hang or 2 GB of memory stops it with a non-zero status
+# and an input in build/fuzz/artifacts/ (keep it in tests/data/fuzz/movingai/).
+if ! build/fuzz/tests/fuzz/fuzz_movingai -max_total_time="${FUZZ_SECONDS:-45}" -max_len=16384 -timeout=10 \
+    -rss_limit_mb=2048 -print_final_stats=1 -dict=tests/fuzz/movingai.dict \
+    -artifact_prefix=build/fuzz/artifacts/ build/fuzz/corpus \
+    ../shared/benchmarks/movingai tests/data/fuzz/movingai maps >build/fuzz/ci_run.log 2>&1; then
+  tail -n 60 build/fuzz/ci_run.log
+  echo "fuzzing found a failing input: see build/fuzz/artifacts/" >&2
+  exit 1
+fi
+grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)" build/fuzz/ci_run.log || true
 
 echo "== Python tests (pytest)"
 "$PY" -m pytest -q -p no:cacheprovider tests/python

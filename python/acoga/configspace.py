@@ -95,5 +95,5 @@ def coarsen(grid: Grid, factor: int) -> Grid:
     hc, wc = -(-h // f), -(-w // f)
     padded = np.ones((hc * f, wc * f), dtype=bool)
     padded[:h, :w] = bottom_first
-    coarse = padded.reshape(hc, f, wc, f).any(axis=(1, 3))
+    coarse = np.asarray(padded.reshape(hc, f, wc, f).any(axis=(1, 3)))
     return Grid.from_array(coarse[::-1])

@@ -58,7 +58,7 @@ def _pnm_header(data: bytes, path: Path) -> Tuple[bytes, int, int, int, int]:
     of the line) may stand between header fields, as netpbm allows."""
     magic = data[:2]
     pos = 2
-    fields = []
+    fields: list[int] = []
     while len(fields) < 3:
         while pos < len(data):  # white space and comments
             if data[pos] == _HASH:
@@ -136,7 +136,8 @@ def read_with_pillow(path: Path) -> Raster:
         from PIL import Image
     except ImportError as e:  # pragma: no cover - Pillow is a dependency
         raise ValueError(f"{path}: reading this image needs Pillow ({e})") from None
-    Image.LOAD_TRUNCATED_IMAGES = False  # a short file is an error, not a grey bottom half
+    # A short file is an error, not a grey bottom half, as long as nobody has set Pillow's
+    # global ImageFile.LOAD_TRUNCATED_IMAGES (we leave the caller's Pillow settings alone).
     _check_png_header(path)
     try:
         with warnings.catch_warnings():

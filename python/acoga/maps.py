@@ -24,8 +24,9 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from pathlib import Path
-from typing import NamedTuple, Optional, Sequence, Tuple, Union
+from typing import List, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -243,13 +244,17 @@ def read_npy(path: Path) -> np.ndarray:
 # text matrices --------------------------------------------------------------------------------
 
 
+_TEXT_ROW = re.compile(rb"[01](?:[ \t,]+[01])*")
+_TEXT_TOKEN = re.compile(rb"[^ \t,]+")
+
+
 def read_text_matrix(path: Path) -> np.ndarray:
     """Rows of 0 (free) and 1 (obstacle), top row first, separated by spaces, tabs or commas.
     Blank lines and lines starting with ``#`` are skipped."""
     size = os.path.getsize(path)
     if size > MAX_TEXT_BYTES:
         raise ValueError(f"{path}: {size} bytes is too large for a text map")
-    rows: list[bytes] = []
+    rows: List[bytes] = []
     width = -1
     cells = 0
     with open(path, "rb") as f:
@@ -259,24 +264,27 @@ def read_text_matrix(path: Path) -> np.ndarray:
                 line = line.lstrip(b"\xef\xbb\xbf")
             if not line or line.startswith(b"#"):
                 continue
-            fields = line.replace(b",", b" ").split()
-            for col, v in enumerate(fields, start=1):
-                if v not in (b"0", b"1"):
-                    shown = v[:20].decode("latin-1")
-                    raise ValueError(f"{path}:{line_no}: value {shown!r} in column {col} is not 0 or 1")
+            # One regular-expression pass and one translate per row: no list of a token per
+            # cell, which for a hostile 100-million-cell line would take gigabytes.
+            if not _TEXT_ROW.fullmatch(line):
+                for col, m in enumerate(_TEXT_TOKEN.finditer(line), start=1):
+                    if m.group() not in (b"0", b"1"):
+                        shown = m.group()[:20].decode("latin-1")
+                        raise ValueError(f"{path}:{line_no}: value {shown!r} in column {col} is not 0 or 1")
+            row = line.translate(None, b" \t,")
             if width < 0:
-                width = len(fields)
-            elif len(fields) != width:
+                width = len(row)
+            elif len(row) != width:
                 raise ValueError(
-                    f"{path}:{line_no}: row has {len(fields)} values, expected {width} (as the first row)"
+                    f"{path}:{line_no}: row has {len(row)} values, expected {width} (as the first row)"
                 )
             cells += width
             if cells > _core.MAX_GRID_CELLS:
                 raise ValueError(f"{path}:{line_no}: more than the limit of {_core.MAX_GRID_CELLS} cells")
-            rows.append(b"".join(fields))
+            rows.append(row)
     if not rows:
         raise ValueError(f"{path}:1: no rows of 0/1 values")
-    return (np.frombuffer(b"".join(rows), dtype=np.uint8).reshape(len(rows), width) - ord("0")).astype(np.uint8)
+    return np.frombuffer(b"".join(rows), dtype=np.uint8).reshape(len(rows), width) - np.uint8(ord("0"))
 
 
 def load_grid(path: PathLike, **options: Union[str, float, bool, Sequence[float], None]) -> Grid:

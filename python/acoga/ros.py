@@ -117,6 +117,9 @@ def read_yaml(path: Path) -> MapServerParams:
     try:
         lines = _yaml_lines(text, path)
         doc: Any = yaml.safe_load(text)
+    except RecursionError:
+        # PyYAML composes nested collections recursively: "[[[[..." a few thousand deep.
+        raise ValueError(f"{path}: yaml nested too deeply for a map_server description") from None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         line = f"{mark.line + 1}:" if mark is not None else ""
@@ -194,7 +197,7 @@ def occupancy(raster: Raster, params: MapServerParams) -> np.ndarray:
     sums = np.arange(averaged * raster.maxval + 1, dtype=np.float64)
     shade = sums / averaged / raster.maxval
     table = _occupancy_of_shade(shade, params)
-    occ = table[total]
+    occ: np.ndarray = table[total]
     if params.mode == "scale" and raster.has_alpha:
         occ[samples[:, :, -1] != raster.maxval] = UNKNOWN
     return occ
@@ -225,7 +228,7 @@ def blocked_of(occ: np.ndarray, unknown: str = "obstacle", lethal: int = OCCUPIE
     check_unknown(unknown)
     if isinstance(lethal, bool) or not isinstance(lethal, int) or not 1 <= lethal <= 100:
         raise ValueError(f"lethal occupancy {lethal!r} must be a whole number in 1..100")
-    blocked = occ >= lethal
+    blocked: np.ndarray = np.asarray(occ >= lethal)
     if unknown == "obstacle":
         blocked |= occ < 0
     return blocked

@@ -365,3 +365,14 @@ def test_random_files_give_value_errors_only(tmp_path, prefix, tail, suffix):
         Grid.from_file(p)
     except (ValueError, FileNotFoundError) as e:
         assert str(e)
+
+
+def test_deeply_nested_yaml_and_a_huge_text_row(tmp_path):
+    p = tmp_path / "deep.yaml"
+    p.write_text("image: " + "[" * 50000 + "\n")
+    assert "nested too deeply" in error_of(p)
+    q = tmp_path / "wide.txt"
+    q.write_bytes(b"0 " * 3_000_000 + b"\n" + b"0 1\n")  # 3 million cells on one line: cheap
+    assert "wide.txt:2: row has 2 values, expected 3000000" in error_of(q)
+    q.write_bytes(b"0 " * 1_000_000 + b"7\n")
+    assert "wide.txt:1: value '7' in column 1000001 is not 0 or 1" in error_of(q)

@@ -1,0 +1,19 @@
+"""The map modules are fully typed: mypy --strict passes on them (numpy and Pillow ship types;
+PyYAML's import is marked untyped where it is used)."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parents[2] / "python" / "acoga"
+MODULES = ["maps.py", "ros.py", "images.py", "world.py", "configspace.py", "cli_maps.py"]
+
+
+def test_map_modules_pass_mypy_strict():
+    r = subprocess.run(
+        [sys.executable, "-m", "mypy", "--strict", "--follow-imports=silent", "--no-incremental",
+         *(str(PACKAGE / m) for m in MODULES)],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
