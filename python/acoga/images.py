@@ -107,17 +107,16 @@ def read_pgm(path: Path) -> Raster:
         # Bytes after the raster are ignored, as map_server's image loaders do.
         samples = np.frombuffer(data, dtype=dtype, count=count, offset=offset)
     elif magic == b"P2":
-        tokens = data[offset:].split()
+        tokens = data[offset:].split()[:count]
         if len(tokens) < count:
             raise ValueError(
                 f"{path}: truncated image: {width} x {height} pixels, the file has {len(tokens)} values"
             )
-        try:
-            samples = np.array([int(t) for t in tokens[:count]], dtype=np.int64)
-        except ValueError:
-            raise ValueError(f"{path}: a plain PGM pixel value is not a whole number") from None
-        if samples.min() < 0:
-            raise ValueError(f"{path}: negative PGM pixel value")
+        bad = next((t for t in tokens if not t.isdigit() or len(t) > 5), None)
+        if bad is not None:
+            shown = bad[:20].decode("latin-1")
+            raise ValueError(f"{path}: plain PGM pixel value {shown!r} is not a whole number up to 65535")
+        samples = np.array([int(t) for t in tokens], dtype=np.int64)
     else:
         raise ValueError(f"{path}: not a PGM image (magic {magic!r}, expected b'P5' or b'P2')")
     if int(samples.max()) > maxval:

@@ -26,7 +26,7 @@ import math
 import os
 import re
 from pathlib import Path
-from typing import List, NamedTuple, Optional, Sequence, Tuple, Union
+from typing import List, NamedTuple, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -59,9 +59,12 @@ class LoadedMap(NamedTuple):
     ) -> "LoadedMap":
         """The configuration space of a round robot: see :func:`acoga.inflate`. Give the radius
         in metres (converted with the map's resolution) or in cells."""
-        if (radius_m is None) == (radius_cells is None):
+        if radius_m is not None and radius_cells is None:
+            r = self.info.cells(radius_m)
+        elif radius_cells is not None and radius_m is None:
+            r = radius_cells
+        else:
             raise ValueError("give the robot radius either in metres or in cells")
-        r = self.info.cells(radius_m) if radius_m is not None else float(radius_cells)  # type: ignore[arg-type]
         return self._replace(grid=inflate(self.grid, r), occupancy=None)
 
     def coarsened(self, factor: int) -> "LoadedMap":
@@ -164,13 +167,20 @@ def load_map(
         grid = Grid(_core.read_map(str(p)))
     else:
         grid = Grid.from_array(read_text_matrix(p))
-    return LoadedMap(grid, MapInfo(grid.width, grid.height, res, org, str(p), fmt))
+    try:
+        info = MapInfo(grid.width, grid.height, res, org, str(p), fmt)
+    except ValueError as e:
+        raise ValueError(f"{p}: {e}") from None
+    return LoadedMap(grid, info)
 
 
 def _origin(origin: Optional[Sequence[float]]) -> Tuple[float, float, float]:
     if origin is None:
         return (0.0, 0.0, 0.0)
-    values = [float(v) for v in origin]
+    try:
+        values = [float(v) for v in origin]
+    except (TypeError, ValueError):
+        raise ValueError(f"origin {origin!r} must be numbers (x, y) or (x, y, yaw)") from None
     if len(values) == 2:
         values.append(0.0)
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
@@ -285,8 +295,3 @@ def read_text_matrix(path: Path) -> np.ndarray:
     if not rows:
         raise ValueError(f"{path}:1: no rows of 0/1 values")
     return np.frombuffer(b"".join(rows), dtype=np.uint8).reshape(len(rows), width) - np.uint8(ord("0"))
-
-
-def load_grid(path: PathLike, **options: Union[str, float, bool, Sequence[float], None]) -> Grid:
-    """Only the grid of :func:`load_map` (``Grid.from_file`` calls this)."""
-    return load_map(path, **options).grid  # type: ignore[arg-type]

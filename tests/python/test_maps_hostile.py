@@ -163,8 +163,9 @@ def test_absolute_image_path_and_ignored_keys(ros_dir, tmp_path):
         (pgm(0, 2, b""), "image size must be positive, got 0 x 2"),
         (pgm(3, 2, bytes([0, 1, 2, 3, 4, 200]), maxval=100), "PGM pixel value 200 exceeds maxval 100"),
         (b"P2\n2 2\n255\n0 1 2\n", "truncated image: 2 x 2 pixels, the file has 3 values"),
-        (b"P2\n2 2\n255\n0 1 2 x\n", "a plain PGM pixel value is not a whole number"),
-        (b"P2\n2 2\n255\n0 1 2 -3\n", "negative PGM pixel value"),
+        (b"P2\n2 2\n255\n0 1 2 x\n", "plain PGM pixel value 'x' is not a whole number up to 65535"),
+        (b"P2\n2 2\n255\n0 1 2 -3\n", "plain PGM pixel value '-3' is not a whole number"),
+        (b"P2\n2 2\n255\n0 1 2 1_0\n", "plain PGM pixel value '1_0' is not a whole number"),
         (b"P2\n2 2\n9\n0 1 2 30\n", "PGM pixel value 30 exceeds maxval 9"),
     ],
 )
