@@ -158,16 +158,21 @@ def read_yaml(path: Path) -> MapServerParams:
     mode = doc.get("mode", "trinary")
     if not isinstance(mode, str) or mode not in MODES:
         raise ValueError(f"{where('mode')}mode {mode!r} is not one of {', '.join(MODES)}")
+    thresholds = {}
+    for key in ("occupied_thresh", "free_thresh"):
+        v = number(key, need(key))
+        if not 0.0 <= v <= 1.0:
+            raise ValueError(f"{where(key)}{key} {v!r} is not a probability between 0 and 1")
+        thresholds[key] = v
     params = MapServerParams(
         image=_image_path(path, image, where("image")),
         resolution=resolution,
         origin=(ox, oy, yaw),
         negate=bool(negate_value),
-        occupied_thresh=number("occupied_thresh", need("occupied_thresh")),
-        free_thresh=number("free_thresh", need("free_thresh")),
         mode=mode,
+        **thresholds,
     )
-    params.check(where("free_thresh" if "free_thresh" in lines else "occupied_thresh"))
+    params.check(where("free_thresh"))  # what is left: free_thresh below occupied_thresh
     return params
 
 
