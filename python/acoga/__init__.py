@@ -2,7 +2,9 @@
 algorithm (GA) and their hybrids (GA-ACA, ACA-GA), after C. Wang's 2017 thesis."""
 
 from ._core import __version__
+from .configspace import coarsen, inflate
 from .grid import Grid
+from .maps import LoadedMap, detect_format, load_map
 from .paths import (
     DEFAULT_DIAGONAL_RULE,
     DIAGONAL_RULES,
@@ -24,6 +26,7 @@ from .planning import (
     resolve_params,
 )
 from .scenarios import Scenario, read_scenarios
+from .world import MapInfo
 
 __all__ = [
     "__version__",
@@ -46,4 +49,10 @@ __all__ = [
     "History",
     "Scenario",
     "read_scenarios",
+    "load_map",
+    "detect_format",
+    "LoadedMap",
+    "MapInfo",
+    "inflate",
+    "coarsen",
 ]

@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 from typing import Dict, List, Optional, Sequence
 
-from . import __version__
+from . import __version__, cli_maps
 from .grid import Grid
 from .paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES, check_path, shortest_path
 from .planning import ALGORITHMS, PRESETS, ParamValue, parameters, plan
@@ -56,9 +55,17 @@ def parse_param_options(items: Sequence[str]) -> Dict[str, ParamValue]:
 
 
 def _cmd_plan(args: argparse.Namespace) -> int:
-    grid = Grid.from_file(args.map)
-    start = _cell(grid, args.start, 1, "--start")
-    goal = _cell(grid, args.goal, grid.size, "--goal")
+    loaded = cli_maps.load(args)
+    grid = loaded.grid
+    for a, b in (("--start", "--start-world"), ("--goal", "--goal-world")):
+        if getattr(args, a[2:]) is not None and getattr(args, b[2:].replace("-", "_")) is not None:
+            raise ValueError(f"give {a} or {b}, not both")
+    start = cli_maps.endpoint(loaded, args.start_world, "--start-world")
+    if start is None:
+        start = _cell(grid, args.start, 1, "--start")
+    goal = cli_maps.endpoint(loaded, args.goal_world, "--goal-world")
+    if goal is None:
+        goal = _cell(grid, args.goal, grid.size, "--goal")
     record: Dict[str, object] = {"map": str(args.map)}
     if args.algorithm == "astar":
         length, path = shortest_path(grid, start, goal, args.diagonal)
@@ -79,8 +86,16 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
         title = f"{args.algorithm.upper()} on {Path(args.map).name}: " + (f"{length:.4f}" if path else "no path")
         plot_path(grid, path, args.plot, title=title, start=start, goal=goal)
-    if args.json:
-        print(json.dumps(record))
+    output = args.output_format or ("json" if args.json else "text")
+    if output == "csv":
+        if not path:
+            print(f"acoga: no path: {record['status']}", file=sys.stderr)
+            return 1
+        sys.stdout.write(cli_maps.path_csv(loaded, path))
+        return 0
+    if output == "json":
+        record.update(cli_maps.world_record(loaded, start, goal, path, length))
+        print(cli_maps.dumps(record))
         return 0 if path else 1
     print(f"map {args.map}: {grid.width} x {grid.height}, {grid.obstacle_count} obstacles")
     extra = "" if args.algorithm == "astar" else f", seed {args.seed}, preset {args.preset}"
@@ -169,7 +184,7 @@ def _parser() -> argparse.ArgumentParser:
         help="plan one path on a map and print it",
         description="Plan one path on a map and print it with a picture of the map.",
     )
-    plan.add_argument("map", help="map file (Moving AI .map)")
+    plan.add_argument("map", help="map file: ROS .yaml, PGM / PNG, .npy, Moving AI .map, 0/1 text")
     plan.add_argument("--start", help="start cell: serial (1 = bottom-left) or x,y (default 1)")
     plan.add_argument("--goal", help="goal cell: serial or x,y (default the last serial, top-right)")
     plan.add_argument(
@@ -180,8 +195,9 @@ def _parser() -> argparse.ArgumentParser:
     )
     plan.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     _add_planner_options(plan)
-    plan.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    plan.add_argument("--json", action="store_true", help="print one JSON object (--output-format json)")
     plan.add_argument("--plot", metavar="FILE", help="also draw the path on the map into FILE (PNG)")
+    cli_maps.add_map_arguments(plan)
     plan.set_defaults(run=_cmd_plan)
 
     exp = sub.add_parser(
@@ -231,7 +247,7 @@ def _cmd_params(args: argparse.Namespace) -> int:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
-    args = _parser().parse_args(argv)
+    args = _parser().parse_args(cli_maps.join_negative_values(sys.argv[1:] if argv is None else argv))
     try:
         return int(args.run(args))
     except (ValueError, OSError) as e:  # bad input: a file, a value, a name
