@@ -1,5 +1,5 @@
 """Every real map in ../shared/benchmarks loads through Grid.from_file, with the size, obstacle
-share and known cells its source gives, and A* plans a path on each."""
+share and known cells its source gives, and A* and ACA-GA plan a path on each."""
 
 import math
 from pathlib import Path
@@ -47,13 +47,19 @@ def _free_far_apart(grid: Grid):
 
 
 @pytest.mark.parametrize("path", MAP_FILES, ids=lambda p: str(p.relative_to(BENCH)))
-def test_every_map_loads_and_astar_plans_on_it(path):
+def test_every_map_loads_and_astar_and_aca_ga_plan_on_it(path):
     grid = Grid.from_file(path)
     assert grid.width > 0 and grid.height > 0
     assert 0 < grid.obstacle_count < grid.size
     start, goal, length, cells = _free_far_apart(grid)
     assert math.isfinite(length) and len(cells) >= 2
     assert check_path(grid, start, goal, cells) == (True, "")
+    # A short colony (10 ants, 3 iterations) on the same long query: a valid path, never
+    # shorter than A*'s.
+    r = acoga.plan(grid, start, goal, "aca-ga", seed=0, ants=10, iterations=3)
+    assert r.status == "solved" and r.optimal_length == pytest.approx(length)
+    assert check_path(grid, start, goal, r.path) == (True, "")
+    assert r.length >= length - 1e-9
 
 
 # Moving AI: the last (hardest) scenario of each map's own .scen file -------------------------
