@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up and runs every test: installs what they need (GoogleTest from Debian when missing,
-# Eigen and the package with its test extras from PyPI), builds and runs the C++ suite under
+# Eigen and the package with its test and dask extras from PyPI), builds and runs the C++ suite under
 # ctest, then runs the Python suite under pytest. The README's test command; CI runs it too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +17,7 @@ fi
 
 echo "== installing acoga and its test dependencies"
 "$PY" -m pip install -q cmeel-eigen
-"$PY" -m pip install -q ".[test]"
+"$PY" -m pip install -q ".[test,dask]"
 
 echo "== building the C++ tests and acoga-bench"
 generator=()

@@ -156,6 +156,33 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_campaign(args: argparse.Namespace) -> int:
+    from .campaign import describe, load_campaign
+
+    campaign = load_campaign(args.file)
+    if args.workers is not None and args.scheduler:
+        raise ValueError("--workers sets local threads; on a Dask cluster (--scheduler) its workers run the tasks")
+    if args.workers is not None and args.workers < 1:
+        raise ValueError("--workers must be at least 1")
+    if args.check:
+        print("\n".join(describe(campaign)))
+        return 0
+    if args.out is None:
+        raise ValueError("campaign: --out DIR is required (or --check)")
+    from .campaign_run import RUNS, run_campaign
+    from .campaign_summary import write_summary
+
+    out = Path(args.out)
+    stats = run_campaign(campaign, out, scheduler=args.scheduler, workers=args.workers,
+                         progress=not args.no_progress)
+    if stats.ran:
+        print(f"acoga: ran {stats.ran} runs in {stats.seconds:.1f} s ({stats.rate:.1f} runs/s) on {stats.where}",
+              file=sys.stderr)
+    write_summary(campaign, out, stats, plots=not args.no_plots)
+    print(f"wrote {out}/{RUNS} ({stats.total} runs), summary.md, indexes.csv" + ("" if args.no_plots else ", plots/"))
+    return 0
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="acoga",
@@ -225,6 +252,26 @@ def _parser() -> argparse.ArgumentParser:
     rep.add_argument("--workers", type=int, default=None, help="threads (default: every core)")
     rep.add_argument("--no-progress", action="store_true", help="no progress bar")
     rep.set_defaults(run=_cmd_reproduce)
+
+    camp = sub.add_parser(
+        "campaign",
+        help="run a campaign (cases x algorithms x settings x seeds, a TOML file) locally or on Dask",
+        description="Runs every case x algorithm x parameter setting x seed of a campaign file, in tasks of "
+                    "CHUNK seeds, on local threads or on a Dask cluster (--scheduler). Runs are appended to "
+                    "DIR/runs.jsonl as tasks finish, one run a line; an interrupted campaign resumes with the "
+                    "same command and redoes no finished run. At the end it writes DIR/summary.md, "
+                    "DIR/indexes.csv and DIR/plots/. The TOML format is in the README (Campaigns).",
+    )
+    camp.add_argument("file", help="campaign file (TOML), e.g. bench/campaigns/smoke.toml")
+    camp.add_argument("--out", metavar="DIR", help="output directory; resumes what it holds")
+    camp.add_argument("--scheduler", metavar="ADDRESS",
+                      help="run on the Dask cluster of this scheduler, e.g. tcp://10.0.0.5:8786 "
+                           "(needs pip install 'acoga[dask]'; workers need the same acoga)")
+    camp.add_argument("--workers", type=int, default=None, help="local threads (default: every core)")
+    camp.add_argument("--check", action="store_true", help="check the file and say what it holds; run nothing")
+    camp.add_argument("--no-plots", action="store_true", help="summary tables only")
+    camp.add_argument("--no-progress", action="store_true", help="no progress bar")
+    camp.set_defaults(run=_cmd_campaign)
 
     params = sub.add_parser("params", help="list the planner parameters",
                             description="Every planner parameter: range, default, thesis value, meaning.")

@@ -197,21 +197,27 @@ def read_jsonl(path: PathLike) -> List[Dict[str, Any]]:
     return out
 
 
-def group_records(records: Iterable[Mapping[str, Any]]) -> Dict[Tuple[str, str, str], List[Dict[str, Any]]]:
-    """Records grouped by (preset, case, algorithm), in first-seen order."""
-    groups: Dict[Tuple[str, str, str], List[Dict[str, Any]]] = {}
+GROUP_KEYS: Tuple[str, ...] = ("preset", "case", "algorithm")
+
+
+def group_records(records: Iterable[Mapping[str, Any]],
+                  by: Sequence[str] = GROUP_KEYS) -> Dict[Tuple[Any, ...], List[Dict[str, Any]]]:
+    """Records grouped by the values of the fields ``by`` (default: preset, case, algorithm), in
+    first-seen order."""
+    groups: Dict[Tuple[Any, ...], List[Dict[str, Any]]] = {}
     for r in records:
-        groups.setdefault((r["preset"], r["case"], r["algorithm"]), []).append(dict(r))
+        groups.setdefault(tuple(r[k] for k in by), []).append(dict(r))
     return groups
 
 
-def index_rows(records: Iterable[Mapping[str, Any]]) -> List[Dict[str, Any]]:
-    """One row of indexes per (preset, case, algorithm): what the CSV and Markdown tables hold."""
+def index_rows(records: Iterable[Mapping[str, Any]], by: Sequence[str] = GROUP_KEYS) -> List[Dict[str, Any]]:
+    """One row of indexes per group of ``by`` (default: preset, case, algorithm; a campaign adds
+    its setting): what the CSV and Markdown tables hold. The row starts with the ``by`` fields."""
     rows = []
-    for (preset, case, algorithm), recs in group_records(records).items():
+    for key, recs in group_records(records, by).items():
         s = indexes.summarize(recs)
         rows.append({
-            "preset": preset, "case": case, "algorithm": algorithm, "runs": s["runs"],
+            **dict(zip(by, key)), "runs": s["runs"],
             "optimal_length": s["optimal_length"], "best_length": s["best_length"],
             "mean_length": s["mean_length"], "worst_length": s["worst_length"], "std_length": s["std_length"],
             "best_pct": s["best_pct"], "timing_pct": s["timing_pct"], "robustness_pct": s["robustness_pct"],

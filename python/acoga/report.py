@@ -29,12 +29,18 @@ def read_thesis_tables(path: Path = THESIS_TABLES) -> Dict[Tuple[str, int, int, 
         return {(r["map"], int(r["start"]), int(r["goal"]), r["algorithm"].lower()): r for r in csv.DictReader(f)}
 
 
+def _has_setting(rows: Sequence[Mapping[str, Any]]) -> bool:
+    """Rows of a campaign carry its parameter setting beside the case."""
+    return bool(rows) and "setting" in rows[0]
+
+
 def write_table_csv(rows: Sequence[Mapping[str, Any]], path: Path) -> None:
+    columns = TABLE_COLUMNS[:2] + ["setting"] + TABLE_COLUMNS[2:] if _has_setting(rows) else TABLE_COLUMNS
     with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=TABLE_COLUMNS)
+        w = csv.DictWriter(f, fieldnames=columns)
         w.writeheader()
         for r in rows:
-            w.writerow({k: ("" if r[k] is None else r[k]) for k in TABLE_COLUMNS})
+            w.writerow({k: ("" if r[k] is None else r[k]) for k in columns})
 
 
 def _fmt(v: Any, digits: int = 2) -> str:
@@ -54,9 +60,13 @@ def markdown_table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
 def index_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
     header = ["case", "algorithm", "runs", "c*", "best", "mean ± std", "worst", "E_O %", "E_T %", "E_R %",
               "success %", "arrival %", "found (median [IQR])", "converged (median [IQR])"]
+    setting = _has_setting(rows)
+    if setting:
+        header.insert(1, "setting")
     body = []
     for r in rows:
-        body.append([r["case"], r["algorithm"].upper(), r["runs"], _fmt(r["optimal_length"], 4),
+        body.append([r["case"], *([r["setting"]] if setting else []), r["algorithm"].upper(), r["runs"],
+                     _fmt(r["optimal_length"], 4),
                      _fmt(r["best_length"], 4), f"{_fmt(r['mean_length'], 4)} ± {_fmt(r['std_length'], 4)}",
                      _fmt(r["worst_length"], 4), r["best_pct"], _fmt(r["timing_pct"], 4), r["robustness_pct"],
                      _fmt(r["success_rate"], 0), _fmt(r["arrival_rate"], 1), _iqr(r, "found"), _iqr(r, "convergence")])

@@ -1,0 +1,391 @@
+"""Campaigns: cases x algorithms x parameter settings x seeds, described in a TOML file.
+
+This module reads and checks the description and says what is left to run; ``campaign_run``
+runs it (local threads or a Dask cluster) into an append-only ``runs.jsonl`` (``runlog``).
+
+A run is named by its key (case id, algorithm, setting name, seed); since a run depends only on
+what the key names (``plan_many`` guarantees it), the key is all that resume needs to know.
+"""
+
+from __future__ import annotations
+
+import itertools
+import os
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Dict, Iterable, Iterator, List, Mapping, Sequence, Set, Tuple
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+from .experiment import Case
+from .grid import Grid, PathLike
+from .paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES
+from .planning import ALGORITHMS, PRESETS, ParamValue, resolve_params
+from .scenarios import read_scenarios
+
+RunKey = Tuple[str, str, str, int]  # case id, algorithm, setting name, seed
+KEY_FIELDS: Tuple[str, ...] = ("case", "algorithm", "setting", "seed")
+
+TOP_KEYS = {"name", "description", "algorithms", "preset", "seeds", "chunk", "params", "setting", "grid",
+            "case", "scen"}
+CASE_KEYS = {"id", "map", "start", "goal", "rule", "description"}
+SCEN_KEYS = {"id", "scen", "map", "rule", "bucket", "first", "count"}
+
+
+@dataclass(frozen=True)
+class Setting:
+    """A named parameter setting: a preset and the parameters set over it."""
+
+    name: str
+    preset: str
+    params: Mapping[str, ParamValue]
+
+    def resolved(self) -> Dict[str, ParamValue]:
+        """Every parameter value a run of this setting uses."""
+        return resolve_params(self.preset, **self.params)
+
+
+@dataclass(frozen=True)
+class Task:
+    """One unit of work: a chunk of seeds of one case, algorithm and setting."""
+
+    case: Case
+    algorithm: str
+    setting: Setting
+    seeds: Tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class Campaign:
+    path: Path
+    name: str
+    description: str
+    cases: Tuple[Case, ...]
+    algorithms: Tuple[str, ...]
+    settings: Tuple[Setting, ...]
+    seeds: Tuple[int, ...]
+    chunk: int
+    grids: Mapping[str, Grid]  # by case id (cases on one map share the object)
+
+    @property
+    def runs(self) -> int:
+        return len(self.cases) * len(self.algorithms) * len(self.settings) * len(self.seeds)
+
+    def keys(self) -> Iterator[RunKey]:
+        for c, a, s, seed in itertools.product(self.cases, self.algorithms, self.settings, self.seeds):
+            yield (c.id, a, s.name, seed)
+
+    def order(self) -> Dict[Tuple[str, str, str], int]:
+        """(case, setting, algorithm) -> its place in the file: tables follow the TOML's order."""
+        combos = itertools.product(self.cases, self.settings, self.algorithms)
+        return {(c.id, s.name, a): i for i, (c, s, a) in enumerate(combos)}
+
+    def tasks(self, done: Set[RunKey]) -> List[Task]:
+        """The runs not in ``done``, in chunks of ``chunk`` seeds. Chunk-major order: an
+        interrupted campaign holds the first seeds of every case, algorithm and setting."""
+        by_combo = []
+        for c, s, a in itertools.product(self.cases, self.settings, self.algorithms):
+            todo = [seed for seed in self.seeds if (c.id, a, s.name, seed) not in done]
+            by_combo.append([Task(c, a, s, tuple(todo[i:i + self.chunk])) for i in range(0, len(todo), self.chunk)])
+        return [t for row in itertools.zip_longest(*by_combo) for t in row if t is not None]
+
+
+def run_key(record: Mapping[str, Any]) -> RunKey:
+    return (record["case"], record["algorithm"], record["setting"], int(record["seed"]))
+
+
+class _Where:
+    """Error messages that name the file and the key."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+
+    def error(self, where: str, message: str) -> ValueError:
+        return ValueError(f"{self.path}: {where}: {message}" if where else f"{self.path}: {message}")
+
+
+def load_campaign(path: PathLike) -> Campaign:
+    """Read and check a campaign file: every map, start, goal, algorithm and parameter value is
+    checked here, before anything runs. Errors name the file and the key."""
+    p = Path(path)
+    try:
+        doc = tomllib.loads(p.read_text())
+    except FileNotFoundError:
+        raise FileNotFoundError(f"no such file: {p}") from None
+    except tomllib.TOMLDecodeError as e:
+        raise ValueError(f"{p}: {e}") from None
+    w = _Where(p)
+    _no_unknown(w, "", doc, TOP_KEYS)
+    preset = doc.get("preset", "default")
+    if preset not in PRESETS:
+        raise w.error("preset", f"unknown preset {preset!r} (known: {', '.join(PRESETS)})")
+    algorithms = _algorithms(w, doc.get("algorithms", list(ALGORITHMS)))
+    settings = _settings(w, doc, preset)
+    cases, grids = _cases(w, doc)
+    chunk = doc.get("chunk", 10)
+    if isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1:
+        raise w.error("chunk", f"expected a whole number of seeds per task, at least 1, got {chunk!r}")
+    return Campaign(path=p, name=str(doc.get("name", p.stem)), description=str(doc.get("description", "")),
+                    cases=tuple(cases), algorithms=tuple(algorithms), settings=tuple(settings),
+                    seeds=_seeds(w, doc.get("seeds", 100)), chunk=chunk, grids=grids)
+
+
+def _no_unknown(w: _Where, where: str, table: Mapping[str, Any], known: Set[str]) -> None:
+    unknown = sorted(set(table) - known)
+    if unknown:
+        raise w.error(where, f"unknown key {unknown[0]!r} (known: {', '.join(sorted(known))})")
+
+
+def _algorithms(w: _Where, value: Any) -> List[str]:
+    if isinstance(value, str):
+        value = [value]
+    if not isinstance(value, list) or not value:
+        raise w.error("algorithms", f"expected a list of algorithms, got {value!r}")
+    for a in value:
+        if a not in ALGORITHMS:
+            raise w.error("algorithms", f"unknown algorithm {a!r} (expected one of: {', '.join(ALGORITHMS)})")
+    if len(set(value)) != len(value):
+        raise w.error("algorithms", "an algorithm is listed twice")
+    return list(value)
+
+
+def _seeds(w: _Where, value: Any) -> Tuple[int, ...]:
+    """``seeds = 100`` (0..99), ``seeds = {first = 100, count = 50}`` or a list of seeds."""
+    if isinstance(value, dict):
+        _no_unknown(w, "seeds", value, {"first", "count"})
+        first, count = value.get("first", 0), value.get("count")
+        if not all(isinstance(v, int) and not isinstance(v, bool) for v in (first, count)):
+            raise w.error("seeds", "expected {first = N, count = M} with whole numbers")
+        seeds = list(range(first, first + count))
+    elif isinstance(value, int) and not isinstance(value, bool):
+        seeds = list(range(value))
+    elif isinstance(value, list) and all(isinstance(v, int) and not isinstance(v, bool) for v in value):
+        seeds = list(value)
+    else:
+        raise w.error("seeds", f"expected a count, {{first, count}} or a list of seeds, got {value!r}")
+    if not seeds:
+        raise w.error("seeds", "no seeds")
+    if len(set(seeds)) != len(seeds):
+        raise w.error("seeds", "a seed is listed twice")
+    if not all(0 <= s < 2**64 for s in seeds):
+        raise w.error("seeds", "seeds must lie in [0, 2**64)")
+    return tuple(seeds)
+
+
+def _checked_setting(w: _Where, where: str, name: str, preset: str, params: Dict[str, Any]) -> Setting:
+    if preset not in PRESETS:
+        raise w.error(where, f"unknown preset {preset!r} (known: {', '.join(PRESETS)})")
+    s = Setting(name, preset, params)
+    try:
+        s.resolved()  # the C++ parameter table names an unknown parameter or a value out of range
+    except (ValueError, TypeError) as e:
+        raise w.error(where, str(e)) from None
+    return s
+
+
+def _settings(w: _Where, doc: Mapping[str, Any], preset: str) -> List[Setting]:
+    """``[[setting]]`` tables (a name, an optional preset, parameters) or a ``[grid]`` of
+    parameter lists, expanded; ``[params]`` applies under every setting."""
+    common = doc.get("params", {})
+    if not isinstance(common, dict):
+        raise w.error("params", "expected a table of parameters")
+    if "setting" in doc and "grid" in doc:
+        raise w.error("", "give [[setting]] tables or a [grid], not both")
+    settings: List[Setting] = []
+    if "grid" in doc:
+        grid = doc["grid"]
+        if not isinstance(grid, dict) or not grid:
+            raise w.error("grid", "expected a table of parameter = [values]")
+        names = list(grid)
+        values = [v if isinstance(v, list) else [v] for v in grid.values()]
+        for n, v in zip(names, values):
+            if not v:
+                raise w.error(f"grid.{n}", "no values")
+        for combo in itertools.product(*values):
+            name = ",".join(f"{n}={v}" for n, v in zip(names, combo))
+            settings.append(_checked_setting(w, f"grid ({name})", name, preset, {**common, **dict(zip(names, combo))}))
+    elif "setting" in doc:
+        tables = doc["setting"]
+        if not isinstance(tables, list):
+            raise w.error("setting", "expected [[setting]] tables")
+        for i, t in enumerate(tables, 1):
+            name = t.get("name")
+            if not isinstance(name, str) or not name:
+                raise w.error(f"setting {i}", "needs a name")
+            params = {k: v for k, v in t.items() if k not in ("name", "preset")}
+            settings.append(_checked_setting(w, f"setting {name!r}", name, str(t.get("preset", preset)),
+                                             {**common, **params}))
+    else:
+        settings.append(_checked_setting(w, "params", "default", preset, dict(common)))
+    names = [s.name for s in settings]
+    if len(set(names)) != len(names):
+        raise w.error("setting", f"two settings are named {next(n for n in names if names.count(n) > 1)!r}")
+    return settings
+
+
+def _rule(w: _Where, where: str, table: Mapping[str, Any], default: str) -> str:
+    rule = table.get("rule", default)
+    if rule not in DIAGONAL_RULES:
+        raise w.error(f"{where}.rule", f"unknown rule {rule!r} (known: {', '.join(DIAGONAL_RULES)})")
+    return str(rule)
+
+
+def _near(base: Path, name: str) -> Path:
+    """A path named relative to the campaign file, without the ``..`` (records show it)."""
+    return Path(os.path.normpath(base / name))
+
+
+def _grid(w: _Where, where: str, path: Path, cache: Dict[Path, Grid]) -> Grid:
+    key = path.resolve()
+    if key not in cache:
+        try:
+            cache[key] = Grid.from_file(path)
+        except FileNotFoundError:
+            raise w.error(f"{where}.map", f"no such file: {path}") from None
+        except ValueError as e:
+            raise w.error(f"{where}.map", str(e)) from None
+    return cache[key]
+
+
+def _cell(w: _Where, where: str, grid: Grid, value: Any) -> int:
+    """A serial, or [x, y] with y = 0 the bottom row; on the map and free."""
+    try:
+        if isinstance(value, list) and len(value) == 2:
+            serial = grid.serial(*value)
+        elif isinstance(value, int) and not isinstance(value, bool):
+            serial = grid._check_serial(value)
+        else:
+            raise ValueError(f"expected a serial or [x, y], got {value!r}")
+    except (ValueError, TypeError) as e:
+        raise w.error(where, str(e)) from None
+    if not grid.is_free(serial):
+        raise w.error(where, f"cell {serial} is an obstacle")
+    return serial
+
+
+def _cases(w: _Where, doc: Mapping[str, Any]) -> Tuple[List[Case], Dict[str, Grid]]:
+    base = w.path.parent
+    cache: Dict[Path, Grid] = {}
+    cases: List[Case] = []
+    grids: Dict[str, Grid] = {}
+    for i, t in enumerate(doc.get("case", []), 1):
+        where = f"case {t.get('id', i)!r}" if "id" in t else f"case {i}"
+        _no_unknown(w, where, t, CASE_KEYS)
+        for k in ("id", "map", "start", "goal"):
+            if k not in t:
+                raise w.error(where, f"has no {k!r}")
+        map_path = _near(base, t["map"])
+        grid = _grid(w, where, map_path, cache)
+        case = Case(id=str(t["id"]), map=map_path, start=_cell(w, f"{where}.start", grid, t["start"]),
+                    goal=_cell(w, f"{where}.goal", grid, t["goal"]),
+                    diagonal=_rule(w, where, t, DEFAULT_DIAGONAL_RULE), description=str(t.get("description", "")))
+        cases.append(case)
+        grids[case.id] = grid
+    for i, t in enumerate(doc.get("scen", []), 1):
+        for case, grid in _scen_cases(w, f"scen {i}", t, base, cache):
+            cases.append(case)
+            grids[case.id] = grid
+    if not cases:
+        raise w.error("", "no cases: give [[case]] or [[scen]] tables")
+    ids = [c.id for c in cases]
+    if len(set(ids)) != len(ids):
+        raise w.error("case", f"two cases have the id {next(i for i in ids if ids.count(i) > 1)!r}")
+    return cases, grids
+
+
+def _scen_cases(w: _Where, where: str, t: Mapping[str, Any], base: Path,
+                cache: Dict[Path, Grid]) -> Iterator[Tuple[Case, Grid]]:
+    """A selection of a Moving AI ``.scen`` file: the scenarios of ``bucket`` (all when not
+    given), then ``count`` of them from the ``first`` (0-based, within the selection). Case ids
+    are ``ID_N`` with N the scenario's 0-based place in the file, whatever the selection."""
+    _no_unknown(w, where, t, SCEN_KEYS)
+    if "scen" not in t:
+        raise w.error(where, "has no 'scen'")
+    scen_path = _near(base, t["scen"])
+    try:
+        scenarios = read_scenarios(scen_path)
+    except FileNotFoundError:
+        raise w.error(f"{where}.scen", f"no such file: {scen_path}") from None
+    except ValueError as e:
+        raise w.error(f"{where}.scen", str(e)) from None
+    numbered = list(enumerate(scenarios))
+    if "bucket" in t:
+        numbered = [(n, s) for n, s in numbered if s.bucket == t["bucket"]]
+    first, count = t.get("first", 0), t.get("count", len(numbered))
+    for k, v in (("first", first), ("count", count)):
+        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+            raise w.error(f"{where}.{k}", f"expected a whole number >= 0, got {v!r}")
+    numbered = numbered[first:first + count]
+    if not numbered:
+        raise w.error(where, f"selects no scenario of {scen_path}")
+    prefix = str(t.get("id", scen_path.name.split(".")[0]))
+    rule = _rule(w, where, t, "only_when_no_obstacle")  # Moving AI's optima forbid corner cutting
+    for n, s in numbered:
+        map_path = _near(base, t["map"]) if "map" in t else scen_path.parent / Path(s.map).name
+        grid = _grid(w, where, map_path, cache)
+        if (grid.width, grid.height) != (s.map_width, s.map_height):
+            raise w.error(where, f"scenario {n} is for a {s.map_width} x {s.map_height} map, "
+                                 f"{map_path} is {grid.width} x {grid.height}")
+        sid = f"{prefix}_{n}"
+        try:
+            start, goal = s.start_serial(grid), s.goal_serial(grid)
+        except ValueError as e:
+            raise w.error(f"{where} scenario {n}", str(e)) from None
+        for what, serial in (("start", start), ("goal", goal)):
+            if not grid.is_free(serial):
+                raise w.error(f"{where} scenario {n}", f"{what} cell {serial} is an obstacle")
+        yield Case(id=sid, map=map_path, start=start, goal=goal, diagonal=rule,
+                   description=f"{scen_path.name} line {s.line} (bucket {s.bucket}, optimum {s.optimal_length:g})"), grid
+
+
+def check_records(campaign: Campaign, records: Iterable[Mapping[str, Any]], where: str) -> None:
+    """Finished runs (from ``where``) must be runs of this campaign: the same case, rule, preset
+    and parameter values under their key. A campaign whose file changed under the same names
+    would otherwise mix two experiments in one record."""
+    cases = {c.id: c for c in campaign.cases}
+    settings = {s.name: (s.preset, s.resolved()) for s in campaign.settings}
+    keys = set(campaign.keys())
+    for r in records:
+        key = run_key(r)
+        if key not in keys:
+            raise ValueError(f"{where} holds run {_key_text(key)}, which this campaign does not have; "
+                             "use another --out for a different campaign")
+        case, (preset, params) = cases[key[0]], settings[key[2]]
+        expected: Dict[str, Any] = {"start": case.start, "goal": case.goal, "diagonal": case.diagonal,
+                                    "preset": preset, **{f"param_{k}": v for k, v in params.items()}}
+        for k, v in expected.items():
+            if r.get(k) != v:  # 5 == 5.0: TOML's int for a float parameter is the same value
+                raise ValueError(f"{where}: run {_key_text(key)} has {k} = {r.get(k)!r}, the campaign now "
+                                 f"gives {v!r}; use another --out for a different campaign")
+
+
+def _key_text(key: RunKey) -> str:
+    return f"(case {key[0]!r}, {key[1]}, setting {key[2]!r}, seed {key[3]})"
+
+
+def describe(campaign: Campaign) -> List[str]:
+    """What the campaign holds, a line per part (for --check and the summary)."""
+    lines = [f"campaign {campaign.name!r} ({campaign.path}): {campaign.runs} runs"]
+    lines.append(f"  cases ({len(campaign.cases)}): " + ", ".join(c.id for c in campaign.cases[:12])
+                 + (", ..." if len(campaign.cases) > 12 else ""))
+    lines.append(f"  algorithms: {', '.join(campaign.algorithms)}")
+    for s in campaign.settings:
+        over = ", ".join(f"{k}={v}" for k, v in s.params.items())
+        lines.append(f"  setting {s.name!r}: preset {s.preset}" + (f", {over}" if over else ""))
+    seeds = campaign.seeds
+    contiguous = list(seeds) == list(range(seeds[0], seeds[0] + len(seeds)))
+    lines.append(f"  seeds: {len(seeds)} (" + (f"{seeds[0]}..{seeds[-1]}" if contiguous else "listed")
+                 + f"), {campaign.chunk} per task")
+    return lines
+
+
+def sort_records(campaign: Campaign, records: Sequence[Mapping[str, Any]]) -> List[Mapping[str, Any]]:
+    """Records in the campaign's order (case, setting, algorithm as in the file; then seed):
+    the file holds them in the order they finished."""
+    order = campaign.order()
+    return sorted(records, key=lambda r: (order.get((r["case"], r["setting"], r["algorithm"]), -1), r["seed"]))
+
