@@ -140,7 +140,7 @@ def _run_dask(campaign: Campaign, tasks: Sequence[Task], address: str, consume: 
                 grids[id(g)] = client.submit(_grid, g, pure=False)
         futures = [client.submit(run_chunk, grids[id(campaign.grids[t.case.id])], t, campaign.name, pure=False)
                    for t in tasks]
-        pending = as_completed(futures, with_results=True)
+        pending = as_completed(futures, with_results=True, loop=client.loop)
         del futures  # as_completed holds each future until it is done; then its result can go
         try:
             for _, records in pending:

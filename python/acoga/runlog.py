@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
-from typing import Any, Callable, Dict, Hashable, Iterable, List, Mapping
+from typing import Any, Callable, Dict, Generic, Hashable, Iterable, List, Mapping, TypeVar
 
 try:
     import fcntl
@@ -20,11 +20,14 @@ except ImportError:  # pragma: no cover - not POSIX: no lock, one writer is then
     fcntl = None  # type: ignore[assignment]
 
 
-class RunLog:
+K = TypeVar("K", bound=Hashable)
+
+
+class RunLog(Generic[K]):
     """``runs.jsonl`` opened for resuming: ``records`` holds the finished runs read back;
     ``append`` adds more. ``key`` names a run; a key found twice is an error."""
 
-    def __init__(self, path: Path, key: Callable[[Mapping[str, Any]], Hashable]) -> None:
+    def __init__(self, path: Path, key: Callable[[Mapping[str, Any]], K]) -> None:
         self.path = Path(path)
         self._key = key
         self._f = open(self.path, "a+b")
@@ -50,7 +53,7 @@ class RunLog:
             self._sync()
             self.dropped_tail = len(data) - end
         records: List[Dict[str, Any]] = []
-        seen: Dict[Hashable, int] = {}
+        seen: Dict[K, int] = {}
         for n, line in enumerate(data[:end].splitlines(), 1):
             if not line.strip():
                 continue
@@ -90,7 +93,7 @@ class RunLog:
     def close(self) -> None:
         self._f.close()  # closing releases the lock
 
-    def __enter__(self) -> "RunLog":
+    def __enter__(self) -> "RunLog[K]":
         return self
 
     def __exit__(self, *exc: object) -> None:
