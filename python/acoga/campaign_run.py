@@ -143,7 +143,11 @@ def _run_dask(campaign: Campaign, tasks: Sequence[Task], address: str, consume: 
         pending = as_completed(futures, with_results=True, loop=client.loop)
         del futures  # as_completed holds each future until it is done; then its result can go
         try:
-            for _, records in pending:
+            for future, records in pending:
+                if future.status != "finished":  # cancelled: the scheduler is gone (records is its error)
+                    why = " ".join(str(records).split())  # one line: Dask's message has several
+                    raise RuntimeError(f"lost the Dask cluster {address} ({type(records).__name__}: {why}); "
+                                       "the runs written so far are kept: the same command resumes")
                 consume(records)
         except KilledWorker as e:
             raise RuntimeError(f"a task killed a Dask worker each time it ran and was given up ({e})") from None

@@ -53,6 +53,11 @@ def lines(path: Path) -> list:
     return [json.loads(s) for s in path.read_text().splitlines()] if path.exists() else []
 
 
+def written(path: Path) -> int:
+    """Lines in a file being written, a partial last one included (not parsed: it may be cut)."""
+    return len(path.read_bytes().splitlines()) if path.exists() else 0
+
+
 def key(r: dict) -> tuple:
     return (r["case"], r["algorithm"], r["setting"], r["seed"])
 

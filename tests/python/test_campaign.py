@@ -16,7 +16,7 @@ from acoga.campaign_summary import write_summary
 from acoga.experiment import index_rows, read_jsonl
 from acoga.runlog import RunLog
 
-from campaign_util import MAPS, assert_same_runs, by_key, key, lines, write_campaign
+from campaign_util import MAPS, assert_same_runs, by_key, key, lines, write_campaign, written
 from conftest import REPO
 
 
@@ -154,16 +154,12 @@ def test_interrupted_and_killed_campaigns_resume_exactly_once(tmp_path):
     command = [sys.executable, "-m", "acoga", "campaign", str(toml), "--out", str(out), "--workers", "1",
                "--no-plots", "--no-progress"]
 
-    def written():  # lines, a partial last one included
-        path = out / "runs.jsonl"
-        return len(path.read_bytes().splitlines()) if path.exists() else 0
-
     seen = 0
     for sig in (signal.SIGINT, signal.SIGKILL):
         p = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
             deadline = time.monotonic() + 60
-            while written() < seen + 30:
+            while written(out / "runs.jsonl") < seen + 30:
                 assert p.poll() is None, "the campaign ended before it could be interrupted"
                 assert time.monotonic() < deadline, "no runs written in time"
                 time.sleep(0.01)
@@ -175,7 +171,7 @@ def test_interrupted_and_killed_campaigns_resume_exactly_once(tmp_path):
             assert p.returncode == 130 and "the same command resumes" in err, err
         else:
             assert p.returncode == -signal.SIGKILL
-        now = written()
+        now = written(out / "runs.jsonl")
         assert seen < now < c.runs, "not stopped mid-way"
         seen = now
     done = acoga_cli(*command[3:])

@@ -5,13 +5,16 @@ worker is killed mid-campaign."""
 import logging
 import os
 import signal
+import subprocess
+import sys
+import time
 
 import pytest
 
 from acoga.campaign import load_campaign
 from acoga.campaign_run import run_campaign
 
-from campaign_util import assert_same_runs, lines, write_campaign
+from campaign_util import assert_same_runs, lines, write_campaign, written
 
 distributed = pytest.importorskip("distributed", reason="the [dask] extra is not installed")
 
@@ -78,3 +81,27 @@ def test_a_killed_worker_loses_no_run_and_duplicates_none(tmp_path, cluster):
     taken_back = client.run_on_scheduler(lambda dask_scheduler: {
         str(e[0]) for e in dask_scheduler.transition_log if e[1] == "processing" and e[2] == "released"})
     assert running & taken_back, "the killed worker was running none of the campaign's tasks"
+
+
+def test_an_interrupted_cluster_campaign_resumes_exactly_once(tmp_path, cluster):
+    """Ctrl-C stops `acoga campaign --scheduler` mid-way; the same command finishes it."""
+    toml = write_campaign(tmp_path / "c", seeds=12, chunk=2, params="iterations = 50\n")
+    c = load_campaign(toml)
+    run_campaign(c, tmp_path / "local", workers=2, progress=False)
+    out = tmp_path / "dask"
+    command = [sys.executable, "-m", "acoga", "campaign", str(toml), "--out", str(out), "--no-plots",
+               "--no-progress", "--scheduler", cluster[0].scheduler_address]
+    p = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        while written(out / "runs.jsonl") < 40:
+            assert p.poll() is None, "the campaign ended before it could be interrupted"
+            time.sleep(0.01)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=60)
+    finally:
+        p.kill()
+    assert p.returncode == 130 and "the same command resumes" in err, err
+    assert 40 <= written(out / "runs.jsonl") < c.runs
+    done = subprocess.run(command, capture_output=True, text=True, timeout=90)
+    assert done.returncode == 0, done.stderr
+    assert_same_runs(lines(out / "runs.jsonl"), lines(tmp_path / "local" / "runs.jsonl"))
