@@ -64,10 +64,10 @@ def test_a_killed_worker_loses_no_run_and_duplicates_none(tmp_path, cluster):
     def kill_a_busy_worker(done, total):
         if killed:
             return
-        busy = [w for w, keys in client.processing().items() if keys and w in pids]
+        busy = [(w, {str(k) for k in keys}) for w, keys in client.processing().items() if keys and w in pids]
         if busy:
-            os.kill(pids[busy[0]], signal.SIGKILL)  # no goodbye to the scheduler: a lost machine
-            killed.append((busy[0], {str(k) for k in client.processing()[busy[0]]}))
+            os.kill(pids[busy[0][0]], signal.SIGKILL)  # no goodbye to the scheduler: a lost machine
+            killed.append(busy[0])
 
     stats = run_campaign(c, tmp_path / "dask", scheduler=local_cluster.scheduler_address, progress=False,
                          on_chunk=kill_a_busy_worker)
