@@ -64,6 +64,8 @@ def run_campaign(campaign: Campaign, out: Path, scheduler: Optional[str] = None,
     """Run what ``out/runs.jsonl`` does not hold yet: on ``workers`` local threads (default
     every core) or, given a ``scheduler`` address, on that Dask cluster. ``on_chunk(done,
     total)`` is called after each chunk is on disk."""
+    if scheduler:
+        _dask()  # fail before touching DIR
     out.mkdir(parents=True, exist_ok=True)
     threads = workers or os.cpu_count() or 1
     where = f"Dask cluster {scheduler}" if scheduler else f"{threads} local thread{'s' * (threads > 1)}"
@@ -123,12 +125,19 @@ def worker_version() -> str:
     return __version__
 
 
-def _run_dask(campaign: Campaign, tasks: Sequence[Task], address: str, consume: Consume) -> None:
+def _dask() -> Any:
+    """dask.distributed, imported only for a cluster: a single machine needs no Dask."""
     try:
-        from distributed import Client, as_completed
-        from distributed.scheduler import KilledWorker
+        import distributed
+        import distributed.scheduler
     except ImportError:
         raise ValueError("--scheduler needs dask.distributed: pip install 'acoga[dask]'") from None
+    return distributed
+
+
+def _run_dask(campaign: Campaign, tasks: Sequence[Task], address: str, consume: Consume) -> None:
+    distributed = _dask()
+    Client, as_completed, KilledWorker = distributed.Client, distributed.as_completed, distributed.scheduler.KilledWorker
     with Client(address, timeout="30s", set_as_default=False) as client:
         _check_workers(client, address)
         # Each map goes to the cluster once, as a task of its own rather than scattered data:

@@ -240,6 +240,15 @@ def test_a_single_machine_needs_no_dask(tmp_path):
     assert r.returncode == 0, r.stderr
 
 
+def test_without_the_dask_extra_a_scheduler_is_a_clear_error(tmp_path):
+    toml = write_campaign(tmp_path / "c", seeds=1)
+    code = ("import sys; sys.modules['distributed'] = None; from acoga.cli import main; "  # as if not installed
+            f"sys.exit(main(['campaign', {str(toml)!r}, '--out', {str(tmp_path / 'out')!r}, "
+            "'--scheduler', 'tcp://127.0.0.1:1', '--no-progress']))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "acoga: error: --scheduler needs dask.distributed: pip install 'acoga[dask]'" in r.stderr
+
+
 def test_the_smoke_campaign_is_valid(shared):
     c = load_campaign(REPO / "bench" / "campaigns" / "smoke.toml")
     assert c.algorithms == tuple(acoga.ALGORITHMS) and len(c.cases) >= 3 and len(c.settings) >= 2
