@@ -28,7 +28,6 @@ from .planning import ALGORITHMS, PRESETS, ParamValue, resolve_params
 from .scenarios import read_scenarios
 
 RunKey = Tuple[str, str, str, int]  # case id, algorithm, setting name, seed
-KEY_FIELDS: Tuple[str, ...] = ("case", "algorithm", "setting", "seed")
 
 TOP_KEYS = {"name", "description", "algorithms", "preset", "seeds", "chunk", "params", "setting", "grid",
             "case", "scen"}
@@ -140,6 +139,14 @@ def _no_unknown(w: _Where, where: str, table: Mapping[str, Any], known: Set[str]
         raise w.error(where, f"unknown key {unknown[0]!r} (known: {', '.join(sorted(known))})")
 
 
+def _tables(w: _Where, doc: Mapping[str, Any], name: str) -> List[Dict[str, Any]]:
+    """The ``[[name]]`` tables of the file."""
+    tables = doc.get(name, [])
+    if not isinstance(tables, list) or not all(isinstance(t, dict) for t in tables):
+        raise w.error(name, f"expected [[{name}]] tables")
+    return tables
+
+
 def _algorithms(w: _Where, value: Any) -> List[str]:
     if isinstance(value, str):
         value = [value]
@@ -209,15 +216,12 @@ def _settings(w: _Where, doc: Mapping[str, Any], preset: str) -> List[Setting]:
             name = ",".join(f"{n}={v}" for n, v in zip(names, combo))
             settings.append(_checked_setting(w, f"grid ({name})", name, preset, {**common, **dict(zip(names, combo))}))
     elif "setting" in doc:
-        tables = doc["setting"]
-        if not isinstance(tables, list):
-            raise w.error("setting", "expected [[setting]] tables")
-        for i, t in enumerate(tables, 1):
-            name = t.get("name")
-            if not isinstance(name, str) or not name:
+        for i, t in enumerate(_tables(w, doc, "setting"), 1):
+            label = t.get("name")
+            if not isinstance(label, str) or not label:
                 raise w.error(f"setting {i}", "needs a name")
             params = {k: v for k, v in t.items() if k not in ("name", "preset")}
-            settings.append(_checked_setting(w, f"setting {name!r}", name, str(t.get("preset", preset)),
+            settings.append(_checked_setting(w, f"setting {label!r}", label, str(t.get("preset", preset)),
                                              {**common, **params}))
     else:
         settings.append(_checked_setting(w, "params", "default", preset, dict(common)))
@@ -272,7 +276,7 @@ def _cases(w: _Where, doc: Mapping[str, Any]) -> Tuple[List[Case], Dict[str, Gri
     cache: Dict[Path, Grid] = {}
     cases: List[Case] = []
     grids: Dict[str, Grid] = {}
-    for i, t in enumerate(doc.get("case", []), 1):
+    for i, t in enumerate(_tables(w, doc, "case"), 1):
         where = f"case {t.get('id', i)!r}" if "id" in t else f"case {i}"
         _no_unknown(w, where, t, CASE_KEYS)
         for k in ("id", "map", "start", "goal"):
@@ -285,7 +289,7 @@ def _cases(w: _Where, doc: Mapping[str, Any]) -> Tuple[List[Case], Dict[str, Gri
                     diagonal=_rule(w, where, t, DEFAULT_DIAGONAL_RULE), description=str(t.get("description", "")))
         cases.append(case)
         grids[case.id] = grid
-    for i, t in enumerate(doc.get("scen", []), 1):
+    for i, t in enumerate(_tables(w, doc, "scen"), 1):
         for case, grid in _scen_cases(w, f"scen {i}", t, base, cache):
             cases.append(case)
             grids[case.id] = grid
