@@ -157,7 +157,8 @@ int run(const Options& o) {
             .add("optimal_length", r.optimal_length).add("gap", gap)
             .add("listed_optimal_length", c.listed_optimum.value_or(std::nan("")))
             .add("found_iteration", r.found_iteration).add("iterations", static_cast<long long>(r.history.size()))
-            .add("ga_generations", r.ga_generations).add("arrival_rate", arrival).add("seconds", r.seconds)
+            .add("ga_generations", r.ga_generations).add("arrival_rate", arrival)
+            .add("ant_steps", r.ant_steps).add("seconds", r.seconds)
             .add("valid", valid);
         if (o.history) rec.add_array("history_best", r.history.best).add_array("history_mean", r.history.mean)
                           .add_array("history_arrived", r.history.arrived);

@@ -20,7 +20,7 @@ Outcome construct(ops::Colony& colony, const Problem& problem, DeadEnd policy, s
   Rng rng(seed);
   Outcome r;
   r.construction = colony.construct(ops::TransitionRule{1, 0.2}, tau, eta, policy, rng,
-                                    [&](const std::vector<ops::Move>& moves) {
+                                    [&](const ops::StepMoves& moves) {
                                       ++r.steps;
                                       EXPECT_LE(moves.size(), std::size_t(colony.size()));
                                     });

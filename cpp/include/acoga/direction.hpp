@@ -15,6 +15,11 @@ inline constexpr std::array<int, 8> direction_dx = {1, 1, 0, -1, -1, -1, 0, 1};
 inline constexpr std::array<int, 8> direction_dy = {0, 1, 1, 1, 0, -1, -1, -1};
 inline constexpr std::array<double, 8> direction_cost = {1, sqrt2, 1, sqrt2, 1, sqrt2, 1, sqrt2};
 
+// Direction sets are bytes, bit d for direction d. GCC and Clang builtins (the library needs one
+// of them already for the random engine's 128-bit multiply): one instruction each.
+inline int lowest_direction(unsigned set) noexcept { return __builtin_ctz(set); }  // set != 0
+inline int direction_count_in(unsigned set) noexcept { return __builtin_popcount(set); }
+
 inline constexpr bool is_diagonal(int d) noexcept { return (d & 1) != 0; }
 inline constexpr int opposite(int d) noexcept { return (d + 4) & 7; }
 

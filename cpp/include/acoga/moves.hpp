@@ -43,7 +43,17 @@ class MoveTable {
   bool allows(Cell c, int d) const noexcept { return (mask(c) >> d) & 1u; }
   // Only meaningful when allows(c, d).
   Cell neighbor(Cell c, int d) const noexcept { return c + offset_[d]; }
+  const Cell* offsets() const noexcept { return offset_.data(); }  // neighbor(c, d) = c + offsets()[d]
   int degree(Cell c) const noexcept { return popcount(mask(c)); }
+
+  // The direction of the legal move from a to b, which must exist: cheaper than
+  // direction_between (no division), for the inner loops that know the move was made.
+  int direction_to(Cell a, Cell b) const noexcept {
+    const Cell delta = b - a;
+    for (unsigned m = mask(a); m; m &= m - 1)
+      if (offset_[lowest_direction(m)] == delta) return lowest_direction(m);
+    return -1;
+  }
 
   // The direction leading from a to b when that is a legal move, else -1.
   int direction_between(Cell a, Cell b) const noexcept {
@@ -52,11 +62,7 @@ class MoveTable {
     return (d >= 0 && allows(a, d)) ? d : -1;
   }
 
-  static int popcount(std::uint8_t m) noexcept {
-    int n = 0;
-    for (; m; m = static_cast<std::uint8_t>(m & (m - 1))) ++n;
-    return n;
-  }
+  static int popcount(std::uint8_t m) noexcept { return direction_count_in(m); }
 
  private:
   DiagonalRule rule_;

@@ -59,6 +59,7 @@ struct RunResult {
   int found_iteration = 0;  // 1-based history index where `length` was first reached; 0 if none
   int ga_generations = 0;   // GA phase length inside the history (GA-ACA; GA: all of it)
   int ants = 0;             // ants (or individuals) per iteration, for arrival rates
+  long long ant_steps = 0;  // steps the ants took over the run (moves, backtracks, drops); 0 for the GA
   double seconds = 0;       // wall time of the run
   std::uint64_t seed = 0;
   DiagonalRule rule = default_diagonal_rule;

@@ -33,7 +33,8 @@ struct AntColony {
   // Runs p.iterations iterations on `tau`, recording each as a history row of the ACA phase.
   void iterate(const Problem& problem, const Params& p, Rng& rng, ops::PheromoneField& tau, Recorder& rec) const {
     const ops::TransitionRule rule{p.alpha, p.q0};
-    const Eigen::VectorXd eta_beta = ops::heuristic_weights(problem, p.C, p.beta);
+    // beta = 0 makes every heuristic weight 1: the rule then skips the heuristic altogether.
+    const Eigen::VectorXd eta_beta = p.beta == 0 ? Eigen::VectorXd() : ops::heuristic_weights(problem, p.C, p.beta);
     ops::Colony colony(problem, p.ants);
     const ops::PheromoneUpdate update = ops::make_pheromone_update(p);
     Path best;
@@ -41,7 +42,8 @@ struct AntColony {
         [&](const auto& u) {
           for (int it = 0; it < p.iterations; ++it) {
             const ops::Construction c = colony.construct(
-                rule, tau, eta_beta, p.dead_end, rng, [&](const std::vector<ops::Move>& step) { u.after_step(tau, step); });
+                rule, tau, eta_beta, p.dead_end, rng, [&](const ops::StepMoves& step) { u.after_step(tau, step); });
+            rec.count_steps(c.steps);
             double best_length = c.best_length;
             if (c.best >= 0) best = colony.ant(c.best).path;
             improve(problem, colony, c, best, best_length, rng);

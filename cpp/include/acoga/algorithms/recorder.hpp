@@ -32,6 +32,8 @@ class Recorder {
     h.phase.push_back(static_cast<std::uint8_t>(phase));
   }
 
+  void count_steps(long long steps) noexcept { r_.ant_steps += steps; }
+
   double best_length() const noexcept { return r_.length; }
   const Path& best_path() const noexcept { return r_.path; }
 

@@ -21,10 +21,11 @@ namespace acoga::ops {
 
 struct Ant {
   Path path;
-  double length = 0;     // orthogonal + diagonal * sqrt 2, exact for equal move counts
-  int orthogonal = 0, diagonal = 0;
+  VisitedSet::Bit at = 0;  // path.back() as a position in `tabu`
+  int diagonal = 0;        // diagonal moves on the path (the others are orthogonal)
   bool arrived = false;
   bool active = false;
+  double length = 0;  // orthogonal + diagonal * sqrt 2, exact for equal move counts
   VisitedSet tabu;
 };
 
@@ -34,6 +35,7 @@ struct Construction {
   int best = -1;             // the shortest of them (the first on ties)
   double best_length = std::numeric_limits<double>::infinity();
   double mean_length = std::numeric_limits<double>::quiet_NaN();
+  long long steps = 0;       // ant steps taken: moves, backtracks and drops
 };
 
 struct Move {
@@ -41,76 +43,104 @@ struct Move {
   int direction;
 };
 
+// The moves of one synchronous step, in ant order, as after_step sees them.
+struct StepMoves {
+  const Move* first;
+  std::size_t count;
+  const Move* begin() const noexcept { return first; }
+  const Move* end() const noexcept { return first + count; }
+  std::size_t size() const noexcept { return count; }
+  bool empty() const noexcept { return count == 0; }
+};
+
 class Colony {
  public:
   Colony(const Problem& problem, int ants) : problem_(&problem) {
     ants_.resize(static_cast<std::size_t>(ants));
-    for (auto& a : ants_) a.tabu = VisitedSet(problem.grid().size());
-    step_moves_.reserve(static_cast<std::size_t>(ants));
+    for (auto& a : ants_) a.tabu = VisitedSet(problem.grid().size(), problem.grid().width());
+    step_moves_.resize(static_cast<std::size_t>(ants));
+    active_.reserve(static_cast<std::size_t>(ants));
   }
 
   int size() const noexcept { return static_cast<int>(ants_.size()); }
   const Ant& ant(int k) const noexcept { return ants_[static_cast<std::size_t>(k)]; }
 
-  // `after_step(const std::vector<Move>&)` runs after every synchronous step.
+  // `after_step(const StepMoves&)` runs after every synchronous step. Ants take their
+  // turns in ant order within a step, so a seed fixes every draw.
   template <class AfterStep>
   Construction construct(const TransitionRule& rule, const PheromoneField& tau, const Eigen::VectorXd& eta_beta,
                          DeadEnd dead_end, Rng& rng, AfterStep&& after_step) {
     const MoveTable& moves = problem_->moves();
     const Cell start = problem_->start(), goal = problem_->goal();
-    for (auto& a : ants_) {
+    active_.clear();
+    for (Ant& a : ants_) {
       a.tabu.clear();
       a.path.clear();
       a.path.push_back(start);
-      a.tabu.insert(start);
+      a.at = a.tabu.bit_of(start);
+      a.tabu.insert_new(a.at);
       a.length = 0;
-      a.orthogonal = a.diagonal = 0;
+      a.diagonal = 0;
       a.arrived = start == goal;
       a.active = !a.arrived;
+      if (a.active) active_.push_back(&a);
     }
-    int active = start == goal ? 0 : size();
-    while (active > 0) {
-      step_moves_.clear();
-      for (auto& a : ants_) {
-        if (!a.active) continue;
-        const Cell here = a.path.back();
-        std::uint8_t candidates = moves.mask(here);
-        for (std::uint8_t m = candidates; m; m = static_cast<std::uint8_t>(m & (m - 1))) {
-          const int d = TransitionRule::lowest_bit(m);
-          if (a.tabu.contains(moves.neighbor(here, d))) candidates = static_cast<std::uint8_t>(candidates & ~(1u << d));
-        }
-        const int d = rule(here, candidates, tau, moves, eta_beta, rng);
-        if (d < 0) {
-          if (dead_end == DeadEnd::backtrack && a.path.size() > 1) {
-            a.path.pop_back();  // the dead end stays tabu, so it is not entered again
-            const int back = moves.direction_between(a.path.back(), here);
-            (is_diagonal(back) ? a.diagonal : a.orthogonal) -= 1;
-          } else {
-            a.active = false;
-            --active;
+    // Only the ants still walking are visited: on large maps a few long walks outlast the rest
+    // by far, and the finished ones must cost nothing. The engine is copied in and out so that
+    // its state can live in registers through the loop.
+    Rng local = rng;
+    const long long steps = rule.bind(tau, moves, eta_beta, [&](const auto& choose) {
+      long long n = 0;
+      while (!active_.empty()) {
+        n += static_cast<long long>(active_.size());
+        Move* out = step_moves_.data();  // one slot an ant, so no capacity checks
+        Ant** still = active_.data();
+        for (Ant* const a : active_) {
+          const Cell here = a->path.back();
+          const int d = choose(here, moves.mask(here) & ~a->tabu.around(a->at), local);
+          if (d < 0) {
+            if (dead_end == DeadEnd::backtrack && a->path.size() > 1) {
+              a->path.pop_back();  // the dead end stays tabu, so it is not entered again
+              const int back = moves.direction_to(a->path.back(), here);
+              a->diagonal -= back & 1;
+              a->at = a->tabu.step(a->at, opposite(back));
+              *still++ = a;
+            } else {
+              a->active = false;
+            }
+            continue;
           }
-          continue;
+          const Cell next = moves.neighbor(here, d);
+          a->path.push_back(next);
+          a->at = a->tabu.step(a->at, d);
+          a->tabu.insert_new(a->at);
+          a->diagonal += d & 1;
+          out->cell = here;  // two stores; building the pair in a register costs four
+          out->direction = d;
+          ++out;
+          if (next == goal) {
+            a->length = double(a->path.size() - 1 - static_cast<std::size_t>(a->diagonal)) + a->diagonal * sqrt2;
+            a->arrived = true;
+            a->active = false;
+          } else {
+            *still++ = a;
+          }
         }
-        const Cell next = moves.neighbor(here, d);
-        a.path.push_back(next);
-        a.tabu.insert(next);
-        (is_diagonal(d) ? a.diagonal : a.orthogonal) += 1;
-        step_moves_.push_back({here, d});
-        if (next == goal) {
-          a.length = a.orthogonal + a.diagonal * sqrt2;
-          a.arrived = true;
-          a.active = false;
-          --active;
-        }
+        active_.resize(static_cast<std::size_t>(still - active_.data()));
+        const StepMoves made{step_moves_.data(), static_cast<std::size_t>(out - step_moves_.data())};
+        if (!made.empty()) after_step(made);
       }
-      if (!step_moves_.empty()) after_step(step_moves_);
-    }
-    return summarize();
+      return n;
+    });
+    rng = local;
+    return summarize(steps);
   }
 
  private:
-  Construction summarize() const {
+  Construction summarize(long long steps) const {
     Construction c;
+    c.steps = steps;
+    c.arrived.reserve(ants_.size());
     double total = 0;
     for (int k = 0; k < size(); ++k) {
       const Ant& a = ant(k);
@@ -126,6 +156,7 @@ class Colony {
   const Problem* problem_;
   std::vector<Ant> ants_;
   std::vector<Move> step_moves_;
+  std::vector<Ant*> active_;  // the ants still walking, in ant order
 };
 
 }  // namespace acoga::ops

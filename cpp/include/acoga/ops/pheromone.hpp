@@ -48,11 +48,53 @@ class PheromoneField {
 
   const PheromoneLevels& levels() const noexcept { return levels_; }
 
-  double get(Cell c, int d) const noexcept { return clamp(raw_(c, d) * scale_); }
-  void set(Cell c, int d, double value) noexcept { raw_(c, d) = clamp(value) / scale_; }
+  // Writes clamp to [tau_min, tau_max] and the scale only ever shrinks, so a stored value never
+  // reads above tau_max: only the lower bound needs applying on a read.
+  double get(Cell c, int d) const noexcept { return std::max(raw_(c, d) * scale_, levels_.tau_min); }
+  void set(Cell c, int d, double value) noexcept { raw_(c, d) = clamp(value) * inverse_scale_; }
+
+  // get() as plain data, for the transition rule's inner loop: row(c)[d] is get(c, d). Valid
+  // until the next evaporate_all() (which changes the scale); other writes show through it.
+  struct Reader {
+    const double* raw;
+    double scale, tau_min;
+    struct Row {
+      const double* values;
+      double scale, tau_min;
+      double operator[](unsigned d) const noexcept { return std::max(values[d] * scale, tau_min); }
+    };
+    Row row(Cell c) const noexcept { return {raw + static_cast<std::size_t>(c) * 8, scale, tau_min}; }
+  };
+  Reader reader() const noexcept { return {raw_.data(), scale_, levels_.tau_min}; }
+  // Until the first evaporate_all() (for ever, under ACS) every stored value is its effective
+  // value: writes clamp, and the local update stays between two values within the bounds.
+  struct ExactReader {
+    const double* raw;
+    const double* row(Cell c) const noexcept { return raw + static_cast<std::size_t>(c) * 8; }
+  };
+  bool exact() const noexcept { return exact_; }
+  ExactReader exact_reader() const noexcept { return {raw_.data()}; }
 
   // Thesis Step 4, eq. 6: tau <- (1 - rho) tau + rho * tau0 on a move just made.
   void local_update(Cell c, int d, double rho) noexcept { set(c, d, (1 - rho) * get(c, d) + rho * levels_.tau0); }
+
+  // The same on every move of one synchronous step (`moves` has .cell and .direction). The
+  // result lies between the value and tau0, both within the bounds, so it needs no clamping;
+  // the constants are read once, as every store would otherwise make the compiler reload them.
+  template <class Moves>
+  void local_update(const Moves& moves, double rho) noexcept {
+    const double keep = 1 - rho, add = rho * levels_.tau0, lo = levels_.tau_min;
+    const double scale = scale_, inverse = inverse_scale_;
+    double* raw = raw_.data();
+    const auto at = [raw](const auto& m) -> double& {
+      return raw[static_cast<std::size_t>(m.cell) * 8 + static_cast<std::size_t>(m.direction)];
+    };
+    if (exact_) {
+      for (const auto& m : moves) at(m) = keep * at(m) + add;
+    } else {
+      for (const auto& m : moves) at(m) = (keep * std::max(at(m) * scale, lo) + add) * inverse;
+    }
+  }
 
   // Thesis eq. 7 and 8 on every move of a path: tau <- (1 - rate) tau + rate * Q / L.
   void reinforce(const MoveTable& moves, const Path& path, double length, double rate, double Q) {
@@ -64,18 +106,22 @@ class PheromoneField {
     for_each_move(moves, path, [&](Cell c, int d) { set(c, d, get(c, d) + amount); });
   }
 
-  // Every move at once: tau <- (1 - rho) tau, in O(1).
+  // Every move at once: tau <- (1 - rho) tau, in O(1). The scale is folded back into the values
+  // only when it nears the bottom of the double range: once in about 900 iterations at rho = 0.5
+  // (once in 150 at rho = 0.99), so its O(cells) pass is a small share of an iteration.
   void evaporate_all(double rho) {
+    exact_ = false;
     if (rho >= 1) {
       raw_.setZero();
-      scale_ = 1;
+      scale_ = inverse_scale_ = 1;
       return;
     }
     scale_ *= 1 - rho;
-    if (scale_ < 1e-150) {  // fold the scale back in before it underflows: rare, O(cells)
+    if (scale_ < 1e-280) {
       raw_ *= scale_;
       scale_ = 1;
     }
+    inverse_scale_ = 1 / scale_;
   }
 
   // The effective values (bounds applied), cells x 8, for analysis and plots.
@@ -94,7 +140,8 @@ class PheromoneField {
 
   PheromoneLevels levels_;
   Array raw_;
-  double scale_ = 1;
+  double scale_ = 1, inverse_scale_ = 1;  // effective value = max(raw * scale, tau_min)
+  bool exact_ = true;                     // effective value = raw
 };
 
 }  // namespace acoga::ops

@@ -40,8 +40,8 @@ struct AcsUpdate {
   double rho, rate, Q;
   Reinforce which;
 
-  void after_step(PheromoneField& tau, const std::vector<Move>& moves) const {
-    for (const Move& m : moves) tau.local_update(m.cell, m.direction, rho);
+  void after_step(PheromoneField& tau, const StepMoves& moves) const {
+    tau.local_update(moves, rho);
   }
   void after_iteration(PheromoneField& tau, const MoveTable& moves, const IterationPaths& it) const {
     double length = 0;
@@ -52,7 +52,7 @@ struct AcsUpdate {
 struct AntSystemUpdate {
   double rho, Q;
 
-  void after_step(PheromoneField&, const std::vector<Move>&) const {}
+  void after_step(PheromoneField&, const StepMoves&) const {}
   void after_iteration(PheromoneField& tau, const MoveTable& moves, const IterationPaths& it) const {
     tau.evaporate_all(rho);
     for (int k : it.construction.arrived) tau.deposit(moves, it.colony.ant(k).path, Q / it.colony.ant(k).length);
@@ -65,7 +65,7 @@ struct MaxMinUpdate {
   double rho, Q;
   Reinforce which;
 
-  void after_step(PheromoneField&, const std::vector<Move>&) const {}
+  void after_step(PheromoneField&, const StepMoves&) const {}
   void after_iteration(PheromoneField& tau, const MoveTable& moves, const IterationPaths& it) const {
     tau.evaporate_all(rho);
     double length = 0;

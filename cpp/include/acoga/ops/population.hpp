@@ -20,20 +20,20 @@ struct RandomWalk {
     const MoveTable& moves = problem.moves();
     visited.clear();
     Path path{problem.start()};
-    visited.insert(problem.start());
+    std::vector<VisitedSet::Bit> at{visited.bit_of(problem.start())};  // path's cells as bits
+    visited.insert_new(at.back());
     while (!path.empty() && path.back() != problem.goal()) {
-      const Cell here = path.back();
-      Cell options[8];
-      int n = 0;
-      for (int d = 0; d < 8; ++d)
-        if (moves.allows(here, d) && !visited.contains(moves.neighbor(here, d))) options[n++] = moves.neighbor(here, d);
-      if (n == 0) {
+      unsigned options = moves.mask(path.back()) & ~visited.around(at.back());
+      if (options == 0) {
         path.pop_back();
+        at.pop_back();
         continue;
       }
-      const Cell next = options[rng.below(static_cast<std::uint64_t>(n))];
-      visited.insert(next);
-      path.push_back(next);
+      for (auto n = rng.below(static_cast<std::uint64_t>(direction_count_in(options))); n; --n) options &= options - 1;
+      const int d = lowest_direction(options);
+      path.push_back(moves.neighbor(path.back(), d));
+      at.push_back(visited.step(at.back(), d));
+      visited.insert_new(at.back());
     }
     if (path.empty()) return std::nullopt;
     return path;
@@ -41,7 +41,7 @@ struct RandomWalk {
 };
 
 inline std::vector<Path> initial_population(const Problem& problem, int size, Rng& rng) {
-  VisitedSet visited(problem.grid().size());
+  VisitedSet visited(problem.grid().size(), problem.grid().width());
   std::vector<Path> population;
   population.reserve(static_cast<std::size_t>(size));
   const RandomWalk walk;

@@ -1,6 +1,12 @@
 // The pseudo-random-proportional rule (thesis eq. 3 and 4): with probability q0 the candidate
 // with the largest tau^alpha * eta^beta (exploitation), otherwise a draw by roulette over those
 // weights (biased exploration).
+//
+// This runs once per ant step, so it is written for the instruction count: bind() fixes the
+// pheromone, moves and heuristic once per construction as plain pointers, with alpha == 1 (no
+// pow) decided at compile time; a step visits only the candidate directions, not all eight; and
+// it draws one uniform number: u <= q0 exploits and needs only the largest weight; otherwise u
+// is uniform on (q0, 1), and (u - q0) / (1 - q0) is the roulette's draw.
 #pragma once
 
 #include <Eigen/Core>
@@ -18,51 +24,89 @@ struct TransitionRule {
   double alpha = 1;
   double q0 = 0;
 
-  // `candidates` has bit d set for each direction the ant may take (legal and not tabu).
-  // Returns the chosen direction, or -1 when there is none. Ties go to the lower direction.
-  int operator()(Cell c, std::uint8_t candidates, const PheromoneField& tau, const MoveTable& moves,
-                 const Eigen::VectorXd& eta_beta, Rng& rng) const {
-    if (candidates == 0) return -1;
-    if ((candidates & (candidates - 1)) == 0) return lowest_bit(candidates);  // a single choice
-    std::array<double, 8> w{};
-    double total = 0, best = -1;
-    int best_d = -1;
-    for (int d = 0; d < 8; ++d) {
-      if (!((candidates >> d) & 1u)) continue;
-      const double t = tau.get(c, d);
-      const double weight = (alpha == 1 ? t : std::pow(t, alpha)) * eta_beta[moves.neighbor(c, d)];
-      w[static_cast<std::size_t>(d)] = weight;
-      total += weight;
-      if (weight > best) best = weight, best_d = d;
+  // The rule bound to one pheromone field (read through `Tau`, valid while its scale stays),
+  // move table and heuristic.
+  template <bool AlphaIsOne, bool Heuristic, class Tau>
+  struct Bound {
+    Tau tau;
+    std::array<std::ptrdiff_t, 8> offset;  // neighbour = cell + offset[d]
+    const double* eta_beta;
+    double alpha, q0, explore;  // explore = 1 / (1 - q0)
+
+    // `candidates` has bit d set for each direction the ant may take (legal and not tabu).
+    // Returns the chosen direction, or -1 when there is none. Ties go to the lower direction.
+    int operator()(Cell c, unsigned candidates, Rng& rng) const {
+      if (candidates == 0) return -1;
+      if ((candidates & (candidates - 1)) == 0) return lowest_direction(candidates);  // a single choice
+      const double* eta = Heuristic ? eta_beta + c : nullptr;
+      const auto row = tau.row(c);
+      const auto weight = [&](unsigned d) {
+        const double t = row[d];
+        const double tau_alpha = AlphaIsOne ? t : std::pow(t, alpha);
+        return Heuristic ? tau_alpha * eta[offset[d]] : tau_alpha;
+      };
+      const double u = rng.uniform();
+      if (u <= q0) {  // exploitation needs the largest weight only
+        unsigned best_d = first(candidates);
+        double best = weight(best_d);
+        for (unsigned m = candidates & (candidates - 1); m; m &= m - 1) {
+          const unsigned d = first(m);
+          const double w = weight(d);
+          if (w > best) best = w, best_d = d;
+        }
+        if (best > 0) return static_cast<int>(best_d);
+        return uniform_choice(candidates, rng);  // every weight underflowed
+      }
+      double w[8], total = 0;
+      for (unsigned m = candidates; m; m &= m - 1) {
+        const unsigned d = first(m);
+        total += w[d] = weight(d);
+      }
+      if (!(total > 0)) return uniform_choice(candidates, rng);
+      double r = (u - q0) * explore * total;
+      unsigned d = first(candidates);
+      for (unsigned m = candidates & (candidates - 1); m; m &= m - 1) {
+        r -= w[d];
+        if (r < 0) return static_cast<int>(d);
+        d = first(m);
+      }
+      return static_cast<int>(d);  // the last candidate, also when rounding left r at or just above 0
     }
-    if (rng.uniform() <= q0 || !(total > 0)) {
-      if (total > 0) return best_d;
-      // All weights vanished (beta large, far from the goal): choose uniformly.
-      return nth_bit(candidates, static_cast<int>(rng.below(static_cast<std::uint64_t>(MoveTable::popcount(candidates)))));
-    }
-    double r = rng.uniform() * total;
-    int last = -1;
-    for (int d = 0; d < 8; ++d) {
-      if (!((candidates >> d) & 1u)) continue;
-      last = d;
-      r -= w[static_cast<std::size_t>(d)];
-      if (r < 0) return d;
-    }
-    return last;  // rounding left r at or just above 0
+
+    // Unsigned, so that indexing needs no sign extension.
+    static unsigned first(unsigned set) noexcept { return static_cast<unsigned>(lowest_direction(set)); }
+  };
+
+  // Calls f(bound rule) with the Bound that fits: whether alpha is 1, whether there is a
+  // heuristic (an empty eta_beta stands for beta = 0, every weight 1), whether the field is exact.
+  template <class F>
+  decltype(auto) bind(const PheromoneField& tau, const MoveTable& moves, const Eigen::VectorXd& eta_beta, F&& f) const {
+    const double explore = q0 < 1 ? 1 / (1 - q0) : 0;
+    std::array<std::ptrdiff_t, 8> offset{};
+    for (int d = 0; d < direction_count; ++d) offset[static_cast<std::size_t>(d)] = moves.offsets()[d];
+    const auto with = [&](auto reader) {
+      using Tau = decltype(reader);
+      const double* eta = eta_beta.data();
+      if (alpha == 1) {
+        if (eta_beta.size() == 0) return f(Bound<true, false, Tau>{reader, offset, eta, alpha, q0, explore});
+        return f(Bound<true, true, Tau>{reader, offset, eta, alpha, q0, explore});
+      }
+      if (eta_beta.size() == 0) return f(Bound<false, false, Tau>{reader, offset, eta, alpha, q0, explore});
+      return f(Bound<false, true, Tau>{reader, offset, eta, alpha, q0, explore});
+    };
+    if (tau.exact()) return with(tau.exact_reader());
+    return with(tau.reader());
   }
 
-  static int lowest_bit(std::uint8_t m) noexcept {
-    int d = 0;
-    while (!((m >> d) & 1u)) ++d;
-    return d;
+  int operator()(Cell c, std::uint8_t candidates, const PheromoneField& tau, const MoveTable& moves,
+                 const Eigen::VectorXd& eta_beta, Rng& rng) const {
+    return bind(tau, moves, eta_beta, [&](const auto& rule) { return rule(c, candidates, rng); });
   }
-  static int nth_bit(std::uint8_t m, int n) noexcept {
-    for (int d = 0; d < 8; ++d)
-      if ((m >> d) & 1u) {
-        if (n == 0) return d;
-        --n;
-      }
-    return -1;
+
+ private:
+  static int uniform_choice(unsigned candidates, Rng& rng) {
+    for (auto n = rng.below(static_cast<std::uint64_t>(direction_count_in(candidates))); n; --n) candidates &= candidates - 1;
+    return lowest_direction(candidates);
   }
 };
 

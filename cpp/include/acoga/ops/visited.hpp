@@ -1,37 +1,110 @@
 // An ant's tabu list as a bitset over the cells: one bit a cell, so 40 ants on a 512 x 512 map
-// hold 1.3 MB. Cleared through the list of cells it holds, so that clearing costs what the ant
-// walked, not the size of the map.
+// hold 1.3 MB. Cleared through the list of bytes it has set, so that clearing costs what the
+// ant walked, not the size of the map.
+//
+// The bits are laid out row by row with a margin of one cell all round and a row stride that is
+// a multiple of 16 bits. Then the eight neighbours of a cell are read at once: the same bit
+// offset in three words a stride apart gives three bits from each of the rows below, at and
+// above it, and a table turns the nine bits into a direction set. That test is the inner loop's
+// (every ant step asks which neighbours are tabu), and it costs the same for one candidate as
+// for eight. A walker that keeps its position as a bit index (`Bit`) and moves it with step()
+// never converts cells; bits outside the map read as not visited. The words are 16-bit so that
+// writing them cannot alias anything else the inner loop holds (a byte store could, and would
+// make the compiler reload every pointer after it).
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
+#include "acoga/direction.hpp"
 #include "acoga/grid.hpp"
+
+namespace acoga::detail {
+// Bit (3 r + k) of the index is the cell at dx = k - 1, dy = r - 1; the entry is the set of
+// directions toward the cells whose bits are set.
+constexpr std::array<std::uint8_t, 512> make_neighbourhood_table() {
+  std::array<std::uint8_t, 512> t{};
+  for (unsigned bits = 0; bits < 512; ++bits)
+    for (int d = 0; d < direction_count; ++d) {
+      const int k = direction_dx[static_cast<std::size_t>(d)] + 1, r = direction_dy[static_cast<std::size_t>(d)] + 1;
+      if ((bits >> (3 * r + k)) & 1u) t[bits] = static_cast<std::uint8_t>(t[bits] | (1u << d));
+    }
+  return t;
+}
+inline constexpr std::array<std::uint8_t, 512> neighbourhood_directions = make_neighbourhood_table();
+}  // namespace acoga::detail
 
 namespace acoga::ops {
 
 class VisitedSet {
  public:
-  explicit VisitedSet(Cell cells = 0) : bits_((static_cast<std::size_t>(cells) + 63) / 64, 0) {}
+  using Bit = std::size_t;  // a cell's position in the bitset
 
-  bool contains(Cell c) const noexcept { return (bits_[word(c)] >> bit(c)) & 1u; }
+  // `width` is the grid's (0: the cells form one row).
+  explicit VisitedSet(Cell cells = 0, int width = 0)
+      : width_(width > 0 ? width : std::max<Cell>(cells, 1)),
+        stride_((static_cast<std::size_t>(width_) + 2 + 15) / 16 * 16),
+        words_(stride_ / 16 * (static_cast<std::size_t>((cells + width_ - 1) / width_) + 2) + 2, 0) {
+    for (int d = 0; d < direction_count; ++d)
+      step_[static_cast<std::size_t>(d)] = static_cast<std::ptrdiff_t>(direction_dx[static_cast<std::size_t>(d)]) +
+                                           direction_dy[static_cast<std::size_t>(d)] * static_cast<std::ptrdiff_t>(stride_);
+  }
+
+  Bit bit_of(Cell c) const noexcept {
+    return (static_cast<std::size_t>(c / width_) + 1) * stride_ + static_cast<std::size_t>(c % width_) + 1;
+  }
+  // The neighbour of b in direction d.
+  Bit step(Bit b, int d) const noexcept { return b + static_cast<std::size_t>(step_[static_cast<std::size_t>(d)]); }
+
+  bool contains(Cell c) const noexcept {
+    const Bit b = bit_of(c);
+    return (words_[b >> 4] >> (b & 15)) & 1u;
+  }
   void insert(Cell c) {
-    if (!contains(c)) {
-      bits_[word(c)] |= std::uint64_t{1} << bit(c);
-      members_.push_back(c);
-    }
+    if (!contains(c)) insert_new(bit_of(c));
+  }
+  // Marks a bit known not to be set yet. A word is listed for clear() when its first bit is set,
+  // so a walk that stays within a row's word lists nothing more.
+  void insert_new(Bit b) {
+    const std::uint16_t old = words_[b >> 4];
+    words_[b >> 4] = static_cast<std::uint16_t>(old | (1u << (b & 15)));
+    if (old == 0) dirty_.push_back(static_cast<std::uint32_t>(b >> 4));
   }
   void clear() noexcept {
-    for (Cell c : members_) bits_[word(c)] = 0;
-    members_.clear();
+    std::uint16_t* w = words_.data();
+    for (std::uint32_t i : dirty_) w[i] = 0;
+    dirty_.clear();
   }
-  std::size_t size() const noexcept { return members_.size(); }
+
+  // The directions d whose neighbour of b is in the set.
+  unsigned around(Bit b) const noexcept {
+    const Bit corner = b - stride_ - 1;  // the south-west neighbour
+    const std::uint16_t* w = words_.data() + (corner >> 4);
+    const std::size_t row = stride_ >> 4;
+    const unsigned shift = corner & 15, mask = 7u << shift;
+    const unsigned below = load2(w) & mask, level = load2(w + row) & mask, above = load2(w + 2 * row) & mask;
+    return acoga::detail::neighbourhood_directions[(below | level << 3 | above << 6) >> shift];
+  }
 
  private:
-  static std::size_t word(Cell c) noexcept { return static_cast<std::size_t>(c) >> 6; }
-  static unsigned bit(Cell c) noexcept { return static_cast<unsigned>(c) & 63u; }
-  std::vector<std::uint64_t> bits_;
-  std::vector<Cell> members_;
+  // Words w[0] and w[1] as one 32-bit number, w[0] the low half.
+  static std::uint32_t load2(const std::uint16_t* w) noexcept {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    std::uint32_t two;  // one unaligned load
+    std::memcpy(&two, w, 4);
+    return two;
+#else
+    return w[0] | std::uint32_t(w[1]) << 16;
+#endif
+  }
+
+  Cell width_;
+  std::size_t stride_;  // bits per row, margins included, a multiple of 16
+  std::array<std::ptrdiff_t, 8> step_{};
+  std::vector<std::uint16_t> words_;
+  std::vector<std::uint32_t> dirty_;  // the words that hold set bits
 };
 
 }  // namespace acoga::ops
