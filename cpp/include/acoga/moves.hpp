@@ -43,23 +43,17 @@ class MoveTable {
   bool allows(Cell c, int d) const noexcept { return (mask(c) >> d) & 1u; }
   // Only meaningful when allows(c, d).
   Cell neighbor(Cell c, int d) const noexcept { return c + offset_[d]; }
+  const std::uint8_t* masks() const noexcept { return mask_.data(); }
   const Cell* offsets() const noexcept { return offset_.data(); }  // neighbor(c, d) = c + offsets()[d]
   int degree(Cell c) const noexcept { return popcount(mask(c)); }
 
-  // The direction of the legal move from a to b, which must exist: cheaper than
-  // direction_between (no division), for the inner loops that know the move was made.
-  int direction_to(Cell a, Cell b) const noexcept {
+  // The direction leading from a to b when that is a legal move, else -1. Two legal moves
+  // from one cell never lead to the same cell, so comparing offsets finds it, with no division.
+  int direction_between(Cell a, Cell b) const noexcept {
     const Cell delta = b - a;
     for (unsigned m = mask(a); m; m &= m - 1)
       if (offset_[lowest_direction(m)] == delta) return lowest_direction(m);
     return -1;
-  }
-
-  // The direction leading from a to b when that is a legal move, else -1.
-  int direction_between(Cell a, Cell b) const noexcept {
-    const int ax = a % width_, ay = a / width_, bx = b % width_, by = b / width_;
-    const int d = direction_of(bx - ax, by - ay);
-    return (d >= 0 && allows(a, d)) ? d : -1;
   }
 
   static int popcount(std::uint8_t m) noexcept { return direction_count_in(m); }

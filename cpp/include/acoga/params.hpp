@@ -41,6 +41,7 @@ struct Params {
   int population = 40;
   int generations = 20;
   int elitism = 1;
+  int max_steps = 0;  // 0: automatic (see ops::resolve_step_limit)
   DeadEnd dead_end = DeadEnd::backtrack;
   PheromoneModel pheromone = PheromoneModel::acs;
   Reinforce reinforce = Reinforce::best_so_far;
@@ -130,6 +131,8 @@ inline const std::vector<ParamSpec>& param_specs() {
       integer<&Params::population>("population", 2, 1e6, "GA population size"),
       integer<&Params::generations>("generations", 0, 1e7, "generations of GA-ACA's GA phase"),
       integer<&Params::elitism>("elitism", 0, 1e6, "GA: best individuals copied unchanged into the next generation"),
+      integer<&Params::max_steps>("max_steps", 0, 1e9,
+                                  "steps an ant may take in one iteration before it is dropped; 0 = no limit"),
       choice<&Params::dead_end>("dead_end", {"drop", "backtrack", ""},
                                 "an ant with no legal move: drop it (textbook) or step back and go on"),
       choice<&Params::pheromone>("pheromone", {"acs", "as", "mmas"},

@@ -35,7 +35,7 @@ struct AntColony {
     const ops::TransitionRule rule{p.alpha, p.q0};
     // beta = 0 makes every heuristic weight 1: the rule then skips the heuristic altogether.
     const Eigen::VectorXd eta_beta = p.beta == 0 ? Eigen::VectorXd() : ops::heuristic_weights(problem, p.C, p.beta);
-    ops::Colony colony(problem, p.ants);
+    ops::Colony colony(problem, p.ants, p.max_steps);
     const ops::PheromoneUpdate update = ops::make_pheromone_update(p);
     Path best;
     std::visit(

@@ -38,9 +38,11 @@ struct Construction {
   long long steps = 0;       // ant steps taken: moves, backtracks and drops
 };
 
+// One move made, direction d from cell c, kept as 8 c + d: its index in the pheromone field.
 struct Move {
-  Cell cell;
-  int direction;
+  std::uint32_t index;
+  Cell cell() const noexcept { return static_cast<Cell>(index >> 3); }
+  int direction() const noexcept { return static_cast<int>(index & 7); }
 };
 
 // The moves of one synchronous step, in ant order, as after_step sees them.
@@ -55,7 +57,11 @@ struct StepMoves {
 
 class Colony {
  public:
-  Colony(const Problem& problem, int ants) : problem_(&problem) {
+  // An ant still walking after `max_steps` steps (0: no limit) is dropped.
+  Colony(const Problem& problem, int ants, long long max_steps = 0)
+      : problem_(&problem),
+        max_steps_(max_steps > 0 ? max_steps : -1),
+        prefetch_(problem.grid().size() >= prefetch_cells) {
     ants_.resize(static_cast<std::size_t>(ants));
     for (auto& a : ants_) a.tabu = VisitedSet(problem.grid().size(), problem.grid().width());
     step_moves_.resize(static_cast<std::size_t>(ants));
@@ -85,58 +91,81 @@ class Colony {
       a.active = !a.arrived;
       if (a.active) active_.push_back(&a);
     }
-    // Only the ants still walking are visited: on large maps a few long walks outlast the rest
-    // by far, and the finished ones must cost nothing. The engine is copied in and out so that
-    // its state can live in registers through the loop.
+    // The engine is copied in and out so that its state can stay in registers.
     Rng local = rng;
     const long long steps = rule.bind(tau, moves, eta_beta, [&](const auto& choose) {
-      long long n = 0;
-      while (!active_.empty()) {
-        n += static_cast<long long>(active_.size());
-        Move* out = step_moves_.data();  // one slot an ant, so no capacity checks
-        Ant** still = active_.data();
-        for (Ant* const a : active_) {
-          const Cell here = a->path.back();
-          const int d = choose(here, moves.mask(here) & ~a->tabu.around(a->at), local);
-          if (d < 0) {
-            if (dead_end == DeadEnd::backtrack && a->path.size() > 1) {
-              a->path.pop_back();  // the dead end stays tabu, so it is not entered again
-              const int back = moves.direction_to(a->path.back(), here);
-              a->diagonal -= back & 1;
-              a->at = a->tabu.step(a->at, opposite(back));
-              *still++ = a;
-            } else {
-              a->active = false;
-            }
-            continue;
-          }
-          const Cell next = moves.neighbor(here, d);
-          a->path.push_back(next);
-          a->at = a->tabu.step(a->at, d);
-          a->tabu.insert_new(a->at);
-          a->diagonal += d & 1;
-          out->cell = here;  // two stores; building the pair in a register costs four
-          out->direction = d;
-          ++out;
-          if (next == goal) {
-            a->length = double(a->path.size() - 1 - static_cast<std::size_t>(a->diagonal)) + a->diagonal * sqrt2;
-            a->arrived = true;
-            a->active = false;
-          } else {
-            *still++ = a;
-          }
-        }
-        active_.resize(static_cast<std::size_t>(still - active_.data()));
-        const StepMoves made{step_moves_.data(), static_cast<std::size_t>(out - step_moves_.data())};
-        if (!made.empty()) after_step(made);
-      }
-      return n;
+      return walk(choose, moves, goal, dead_end, local, after_step);
     });
     rng = local;
     return summarize(steps);
   }
 
  private:
+  // The synchronous steps until every ant has arrived or stopped; returns the ant steps taken.
+  // Only the ants still walking are visited: on large maps a few long walks outlast the rest
+  // by far, and the finished ones must cost nothing. What the loop reads is copied into locals
+  // (`choose` too), which the loop's stores cannot alias.
+  template <class Rule, class AfterStep>
+  long long walk(const Rule rule, const MoveTable& moves, const Cell goal, const DeadEnd dead_end, Rng& rng,
+                 AfterStep& after_step) {
+    const std::uint8_t* const legal = moves.masks();
+    long long n = 0;
+    // All ants step together, so the limit is on the synchronous steps: nothing per ant step.
+    for (long long t = 0; !active_.empty(); ++t) {
+      if (t == max_steps_) {
+        for (Ant* a : active_) a->active = false;
+        break;
+      }
+      n += static_cast<long long>(active_.size());
+      Move* const first = step_moves_.data();  // one slot an ant, so no capacity checks
+      Move* out = first;
+      Ant** const walking = active_.data();
+      Ant** const end = walking + active_.size();
+      Ant** still = walking;
+      for (Ant** it = walking; it != end; ++it) {
+        Ant* const a = *it;
+        const Cell here = a->path.back();
+        const int d = rule(here, legal[here] & ~a->tabu.around(a->at), rng);
+        if (d < 0) {
+          if (dead_end == DeadEnd::backtrack && a->path.size() > 1) {
+            a->path.pop_back();  // the dead end stays tabu, so it is not entered again
+            const int back = moves.direction_between(a->path.back(), here);
+            a->diagonal -= back & 1;
+            a->at = a->tabu.step(a->at, opposite(back));
+            *still++ = a;
+          } else {
+            a->active = false;
+          }
+          continue;
+        }
+        const Cell next = here + static_cast<Cell>(rule.offset[static_cast<std::size_t>(d)]);
+        // This ant steps from `next` again only after every other walking ant: time enough for
+        // what that step reads to arrive from memory, which on large maps is most of its cost
+        // (on small ones everything is in cache already, and the requests would only cost).
+        if (prefetch_) {
+          rule.prefetch(next);
+          __builtin_prefetch(legal + next);
+        }
+        a->path.push_back(next);
+        a->at = a->tabu.step(a->at, d);
+        a->tabu.insert_new(a->at);
+        a->diagonal += d & 1;
+        *out++ = {static_cast<std::uint32_t>(here) * 8 + static_cast<std::uint32_t>(d)};
+        if (next == goal) {
+          a->length = double(a->path.size() - 1 - static_cast<std::size_t>(a->diagonal)) + a->diagonal * sqrt2;
+          a->arrived = true;
+          a->active = false;
+        } else {
+          *still++ = a;
+        }
+      }
+      active_.resize(static_cast<std::size_t>(still - walking));
+      const StepMoves made{first, static_cast<std::size_t>(out - first)};
+      if (!made.empty()) after_step(made);
+    }
+    return n;
+  }
+
   Construction summarize(long long steps) const {
     Construction c;
     c.steps = steps;
@@ -154,6 +183,10 @@ class Colony {
   }
 
   const Problem* problem_;
+  long long max_steps_;  // -1: no limit
+  bool prefetch_;
+  // From this size (128 x 128) the pheromone field (64 bytes a cell) outgrows a core's L2 cache.
+  static constexpr Cell prefetch_cells = 16384;
   std::vector<Ant> ants_;
   std::vector<Move> step_moves_;
   std::vector<Ant*> active_;  // the ants still walking, in ant order

@@ -64,6 +64,7 @@ class PheromoneField {
       double operator[](unsigned d) const noexcept { return std::max(values[d] * scale, tau_min); }
     };
     Row row(Cell c) const noexcept { return {raw + static_cast<std::size_t>(c) * 8, scale, tau_min}; }
+    void prefetch(Cell c) const noexcept { __builtin_prefetch(raw + static_cast<std::size_t>(c) * 8); }
   };
   Reader reader() const noexcept { return {raw_.data(), scale_, levels_.tau_min}; }
   // Until the first evaporate_all() (for ever, under ACS) every stored value is its effective
@@ -71,6 +72,7 @@ class PheromoneField {
   struct ExactReader {
     const double* raw;
     const double* row(Cell c) const noexcept { return raw + static_cast<std::size_t>(c) * 8; }
+    void prefetch(Cell c) const noexcept { __builtin_prefetch(row(c)); }
   };
   bool exact() const noexcept { return exact_; }
   ExactReader exact_reader() const noexcept { return {raw_.data()}; }
@@ -78,21 +80,19 @@ class PheromoneField {
   // Thesis Step 4, eq. 6: tau <- (1 - rho) tau + rho * tau0 on a move just made.
   void local_update(Cell c, int d, double rho) noexcept { set(c, d, (1 - rho) * get(c, d) + rho * levels_.tau0); }
 
-  // The same on every move of one synchronous step (`moves` has .cell and .direction). The
-  // result lies between the value and tau0, both within the bounds, so it needs no clamping;
-  // the constants are read once, as every store would otherwise make the compiler reload them.
+  // The same on every move of one synchronous step (`moves` holds .index = 8 cell + direction).
+  // The result lies between the value and tau0, both within the bounds, so it needs no
+  // clamping; the constants are read once, as every store would otherwise make the compiler
+  // reload them.
   template <class Moves>
   void local_update(const Moves& moves, double rho) noexcept {
     const double keep = 1 - rho, add = rho * levels_.tau0, lo = levels_.tau_min;
     const double scale = scale_, inverse = inverse_scale_;
     double* raw = raw_.data();
-    const auto at = [raw](const auto& m) -> double& {
-      return raw[static_cast<std::size_t>(m.cell) * 8 + static_cast<std::size_t>(m.direction)];
-    };
     if (exact_) {
-      for (const auto& m : moves) at(m) = keep * at(m) + add;
+      for (const auto& m : moves) raw[m.index] = keep * raw[m.index] + add;
     } else {
-      for (const auto& m : moves) at(m) = (keep * std::max(at(m) * scale, lo) + add) * inverse;
+      for (const auto& m : moves) raw[m.index] = (keep * std::max(raw[m.index] * scale, lo) + add) * inverse;
     }
   }
 

@@ -73,6 +73,16 @@ struct TransitionRule {
       return static_cast<int>(d);  // the last candidate, also when rounding left r at or just above 0
     }
 
+    // Starts loading what a step from c reads: its pheromone row, the heuristic's rows above and
+    // below it (its own row is next to the cell the ant stands on, so already at hand).
+    void prefetch(Cell c) const noexcept {
+      tau.prefetch(c);
+      if (Heuristic) {
+        __builtin_prefetch(eta_beta + c + offset[2]);
+        __builtin_prefetch(eta_beta + c + offset[6]);
+      }
+    }
+
     // Unsigned, so that indexing needs no sign extension.
     static unsigned first(unsigned set) noexcept { return static_cast<unsigned>(lowest_direction(set)); }
   };
