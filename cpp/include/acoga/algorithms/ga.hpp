@@ -32,6 +32,7 @@ struct GeneticAlgorithm {
     std::vector<Path> pop = ops::initial_population(problem, p.population, rng);
     if (pop.empty()) return pop;
     std::vector<double> lengths, fit;
+    std::vector<std::size_t> picks, uses;
     std::vector<Path> next;
     for (int g = 0; g < generations; ++g) {
       lengths.resize(pop.size());
@@ -40,13 +41,17 @@ struct GeneticAlgorithm {
         lengths[i] = path_length(grid, pop[i]);
         fit[i] = ops::fitness(lengths[i], pop[i].size());
       }
-      // Selection: the elite first, unchanged, then roulette draws for the rest.
-      const auto elite = ops::fittest(fit, static_cast<std::size_t>(p.elitism));
+      // Selection: the elite first, unchanged, then roulette draws for the rest. Each chosen
+      // individual is copied except at its last use, where it is moved: on large maps the walks
+      // are long, and a second full population would double the memory.
+      picks = ops::fittest(fit, static_cast<std::size_t>(p.elitism));
+      const std::size_t first = picks.size();
       const ops::RouletteWheel wheel(fit);
+      while (picks.size() < pop.size()) picks.push_back(wheel.spin(rng));
+      uses.assign(pop.size(), 0);
+      for (std::size_t i : picks) ++uses[i];
       next.clear();
-      for (std::size_t e : elite) next.push_back(pop[e]);
-      while (next.size() < pop.size()) next.push_back(pop[wheel.spin(rng)]);
-      const std::size_t first = elite.size();
+      for (std::size_t i : picks) next.push_back(--uses[i] == 0 ? std::move(pop[i]) : pop[i]);
       for (std::size_t i = first; i + 1 < next.size(); i += 2) {
         if (!rng.chance(p.crossover_rate)) continue;
         if (auto children = crossover(next[i], next[i + 1], rng)) {

@@ -26,9 +26,13 @@ struct GaAca {
   GeneticAlgorithm ga;
   AntColony<> colony;
 
+  // `tau` may come empty: the field is (re)made after the GA phase, so that the GA's population
+  // and the field, both large on a large map, are never held at once.
   void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, ops::PheromoneField& tau) const {
     Recorder rec(result);
-    lay_pheromone(tau, problem, ga.evolve(problem, p, p.generations, Phase::ga, rng, rec), p.Q);
+    std::vector<Path> population = ga.evolve(problem, p, p.generations, Phase::ga, rng, rec);
+    tau = ops::PheromoneField(problem.grid().size(), tau.levels());
+    lay_pheromone(tau, problem, std::move(population), p.Q);
     result.ga_generations = p.generations;
     colony.iterate(problem, p, rng, tau, rec);
     result.ants = p.ants;

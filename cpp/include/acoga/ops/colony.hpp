@@ -2,6 +2,12 @@
 // start at the start cell and move in synchronous steps; an ant that reaches the goal stops;
 // after every step a callback sees the moves just made (the local pheromone update). An ant
 // with no legal candidate is in a dead end, where the policy drops it or steps it back.
+//
+// On a large map a backtracking ant is a depth-first search, and its walk can run to a good
+// share of the map's cells. So a walking ant keeps its way as one byte a step (the directions
+// it took), and its path in cells is written out only when asked for (Colony::ant): that is
+// four times less memory for the walks, and on the thesis's maps only the best ant's path of an
+// iteration is ever written out.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,12 +26,15 @@
 namespace acoga::ops {
 
 struct Ant {
-  Path path;
-  VisitedSet::Bit at = 0;  // path.back() as a position in `tabu`
+  Path path;  // from the start to where the ant stands: valid when had from Colony::ant()
+  Cell here = 0;
+  VisitedSet::Bit at = 0;  // `here` as a position in `tabu`
   int diagonal = 0;        // diagonal moves on the path (the others are orthogonal)
   bool arrived = false;
   bool active = false;
+  bool path_written = false;
   double length = 0;  // orthogonal + diagonal * sqrt 2, exact for equal move counts
+  std::vector<std::uint8_t> way;  // the direction of each step of the path
   VisitedSet tabu;
 };
 
@@ -69,7 +78,18 @@ class Colony {
   }
 
   int size() const noexcept { return static_cast<int>(ants_.size()); }
-  const Ant& ant(int k) const noexcept { return ants_[static_cast<std::size_t>(k)]; }
+  // The ant with its path written out (once an iteration).
+  const Ant& ant(int k) const {
+    Ant& a = ants_[static_cast<std::size_t>(k)];
+    if (!a.path_written) {
+      a.path.resize(a.way.size() + 1);
+      a.path[0] = problem_->start();
+      const MoveTable& moves = problem_->moves();
+      for (std::size_t i = 0; i < a.way.size(); ++i) a.path[i + 1] = moves.neighbor(a.path[i], a.way[i]);
+      a.path_written = true;
+    }
+    return a;
+  }
 
   // `after_step(const StepMoves&)` runs after every synchronous step. Ants take their
   // turns in ant order within a step, so a seed fixes every draw.
@@ -81,8 +101,9 @@ class Colony {
     active_.clear();
     for (Ant& a : ants_) {
       a.tabu.clear();
-      a.path.clear();
-      a.path.push_back(start);
+      a.way.clear();
+      a.path_written = false;
+      a.here = start;
       a.at = a.tabu.bit_of(start);
       a.tabu.insert_new(a.at);
       a.length = 0;
@@ -124,12 +145,13 @@ class Colony {
       Ant** still = walking;
       for (Ant** it = walking; it != end; ++it) {
         Ant* const a = *it;
-        const Cell here = a->path.back();
+        const Cell here = a->here;
         const int d = rule(here, legal[here] & ~a->tabu.around(a->at), rng);
         if (d < 0) {
-          if (dead_end == DeadEnd::backtrack && a->path.size() > 1) {
-            a->path.pop_back();  // the dead end stays tabu, so it is not entered again
-            const int back = moves.direction_between(a->path.back(), here);
+          if (dead_end == DeadEnd::backtrack && !a->way.empty()) {
+            const int back = a->way.back();  // the dead end stays tabu, so it is not entered again
+            a->way.pop_back();
+            a->here = here - static_cast<Cell>(rule.offset[static_cast<std::size_t>(back)]);
             a->diagonal -= back & 1;
             a->at = a->tabu.step(a->at, opposite(back));
             *still++ = a;
@@ -146,13 +168,14 @@ class Colony {
           rule.prefetch(next);
           __builtin_prefetch(legal + next);
         }
-        a->path.push_back(next);
+        a->way.push_back(static_cast<std::uint8_t>(d));
+        a->here = next;
         a->at = a->tabu.step(a->at, d);
         a->tabu.insert_new(a->at);
         a->diagonal += d & 1;
         *out++ = {static_cast<std::uint32_t>(here) * 8 + static_cast<std::uint32_t>(d)};
         if (next == goal) {
-          a->length = double(a->path.size() - 1 - static_cast<std::size_t>(a->diagonal)) + a->diagonal * sqrt2;
+          a->length = double(a->way.size() - static_cast<std::size_t>(a->diagonal)) + a->diagonal * sqrt2;
           a->arrived = true;
           a->active = false;
         } else {
@@ -172,7 +195,7 @@ class Colony {
     c.arrived.reserve(ants_.size());
     double total = 0;
     for (int k = 0; k < size(); ++k) {
-      const Ant& a = ant(k);
+      const Ant& a = ants_[static_cast<std::size_t>(k)];
       if (!a.arrived) continue;
       c.arrived.push_back(k);
       total += a.length;
@@ -187,7 +210,7 @@ class Colony {
   bool prefetch_;
   // From this size (128 x 128) the pheromone field (64 bytes a cell) outgrows a core's L2 cache.
   static constexpr Cell prefetch_cells = 16384;
-  std::vector<Ant> ants_;
+  mutable std::vector<Ant> ants_;  // mutable: ant() writes paths out on demand
   std::vector<Move> step_moves_;
   std::vector<Ant*> active_;  // the ants still walking, in ant order
 };
