@@ -77,7 +77,7 @@ inline PlanOutput plan_with(const Problem& problem, Algorithm algorithm, const P
     if (algorithm == Algorithm::ga) {
       algorithms::GeneticAlgorithm{}.run(problem, params, rng, r);
     } else {
-      ops::PheromoneField tau(algorithm == Algorithm::ga_aca ? 0 : problem.grid().size(),
+      ops::CompactPheromoneField tau(algorithm == Algorithm::ga_aca ? 0 : problem.grid().size(),
                               ops::resolve_levels(problem, params));
       if (algorithm == Algorithm::aca) algorithms::AntColony<>{}.run(problem, params, rng, r, tau);
       if (algorithm == Algorithm::ga_aca) algorithms::GaAca{}.run(problem, params, rng, r, tau);

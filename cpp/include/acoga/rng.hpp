@@ -67,4 +67,27 @@ class Rng {
   std::uint64_t s_[4];
 };
 
+// Uniform numbers in [0, 1) of 32 random bits, two from each draw of the engine: half its cost,
+// for the ants' rule, whose choices need no finer steps. below() draws from the engine itself.
+class PairedUniform {
+ public:
+  explicit PairedUniform(Rng& rng) noexcept : rng_(&rng) {}
+  double uniform() noexcept {
+    if (have_spare_) {
+      have_spare_ = false;
+      return double(spare_) * 0x1.0p-32;
+    }
+    const std::uint64_t x = (*rng_)();
+    spare_ = static_cast<std::uint32_t>(x);
+    have_spare_ = true;
+    return double(x >> 32) * 0x1.0p-32;
+  }
+  std::uint64_t below(std::uint64_t n) noexcept { return rng_->below(n); }
+
+ private:
+  Rng* rng_;
+  std::uint32_t spare_ = 0;
+  bool have_spare_ = false;
+};
+
 }  // namespace acoga

@@ -31,7 +31,8 @@ struct AntColony {
   Improve improve{};
 
   // Runs p.iterations iterations on `tau`, recording each as a history row of the ACA phase.
-  void iterate(const Problem& problem, const Params& p, Rng& rng, ops::PheromoneField& tau, Recorder& rec) const {
+  template <class Field>
+  void iterate(const Problem& problem, const Params& p, Rng& rng, Field& tau, Recorder& rec) const {
     const ops::TransitionRule rule{p.alpha, p.q0};
     // beta = 0 makes every heuristic weight 1: the rule then skips the heuristic altogether.
     const Eigen::VectorXd eta_beta = p.beta == 0 ? Eigen::VectorXd() : ops::heuristic_weights(problem, p.C, p.beta);
@@ -60,7 +61,8 @@ struct AntColony {
         update);
   }
 
-  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, ops::PheromoneField& tau) const {
+  template <class Field>
+  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, Field& tau) const {
     Recorder rec(result);
     iterate(problem, p, rng, tau, rec);
     result.ants = p.ants;

@@ -15,7 +15,8 @@
 
 namespace acoga::algorithms {
 
-inline void lay_pheromone(ops::PheromoneField& tau, const Problem& problem, std::vector<Path> paths, double Q) {
+template <class Field>
+void lay_pheromone(Field& tau, const Problem& problem, std::vector<Path> paths, double Q) {
   std::sort(paths.begin(), paths.end());
   paths.erase(std::unique(paths.begin(), paths.end()), paths.end());
   const double k = double(paths.size());
@@ -28,10 +29,11 @@ struct GaAca {
 
   // `tau` may come empty: the field is (re)made after the GA phase, so that the GA's population
   // and the field, both large on a large map, are never held at once.
-  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, ops::PheromoneField& tau) const {
+  template <class Field>
+  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, Field& tau) const {
     Recorder rec(result);
     std::vector<Path> population = ga.evolve(problem, p, p.generations, Phase::ga, rng, rec);
-    tau = ops::PheromoneField(problem.grid().size(), tau.levels());
+    tau = Field(problem.grid().size(), tau.levels());
     lay_pheromone(tau, problem, std::move(population), p.Q);
     result.ga_generations = p.generations;
     colony.iterate(problem, p, rng, tau, rec);

@@ -34,7 +34,10 @@ struct Ant {
   bool active = false;
   bool path_written = false;
   double length = 0;  // orthogonal + diagonal * sqrt 2, exact for equal move counts
-  std::vector<std::uint8_t> way;  // the direction of each step of the path
+  // The direction of each step of the path: way[0, steps). Grown by hand (doubling), since the
+  // compiler will not inline vector<uint8_t>::push_back into the inner loop.
+  std::vector<std::uint8_t> way;
+  std::size_t steps = 0;
   VisitedSet tabu;
 };
 
@@ -82,10 +85,10 @@ class Colony {
   const Ant& ant(int k) const {
     Ant& a = ants_[static_cast<std::size_t>(k)];
     if (!a.path_written) {
-      a.path.resize(a.way.size() + 1);
+      a.path.resize(a.steps + 1);
       a.path[0] = problem_->start();
       const MoveTable& moves = problem_->moves();
-      for (std::size_t i = 0; i < a.way.size(); ++i) a.path[i + 1] = moves.neighbor(a.path[i], a.way[i]);
+      for (std::size_t i = 0; i < a.steps; ++i) a.path[i + 1] = moves.neighbor(a.path[i], a.way[i]);
       a.path_written = true;
     }
     return a;
@@ -93,15 +96,15 @@ class Colony {
 
   // `after_step(const StepMoves&)` runs after every synchronous step. Ants take their
   // turns in ant order within a step, so a seed fixes every draw.
-  template <class AfterStep>
-  Construction construct(const TransitionRule& rule, const PheromoneField& tau, const Eigen::VectorXd& eta_beta,
+  template <class Field, class AfterStep>
+  Construction construct(const TransitionRule& rule, const Field& tau, const Eigen::VectorXd& eta_beta,
                          DeadEnd dead_end, Rng& rng, AfterStep&& after_step) {
     const MoveTable& moves = problem_->moves();
     const Cell start = problem_->start(), goal = problem_->goal();
     active_.clear();
     for (Ant& a : ants_) {
       a.tabu.clear();
-      a.way.clear();
+      a.steps = 0;
       a.path_written = false;
       a.here = start;
       a.at = a.tabu.bit_of(start);
@@ -127,8 +130,9 @@ class Colony {
   // by far, and the finished ones must cost nothing. What the loop reads is copied into locals
   // (`choose` too), which the loop's stores cannot alias.
   template <class Rule, class AfterStep>
-  long long walk(const Rule rule, const MoveTable& moves, const Cell goal, const DeadEnd dead_end, Rng& rng,
+  long long walk(const Rule rule, const MoveTable& moves, const Cell goal, const DeadEnd dead_end, Rng& engine,
                  AfterStep& after_step) {
+    PairedUniform rng(engine);
     const std::uint8_t* const legal = moves.masks();
     long long n = 0;
     // All ants step together, so the limit is on the synchronous steps: nothing per ant step.
@@ -148,9 +152,8 @@ class Colony {
         const Cell here = a->here;
         const int d = rule(here, legal[here] & ~a->tabu.around(a->at), rng);
         if (d < 0) {
-          if (dead_end == DeadEnd::backtrack && !a->way.empty()) {
-            const int back = a->way.back();  // the dead end stays tabu, so it is not entered again
-            a->way.pop_back();
+          if (dead_end == DeadEnd::backtrack && a->steps > 0) {
+            const int back = a->way[--a->steps];  // the dead end stays tabu, so it is not entered again
             a->here = here - static_cast<Cell>(rule.offset[static_cast<std::size_t>(back)]);
             a->diagonal -= back & 1;
             a->at = a->tabu.step(a->at, opposite(back));
@@ -168,14 +171,15 @@ class Colony {
           rule.prefetch(next);
           __builtin_prefetch(legal + next);
         }
-        a->way.push_back(static_cast<std::uint8_t>(d));
+        if (a->steps == a->way.size()) a->way.resize(2 * a->way.size() + 64);
+        a->way[a->steps++] = static_cast<std::uint8_t>(d);
         a->here = next;
         a->at = a->tabu.step(a->at, d);
         a->tabu.insert_new(a->at);
         a->diagonal += d & 1;
         *out++ = {static_cast<std::uint32_t>(here) * 8 + static_cast<std::uint32_t>(d)};
         if (next == goal) {
-          a->length = double(a->way.size() - static_cast<std::size_t>(a->diagonal)) + a->diagonal * sqrt2;
+          a->length = double(a->steps - static_cast<std::size_t>(a->diagonal)) + a->diagonal * sqrt2;
           a->arrived = true;
           a->active = false;
         } else {

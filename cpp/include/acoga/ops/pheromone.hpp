@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "acoga/astar.hpp"
 #include "acoga/moves.hpp"
@@ -38,30 +39,36 @@ inline PheromoneLevels resolve_levels(const Problem& problem, const Params& p) {
   return l;
 }
 
-class PheromoneField {
+// `Value` is the storage type; values are computed in double either way.
+template <class Value>
+class BasicPheromoneField {
  public:
   using Array = Eigen::Array<double, Eigen::Dynamic, 8, Eigen::RowMajor>;
 
-  PheromoneField(Cell cells, PheromoneLevels levels) : levels_(levels), raw_(cells, 8) {
-    raw_.setConstant(levels.tau0);
+  BasicPheromoneField(Cell cells, PheromoneLevels levels)
+      : levels_(levels),
+        raw_(cells, 8),
+        // Stored values reach tau_max / scale: fold before that leaves Value's range.
+        fold_below_(std::max(levels.tau_max / (double(std::numeric_limits<Value>::max()) / 16), 1e-280)) {
+    raw_.setConstant(static_cast<Value>(levels.tau0));
   }
 
   const PheromoneLevels& levels() const noexcept { return levels_; }
 
   // Writes clamp to [tau_min, tau_max] and the scale only ever shrinks, so a stored value never
-  // reads above tau_max: only the lower bound needs applying on a read.
-  double get(Cell c, int d) const noexcept { return std::max(raw_(c, d) * scale_, levels_.tau_min); }
-  void set(Cell c, int d, double value) noexcept { raw_(c, d) = clamp(value) * inverse_scale_; }
+  // reads above tau_max (to Value's precision): only the lower bound needs applying on a read.
+  double get(Cell c, int d) const noexcept { return std::max(double(raw_(c, d)) * scale_, levels_.tau_min); }
+  void set(Cell c, int d, double value) noexcept { raw_(c, d) = static_cast<Value>(clamp(value) * inverse_scale_); }
 
   // get() as plain data, for the transition rule's inner loop: row(c)[d] is get(c, d). Valid
   // until the next evaporate_all() (which changes the scale); other writes show through it.
   struct Reader {
-    const double* raw;
+    const Value* raw;
     double scale, tau_min;
     struct Row {
-      const double* values;
+      const Value* values;
       double scale, tau_min;
-      double operator[](unsigned d) const noexcept { return std::max(values[d] * scale, tau_min); }
+      double operator[](unsigned d) const noexcept { return std::max(double(values[d]) * scale, tau_min); }
     };
     Row row(Cell c) const noexcept { return {raw + static_cast<std::size_t>(c) * 8, scale, tau_min}; }
     void prefetch(Cell c) const noexcept { __builtin_prefetch(raw + static_cast<std::size_t>(c) * 8); }
@@ -70,8 +77,8 @@ class PheromoneField {
   // Until the first evaporate_all() (for ever, under ACS) every stored value is its effective
   // value: writes clamp, and the local update stays between two values within the bounds.
   struct ExactReader {
-    const double* raw;
-    const double* row(Cell c) const noexcept { return raw + static_cast<std::size_t>(c) * 8; }
+    const Value* raw;
+    const Value* row(Cell c) const noexcept { return raw + static_cast<std::size_t>(c) * 8; }
     void prefetch(Cell c) const noexcept { __builtin_prefetch(row(c)); }
   };
   bool exact() const noexcept { return exact_; }
@@ -88,11 +95,12 @@ class PheromoneField {
   void local_update(const Moves& moves, double rho) noexcept {
     const double keep = 1 - rho, add = rho * levels_.tau0, lo = levels_.tau_min;
     const double scale = scale_, inverse = inverse_scale_;
-    double* raw = raw_.data();
+    Value* raw = raw_.data();
     if (exact_) {
-      for (const auto& m : moves) raw[m.index] = keep * raw[m.index] + add;
+      for (const auto& m : moves) raw[m.index] = static_cast<Value>(keep * raw[m.index] + add);
     } else {
-      for (const auto& m : moves) raw[m.index] = (keep * std::max(raw[m.index] * scale, lo) + add) * inverse;
+      for (const auto& m : moves)
+        raw[m.index] = static_cast<Value>((keep * std::max(raw[m.index] * scale, lo) + add) * inverse);
     }
   }
 
@@ -107,8 +115,9 @@ class PheromoneField {
   }
 
   // Every move at once: tau <- (1 - rho) tau, in O(1). The scale is folded back into the values
-  // only when it nears the bottom of the double range: once in about 900 iterations at rho = 0.5
-  // (once in 150 at rho = 0.99), so its O(cells) pass is a small share of an iteration.
+  // only when the stored values near the top of Value's range: for floats and the automatic
+  // levels, once in about 120 iterations at rho = 0.5 (once in 18 at rho = 0.99; for doubles,
+  // once in 900), so its O(cells) pass is a small share of an iteration.
   void evaporate_all(double rho) {
     exact_ = false;
     if (rho >= 1) {
@@ -117,15 +126,17 @@ class PheromoneField {
       return;
     }
     scale_ *= 1 - rho;
-    if (scale_ < 1e-280) {
-      raw_ *= scale_;
+    if (scale_ < fold_below_) {
+      raw_ = (raw_.template cast<double>() * scale_).template cast<Value>();
       scale_ = 1;
     }
     inverse_scale_ = 1 / scale_;
   }
 
   // The effective values (bounds applied), cells x 8, for analysis and plots.
-  Array values() const { return (raw_ * scale_).cwiseMax(levels_.tau_min).cwiseMin(levels_.tau_max); }
+  Array values() const {
+    return (raw_.template cast<double>() * scale_).cwiseMax(levels_.tau_min).cwiseMin(levels_.tau_max);
+  }
 
   template <class F>
   static void for_each_move(const MoveTable& moves, const Path& path, F&& f) {
@@ -139,9 +150,16 @@ class PheromoneField {
   double clamp(double v) const noexcept { return std::min(std::max(v, levels_.tau_min), levels_.tau_max); }
 
   PheromoneLevels levels_;
-  Array raw_;
+  Eigen::Array<Value, Eigen::Dynamic, 8, Eigen::RowMajor> raw_;
+  double fold_below_;
   double scale_ = 1, inverse_scale_ = 1;  // effective value = max(raw * scale, tau_min)
   bool exact_ = true;                     // effective value = raw
 };
+
+// The field in doubles. The planners keep theirs in floats: it is a run's largest structure
+// (cells x 8 values; 8 MB instead of 16 MB on a 512 x 512 map, per run in flight), and seven
+// digits are far finer than any choice of the rule depends on.
+using PheromoneField = BasicPheromoneField<double>;
+using CompactPheromoneField = BasicPheromoneField<float>;
 
 }  // namespace acoga::ops

@@ -40,10 +40,12 @@ struct AcsUpdate {
   double rho, rate, Q;
   Reinforce which;
 
-  void after_step(PheromoneField& tau, const StepMoves& moves) const {
+  template <class Field>
+  void after_step(Field& tau, const StepMoves& moves) const {
     tau.local_update(moves, rho);
   }
-  void after_iteration(PheromoneField& tau, const MoveTable& moves, const IterationPaths& it) const {
+  template <class Field>
+  void after_iteration(Field& tau, const MoveTable& moves, const IterationPaths& it) const {
     double length = 0;
     if (const Path* p = it.reinforced(which, length)) tau.reinforce(moves, *p, length, rate, Q);
   }
@@ -52,8 +54,10 @@ struct AcsUpdate {
 struct AntSystemUpdate {
   double rho, Q;
 
-  void after_step(PheromoneField&, const StepMoves&) const {}
-  void after_iteration(PheromoneField& tau, const MoveTable& moves, const IterationPaths& it) const {
+  template <class Field>
+  void after_step(Field&, const StepMoves&) const {}
+  template <class Field>
+  void after_iteration(Field& tau, const MoveTable& moves, const IterationPaths& it) const {
     tau.evaporate_all(rho);
     for (int k : it.construction.arrived) tau.deposit(moves, it.colony.ant(k).path, Q / it.colony.ant(k).length);
     // A crossover child better than every ant (ACA-GA) deposits too.
@@ -65,8 +69,10 @@ struct MaxMinUpdate {
   double rho, Q;
   Reinforce which;
 
-  void after_step(PheromoneField&, const StepMoves&) const {}
-  void after_iteration(PheromoneField& tau, const MoveTable& moves, const IterationPaths& it) const {
+  template <class Field>
+  void after_step(Field&, const StepMoves&) const {}
+  template <class Field>
+  void after_iteration(Field& tau, const MoveTable& moves, const IterationPaths& it) const {
     tau.evaporate_all(rho);
     double length = 0;
     if (const Path* p = it.reinforced(which, length)) tau.deposit(moves, *p, Q / length);

@@ -35,7 +35,9 @@ struct TransitionRule {
 
     // `candidates` has bit d set for each direction the ant may take (legal and not tabu).
     // Returns the chosen direction, or -1 when there is none. Ties go to the lower direction.
-    int operator()(Cell c, unsigned candidates, Rng& rng) const {
+    // `Random` has uniform() and below(n) (Rng, PairedUniform).
+    template <class Random>
+    int operator()(Cell c, unsigned candidates, Random& rng) const {
       if (candidates == 0) return -1;
       if ((candidates & (candidates - 1)) == 0) return lowest_direction(candidates);  // a single choice
       const double* eta = Heuristic ? eta_beta + c : nullptr;
@@ -89,8 +91,8 @@ struct TransitionRule {
 
   // Calls f(bound rule) with the Bound that fits: whether alpha is 1, whether there is a
   // heuristic (an empty eta_beta stands for beta = 0, every weight 1), whether the field is exact.
-  template <class F>
-  decltype(auto) bind(const PheromoneField& tau, const MoveTable& moves, const Eigen::VectorXd& eta_beta, F&& f) const {
+  template <class Field, class F>
+  decltype(auto) bind(const Field& tau, const MoveTable& moves, const Eigen::VectorXd& eta_beta, F&& f) const {
     const double explore = q0 < 1 ? 1 / (1 - q0) : 0;
     std::array<std::ptrdiff_t, 8> offset{};
     for (int d = 0; d < direction_count; ++d) offset[static_cast<std::size_t>(d)] = moves.offsets()[d];
@@ -108,13 +110,15 @@ struct TransitionRule {
     return with(tau.reader());
   }
 
-  int operator()(Cell c, std::uint8_t candidates, const PheromoneField& tau, const MoveTable& moves,
+  template <class Field>
+  int operator()(Cell c, std::uint8_t candidates, const Field& tau, const MoveTable& moves,
                  const Eigen::VectorXd& eta_beta, Rng& rng) const {
     return bind(tau, moves, eta_beta, [&](const auto& rule) { return rule(c, candidates, rng); });
   }
 
  private:
-  static int uniform_choice(unsigned candidates, Rng& rng) {
+  template <class Random>
+  static int uniform_choice(unsigned candidates, Random& rng) {
     for (auto n = rng.below(static_cast<std::uint64_t>(direction_count_in(candidates))); n; --n) candidates &= candidates - 1;
     return lowest_direction(candidates);
   }
