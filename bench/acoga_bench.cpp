@@ -1,18 +1,21 @@
 // acoga-bench: runs acoga's planners on Moving AI maps and writes one record per run.
 // Errors in the input end the program with one line on stderr and exit status 2.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <map>
-#include <optional>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "acoga/acoga.hpp"
+#include "cases.hpp"
 #include "host_info.hpp"
 #include "json_writer.hpp"
 #include "options.hpp"
@@ -20,80 +23,88 @@
 namespace acoga::bench {
 namespace {
 
-struct Case {
-  Cell start, goal;
-  std::optional<double> listed_optimum;  // from the scenario file
-  long line = 0;
-  long long bucket = -1;
-};
-
-Cell parse_cell(const Grid& g, const std::string& s, const char* what) {
-  const auto comma = s.find(',');
-  if (comma == std::string::npos) return g.cell_of_serial(parse_whole(s, what), what);
-  const long long x = parse_whole(s.substr(0, comma), std::string(what) + " x");
-  const long long y = parse_whole(s.substr(comma + 1), std::string(what) + " y");
-  if (x >= g.width() || y >= g.height())
-    fail(std::string(what) + " (" + s + ") is off the " + std::to_string(g.width()) + " x " +
-         std::to_string(g.height()) + " map");
-  return g.index(int(x), int(y));
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;  // Linux reports kilobytes
 }
 
-std::vector<Case> cases_of(const Options& o, const Grid& grid) {
-  std::vector<Case> cases;
-  if (o.scen.empty()) {
-    cases.push_back({parse_cell(grid, o.start, "start"), parse_cell(grid, o.goal, "goal"), std::nullopt, 0, -1});
-    return cases;
-  }
-  const auto scen = io::read_scenarios(o.scen);
-  std::size_t first = 0, last = scen.size();
-  if (!o.scenarios.empty()) {
-    const auto colon = o.scenarios.find(':');
-    if (colon == std::string::npos) fail("--scenarios takes A:B, got '" + o.scenarios + "'");
-    if (colon > 0) first = std::size_t(parse_whole(o.scenarios.substr(0, colon), "--scenarios start"));
-    if (colon + 1 < o.scenarios.size()) last = std::size_t(parse_whole(o.scenarios.substr(colon + 1), "--scenarios end"));
-    if (first >= last || last > scen.size())
-      fail("--scenarios " + o.scenarios + " is not a range inside the file's " + std::to_string(scen.size()) +
-           " scenarios (0:" + std::to_string(scen.size()) + ")");
-  }
-  for (std::size_t i = first; i < last; ++i) {
-    const auto& s = scen[i];
-    if (o.bucket >= 0 && s.bucket != o.bucket) continue;
-    Case c{s.start_cell(grid), s.goal_cell(grid), s.optimal_length, s.line, s.bucket};
-    if (s.marked_unreachable()) c.listed_optimum = std::nullopt;
-    cases.push_back(c);
-  }
-  if (cases.empty()) fail("no scenario of " + o.scen + " matches the selection");
-  return cases;
+// Refuses a run that could not fit in memory, rather than have the system kill it: the
+// pheromone field (floats), the heuristic, the ants' tabu bits and their walks per run in flight.
+void check_memory(const Grid& grid, const Params& p, long long runs_in_flight) {
+  const double cells = grid.size();
+  const double per_run = cells * (8 * 4 + 8) + double(std::max(p.ants, p.population)) * (cells / 8 + 4 * cells / 16);
+  const double need = per_run * double(runs_in_flight);
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return;
+  const double have = double(pages) * double(page);
+  if (need > 0.8 * have)
+    fail("this would need about " + detail::format_number(need / 1e9) + " GB for " + std::to_string(runs_in_flight) +
+         " runs at once on a " + std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
+         " map; the machine has " + detail::format_number(have / 1e9) + " GB (use fewer ants or --threads)");
 }
 
 struct Summary {
-  int runs = 0, solved = 0, optimal = 0, invalid = 0;
-  double gap_sum = 0;
+  int runs = 0, solved = 0, optimal = 0, invalid = 0, with_arrival = 0;
+  double gap_sum = 0, arrival_sum = 0, cpu_sum = 0;
+  long long steps = 0;
   std::vector<double> seconds;
 };
 
 class Progress {
  public:
-  Progress(bool on, long long total) : on_(on), total_(total) {}
-  void advance(const std::string& label, long long by) {
-    done_ += by;
+  Progress(bool on, long long total) : on_(on), total_(total), t0_(std::chrono::steady_clock::now()) {}
+  void set_stage(std::string stage) { stage_ = std::move(stage); }
+  void advance() {
+    ++done_;
     if (!on_) return;
-    std::fprintf(stderr, "\r%-10s %lld/%lld runs", label.c_str(), done_, total_);
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    if (done_ < total_ && t - shown_ < 0.2) return;
+    shown_ = t;
+    std::fprintf(stderr, "\r%-32s %lld/%lld runs, %.1f s ", stage_.c_str(), done_, total_, t);
     std::fflush(stderr);
   }
   ~Progress() {
-    if (on_) std::fprintf(stderr, "\n");
+    if (on_ && done_) std::fprintf(stderr, "\n");
   }
 
  private:
   bool on_;
   long long total_, done_ = 0;
+  std::chrono::steady_clock::time_point t0_;
+  double shown_ = -1;
+  std::string stage_;
 };
+
+RunResult astar_run(const Problem& problem, std::uint64_t seed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = detail::thread_cpu_seconds();
+  const auto sp = shortest_path(problem.grid(), problem.moves(), problem.start(), problem.goal());
+  RunResult r;
+  r.path = sp.path;
+  r.length = r.optimal_length = sp.length;
+  r.status = sp.reachable() ? Status::solved : Status::unreachable;
+  r.seed = seed;
+  r.rule = problem.rule();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.cpu_seconds = detail::thread_cpu_seconds() - cpu0;
+  return r;
+}
 
 int run(const Options& o) {
   const Grid grid = io::read_map(o.map);
   const std::vector<Case> cases = cases_of(o, grid);
   const Params params = params_of(o);
+  const long long threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  check_memory(grid, params, std::min(threads, o.runs));
+
+  std::ofstream file;
+  if (!o.output.empty()) {
+    file.open(o.output, std::ios::binary | std::ios::trunc);
+    if (!file) fail("cannot write " + o.output);
+  }
+  std::ostream& out = o.output.empty() ? std::cout : file;
+
   const std::string host = host_name(), cpu = cpu_model(), date = utc_now(), rule(to_string(o.rule));
   std::vector<std::uint64_t> seeds;
   for (long long r = 0; r < o.runs; ++r) seeds.push_back(o.seed + static_cast<std::uint64_t>(r));
@@ -104,31 +115,25 @@ int run(const Options& o) {
   Progress progress(o.progress == 1 || (o.progress < 0 && isatty(STDERR_FILENO)),
                     static_cast<long long>(cases.size() * o.algorithms.size()) * o.runs);
   int invalid = 0;
-  for (const Case& c : cases) {
-    grid.require_free(c.start, "start");
-    grid.require_free(c.goal, "goal");
+  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+    const Case& c = cases[ci];
     const Problem problem(grid, c.start, c.goal, o.rule);
     for (const std::string& name : o.algorithms) {
-      std::vector<PlanOutput> outs;
+      progress.set_stage("case " + std::to_string(ci + 1) + "/" + std::to_string(cases.size()) + " " + name);
+      std::vector<RunResult> results;
       if (name == "astar") {
         for (std::uint64_t s : seeds) {
-          const auto t0 = std::chrono::steady_clock::now();
-          const auto sp = shortest_path(grid, problem.moves(), c.start, c.goal);
-          PlanOutput out;
-          out.result.path = sp.path;
-          out.result.length = out.result.optimal_length = sp.length;
-          out.result.status = sp.reachable() ? Status::solved : Status::unreachable;
-          out.result.seed = s;
-          out.result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          outs.push_back(std::move(out));
+          results.push_back(astar_run(problem, s));
+          progress.advance();
         }
       } else {
-        outs = plan_many(problem, parse_algorithm(name), params, seeds, static_cast<int>(o.threads));
+        PlanOptions options;
+        options.on_run_done = [&](const RunResult&) { progress.advance(); };
+        for (auto& po : plan_many(problem, parse_algorithm(name), params, seeds, static_cast<int>(o.threads), options))
+          results.push_back(std::move(po.result));
       }
-      progress.advance(name, static_cast<long long>(outs.size()));
       Summary& sum = summary[name];
-      for (const PlanOutput& out : outs) {
-        const RunResult& r = out.result;
+      for (const RunResult& r : results) {
         const bool valid = r.path.empty() || check_path(grid, problem.moves(), c.start, c.goal, r.path).valid;
         invalid += !valid;
         const double gap = r.path.empty() || !(r.optimal_length > 0) ? std::nan("") : (r.length - r.optimal_length) / r.optimal_length;
@@ -140,9 +145,10 @@ int run(const Options& o) {
         }
         Record rec;
         rec.add("tool", "acoga-bench").add("version", version).add("git_commit", git_commit())
-            .add("host", host).add("cpu", cpu).add("date", date).add("map", o.map);
-        if (c.line) rec.add("scenario_line", static_cast<long long>(c.line)).add("bucket", c.bucket);
-        else rec.null("scenario_line").null("bucket");
+            .add("host", host).add("cpu", cpu).add("date", date).add("map", o.map).add("scen", o.scen)
+            .add("case", static_cast<long long>(ci));
+        if (c.line) rec.add("scenario_index", c.index).add("scenario_line", static_cast<long long>(c.line)).add("bucket", c.bucket);
+        else rec.null("scenario_index").null("scenario_line").null("bucket");
         rec.add("start", Grid::serial_of(c.start)).add("goal", Grid::serial_of(c.goal))
             .add("start_x", grid.x_of(c.start)).add("start_y", grid.y_of(c.start))
             .add("goal_x", grid.x_of(c.goal)).add("goal_y", grid.y_of(c.goal))
@@ -157,34 +163,43 @@ int run(const Options& o) {
             .add("optimal_length", r.optimal_length).add("gap", gap)
             .add("listed_optimal_length", c.listed_optimum.value_or(std::nan("")))
             .add("found_iteration", r.found_iteration).add("iterations", static_cast<long long>(r.history.size()))
-            .add("ga_generations", r.ga_generations).add("arrival_rate", arrival)
-            .add("ant_steps", r.ant_steps).add("seconds", r.seconds)
-            .add("valid", valid);
+            .add("ga_generations", r.ga_generations).add("arrival_rate", arrival).add("ant_steps", r.ant_steps)
+            .add("seconds", r.seconds).add("cpu_seconds", r.cpu_seconds).add("valid", valid)
+            .add("peak_rss_mb", peak_rss_mb());
         if (o.history) rec.add_array("history_best", r.history.best).add_array("history_mean", r.history.mean)
                           .add_array("history_arrived", r.history.arrived);
         if (csv) {
-          if (!header_written) rec.write_csv_header(std::cout);
+          if (!header_written) rec.write_csv_header(out);
           header_written = true;
-          rec.write_csv(std::cout);
+          rec.write_csv(out);
         } else {
-          rec.write_json(std::cout);
+          rec.write_json(out);
         }
         ++sum.runs;
         sum.solved += r.status == Status::solved;
         sum.optimal += r.status == Status::solved && std::abs(r.length - r.optimal_length) < 1e-9;
         sum.invalid += !valid;
         if (std::isfinite(gap)) sum.gap_sum += gap;
+        if (std::isfinite(arrival)) sum.arrival_sum += arrival, ++sum.with_arrival;
+        sum.cpu_sum += r.cpu_seconds;
+        sum.steps += r.ant_steps;
         sum.seconds.push_back(r.seconds);
       }
+      out.flush();
+      if (!out) fail("writing the records failed" + (o.output.empty() ? std::string() : " (" + o.output + ")"));
     }
   }
-  std::fprintf(stderr, "%-8s %7s %8s %8s %10s %12s\n", "planner", "runs", "solved", "optimal", "mean gap", "median ms");
+  std::fprintf(stderr, "%-8s %6s %7s %8s %9s %8s %10s %12s\n", "planner", "runs", "solved", "optimal", "mean gap",
+               "arrived", "median ms", "steps/cpu-s");
   for (auto& [name, s] : summary) {
     std::sort(s.seconds.begin(), s.seconds.end());
     const double median = s.seconds.empty() ? 0 : s.seconds[s.seconds.size() / 2];
-    std::fprintf(stderr, "%-8s %7d %7.1f%% %7.1f%% %9.3f%% %12.3f\n", name.c_str(), s.runs, 100.0 * s.solved / s.runs,
-                 100.0 * s.optimal / s.runs, s.solved ? 100.0 * s.gap_sum / s.solved : std::nan(""), median * 1e3);
+    const double rate = s.cpu_sum > 0 && s.steps ? double(s.steps) / s.cpu_sum : std::nan("");
+    std::fprintf(stderr, "%-8s %6d %6.1f%% %7.1f%% %8.3f%% %7.1f%% %10.3f %12.3g\n", name.c_str(), s.runs,
+                 100.0 * s.solved / s.runs, 100.0 * s.optimal / s.runs, s.solved ? 100.0 * s.gap_sum / s.solved : std::nan(""),
+                 s.with_arrival ? 100.0 * s.arrival_sum / s.with_arrival : std::nan(""), median * 1e3, rate);
   }
+  std::fprintf(stderr, "peak resident memory %.1f MB\n", peak_rss_mb());
   return invalid ? 1 : 0;
 }
 
@@ -192,8 +207,18 @@ int run(const Options& o) {
 }  // namespace acoga::bench
 
 int main(int argc, char** argv) {
+  using namespace acoga::bench;
   try {
-    return acoga::bench::run(acoga::bench::parse_options(argc, argv));
+    const Options o = parse_options(argc, argv);
+    switch (o.action) {
+      case Action::help: std::cout << usage; return 0;
+      case Action::list_params: list_params(std::cout); return 0;
+      case Action::run: break;
+    }
+    return run(o);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "acoga-bench: error: out of memory (fewer ants, a smaller population or fewer --threads may fit)\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "acoga-bench: error: " << e.what() << '\n';
     return 2;

@@ -1,8 +1,11 @@
-// acoga-bench's command line.
+// acoga-bench's command line: parse_options() turns the arguments into what to do (run, print
+// the help, list the parameters), or throws InvalidArgument with a one-line reason. It never
+// prints or exits, so that tests can call it.
 #pragma once
 
-#include <cstdlib>
-#include <iostream>
+#include <cstdint>
+#include <optional>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,10 +14,10 @@
 
 namespace acoga::bench {
 
-inline const char* usage = R"(usage: acoga-bench --map FILE (--start S --goal G | --scen FILE [--scenarios A:B] [--bucket N])
-                   [--algorithm NAME[,NAME...]] [--runs N] [--seed BASE] [--threads T]
+inline const char* usage = R"(usage: acoga-bench --map FILE (--start S --goal G | --scen FILE [--scenarios RANGE] [--bucket LIST]
+                   [--per-bucket K]) [--algorithm LIST] [--runs N] [--seed BASE] [--threads T]
                    [--diagonal RULE] [--preset NAME] [--param NAME=VALUE]... [--format jsonl|csv]
-                   [--history] [--progress | --no-progress] [--list-params]
+                   [--output FILE] [--history] [--progress | --no-progress] [--list-params]
 
 Benchmark acoga's planners on a Moving AI map: one line per run on stdout (JSON Lines by
 default), a summary table on stderr at the end.
@@ -24,19 +27,23 @@ Input
   --start S, --goal G start and goal cells: a serial (1 = bottom-left, the thesis's numbering)
                       or x,y with y = 0 the bottom row
   --scen FILE         Moving AI .scen file: plan its scenarios and compare with their optima
-  --scenarios A:B     scenarios with index A <= i < B (0-based, file order; A: or :B allowed)
-  --bucket N          only the scenarios of bucket N
+  --scenarios RANGE   scenarios by index (0-based, file order): A:B is A <= i < B, A:B:S every
+                      S-th of them; A: and :B allowed
+  --bucket LIST       only these buckets: numbers and ranges (A:B, A:B:S) separated by commas
+  --per-bucket K      at most the first K selected scenarios of each bucket
 Planners
-  --algorithm LIST    comma-separated: ga, aca, ga-aca, aca-ga, astar (default aca-ga)
+  --algorithm LIST    comma-separated: ga, aca, ga-aca, aca-ga, astar, or all (the four
+                      planners); default aca-ga
   --runs N            seeded runs per case and algorithm (default 10)
   --seed BASE         run r uses seed BASE + r (default 0)
-  --threads T         worker threads (default: all cores); results do not depend on it
+  --threads T         worker threads (default 0: all cores); results do not depend on it
   --diagonal RULE     always | if_at_most_one_obstacle | only_when_no_obstacle | never
                       (default only_when_no_obstacle, the Moving AI rule)
   --preset NAME       default | thesis (the values the thesis prints)
   --param NAME=VALUE  set a planner parameter by name (repeatable); --list-params lists them
 Output
   --format F          jsonl (default) or csv
+  --output FILE       write the records to FILE instead of stdout
   --history           add the per-iteration best-so-far and mean lengths to each record
   --progress          a progress line on stderr (default: only when stderr is a terminal)
   --list-params       print every parameter with its range, default and meaning, and exit
@@ -46,9 +53,12 @@ Exit status: 0 when every returned path passed the validity check, 1 when one di
 bad input.
 )";
 
+enum class Action { run, help, list_params };
+
 struct Options {
-  std::string map, scen, format = "jsonl", start, goal, scenarios, preset = "default";
-  long long bucket = -1;
+  Action action = Action::run;
+  std::string map, scen, format = "jsonl", output, start, goal, scenarios, buckets, preset = "default";
+  long long per_bucket = 0;  // 0: all
   std::vector<std::string> algorithms{"aca-ga"};
   std::vector<std::pair<std::string, std::string>> params;
   long long runs = 10, threads = 0;
@@ -74,6 +84,50 @@ inline std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+// A:B or A:B:S (A and B may be left out: 0 and `end`), as first, last (exclusive), step.
+struct Range {
+  long long first = 0, last = 0, step = 1;
+  bool contains(long long i) const noexcept { return i >= first && i < last && (i - first) % step == 0; }
+};
+
+inline Range parse_range(const std::string& text, long long end, const std::string& what) {
+  const auto parts = split(text, ':');
+  if (parts.size() < 2 || parts.size() > 3) fail(what + " takes A:B or A:B:S, got '" + text + "'");
+  Range r{0, end, 1};
+  if (!parts[0].empty()) r.first = parse_whole(parts[0], what + " start");
+  if (!parts[1].empty()) r.last = parse_whole(parts[1], what + " end");
+  if (parts.size() == 3) r.step = parse_whole(parts[2], what + " step");
+  if (r.step < 1) fail(what + " step must be at least 1, got '" + text + "'");
+  if (r.first >= r.last) fail(what + " " + text + " is empty (A must be below B)");
+  return r;
+}
+
+// Numbers and ranges separated by commas: "3", "0:10", "0:100:10", "2,5:8".
+inline std::vector<Range> parse_list(const std::string& text, long long end, const std::string& what) {
+  std::vector<Range> out;
+  for (const std::string& item : split(text, ',')) {
+    if (item.find(':') != std::string::npos) {
+      out.push_back(parse_range(item, end, what));
+    } else {
+      const long long n = parse_whole(item, what);
+      out.push_back({n, n + 1, 1});
+    }
+  }
+  return out;
+}
+
+// Syntax only: the ends of open ranges are known once the scenario file is read.
+inline constexpr long long open_end = 1LL << 60;
+
+inline const std::vector<std::string>& planner_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (Algorithm a : all_algorithms) v.emplace_back(to_string(a));
+    return v;
+  }();
+  return names;
+}
+
 inline void list_params(std::ostream& out) {
   const Params defaults, thesis = preset("thesis");
   for (const auto& s : param_specs()) {
@@ -82,26 +136,35 @@ inline void list_params(std::ostream& out) {
   }
 }
 
-inline Options parse_options(int argc, char** argv) {
+inline Params params_of(const Options& o) {
+  Params p = preset(o.preset);
+  for (const auto& [k, v] : o.params) set_param_from_text(p, k, v);
+  validate(p);
+  return p;
+}
+
+// The arguments as given (argv[0] is skipped). Checks everything that needs no file.
+inline Options parse_options(const std::vector<std::string>& args) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
     if (a == "-h" || a == "--help") {
-      std::cout << usage;
-      std::exit(0);
+      o.action = Action::help;
+      return o;
     }
     if (a == "--list-params") {
-      list_params(std::cout);
-      std::exit(0);
+      o.action = Action::list_params;
+      return o;
     }
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) fail("option " + a + " needs a value");
-      return argv[++i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) fail("option " + a + " needs a value");
+      return args[++i];
     };
     if (a == "--map") o.map = value();
     else if (a == "--scen") o.scen = value();
     else if (a == "--scenarios") o.scenarios = value();
-    else if (a == "--bucket") o.bucket = parse_whole(value(), "--bucket");
+    else if (a == "--bucket") o.buckets = value();
+    else if (a == "--per-bucket") o.per_bucket = parse_whole(value(), "--per-bucket");
     else if (a == "--start") o.start = value();
     else if (a == "--goal") o.goal = value();
     else if (a == "--algorithm") o.algorithms = split(value(), ',');
@@ -111,39 +174,47 @@ inline Options parse_options(int argc, char** argv) {
     else if (a == "--diagonal") o.rule = parse_diagonal_rule(value());
     else if (a == "--preset") o.preset = value();
     else if (a == "--format") o.format = value();
+    else if (a == "--output") o.output = value();
     else if (a == "--history") o.history = true;
     else if (a == "--progress") o.progress = 1;
     else if (a == "--no-progress") o.progress = 0;
     else if (a == "--param") {
-      const std::string kv = value();
+      const std::string& kv = value();
       const auto eq = kv.find('=');
       if (eq == std::string::npos || eq == 0) fail("--param takes NAME=VALUE, got '" + kv + "'");
       o.params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else fail("unknown option '" + a + "' (see --help)");
   }
   if (o.map.empty()) fail("--map is required (see --help)");
-  if (o.scen.empty() == (o.start.empty() || o.goal.empty())) fail("give either --scen or both --start and --goal");
-  if ((!o.scenarios.empty() || o.bucket >= 0) && o.scen.empty()) fail("--scenarios and --bucket need --scen");
+  if (!o.scen.empty() && (!o.start.empty() || !o.goal.empty())) fail("give either --scen or --start and --goal, not both");
+  if (o.scen.empty() && (o.start.empty() || o.goal.empty())) fail("give either --scen or both --start and --goal");
+  if ((!o.scenarios.empty() || !o.buckets.empty() || o.per_bucket) && o.scen.empty())
+    fail("--scenarios, --bucket and --per-bucket need --scen");
   if (o.runs < 1 || o.runs > 1000000) fail("--runs must be between 1 and 1000000");
   if (o.threads > 1024) fail("--threads must be at most 1024");
   if (o.format != "jsonl" && o.format != "csv") fail("unknown format '" + o.format + "' (jsonl or csv)");
+  std::vector<std::string> names;  // "all" stands for the four planners
+  for (const auto& name : o.algorithms) {
+    if (name == "all") names.insert(names.end(), planner_names().begin(), planner_names().end());
+    else names.push_back(name);
+  }
+  o.algorithms = names;
   for (const auto& name : o.algorithms) {  // unknown names fail here, before any work
+    if (name == "astar") continue;
     try {
-      if (name != "astar") parse_algorithm(name);
+      parse_algorithm(name);
     } catch (const InvalidArgument&) {
-      fail("unknown algorithm '" + name + "' (expected one of: ga, aca, ga-aca, aca-ga, astar)");
+      fail("unknown algorithm '" + name + "' (expected one of: ga, aca, ga-aca, aca-ga, astar, or all)");
     }
   }
-  Params check = preset(o.preset);
-  for (const auto& [k, v] : o.params) set_param_from_text(check, k, v);
-  validate(check);
+  if (!o.scenarios.empty()) parse_range(o.scenarios, open_end, "--scenarios");
+  if (!o.buckets.empty()) parse_list(o.buckets, open_end, "--bucket");
+  params_of(o);  // every parameter name and value, checked now
   return o;
 }
 
-inline Params params_of(const Options& o) {
-  Params p = preset(o.preset);
-  for (const auto& [k, v] : o.params) set_param_from_text(p, k, v);
-  return p;
+inline Options parse_options(int argc, char** argv) {
+  return parse_options(std::vector<std::string>(argv + (argc > 0 ? 1 : 0), argv + argc));
 }
 
 }  // namespace acoga::bench

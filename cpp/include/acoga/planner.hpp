@@ -6,7 +6,11 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <exception>
+#include <functional>
+#include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -45,8 +49,23 @@ inline Algorithm parse_algorithm(std::string_view name) {
 }
 
 struct PlanOptions {
+  PlanOptions() = default;
+  explicit PlanOptions(bool keep) : keep_pheromone(keep) {}
   bool keep_pheromone = false;  // copy the final pheromone field into the result (cells x 8)
+  // plan_many calls it after each run (one call at a time, from any of its threads).
+  std::function<void(const RunResult&)> on_run_done;
 };
+
+namespace detail {
+// CPU time of the calling thread: unlike wall time, unaffected by other work on the machine.
+inline double thread_cpu_seconds() noexcept {
+#if defined(CLOCK_THREAD_CPUTIME_ID)
+  timespec t{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) == 0) return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
+#endif
+  return std::numeric_limits<double>::quiet_NaN();
+}
+}  // namespace detail
 
 struct PlanOutput {
   RunResult result;
@@ -58,6 +77,7 @@ inline PlanOutput plan_with(const Problem& problem, Algorithm algorithm, const P
                             const PlanOptions& options = {}, const ShortestPath* optimum = nullptr) {
   validate(params);
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = detail::thread_cpu_seconds();
   PlanOutput out;
   RunResult& r = out.result;
   r.seed = seed;
@@ -93,6 +113,7 @@ inline PlanOutput plan_with(const Problem& problem, Algorithm algorithm, const P
     }
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.cpu_seconds = detail::thread_cpu_seconds() - cpu0;
   return out;
 }
 
@@ -113,10 +134,15 @@ inline std::vector<PlanOutput> plan_many(const Problem& problem, Algorithm algor
   std::atomic<std::size_t> next{0};
   std::exception_ptr error;
   std::atomic<bool> failed{false};
+  std::mutex report;
   auto worker = [&] {
     for (std::size_t i; !failed && (i = next.fetch_add(1)) < seeds.size();) {
       try {
         out[i] = plan_with(problem, algorithm, params, seeds[i], options, &optimum);
+        if (options.on_run_done) {
+          const std::lock_guard<std::mutex> lock(report);
+          options.on_run_done(out[i].result);
+        }
       } catch (...) {
         if (!failed.exchange(true)) error = std::current_exception();
       }

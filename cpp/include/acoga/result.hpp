@@ -61,6 +61,7 @@ struct RunResult {
   int ants = 0;             // ants (or individuals) per iteration, for arrival rates
   long long ant_steps = 0;  // steps the ants took over the run (moves, backtracks, drops); 0 for the GA
   double seconds = 0;       // wall time of the run
+  double cpu_seconds = 0;   // CPU time of the thread that ran it (NaN where not available)
   std::uint64_t seed = 0;
   DiagonalRule rule = default_diagonal_rule;
   Params params;
