@@ -119,6 +119,8 @@ void register_planners(py::module_& m) {
       .def_property_readonly("ga_generations", [](const PlanOutput& o) { return o.result.ga_generations; })
       .def_property_readonly("ants", [](const PlanOutput& o) { return o.result.ants; })
       .def_property_readonly("seconds", [](const PlanOutput& o) { return o.result.seconds; })
+      .def_property_readonly("cpu_seconds", [](const PlanOutput& o) { return o.result.cpu_seconds; })
+      .def_property_readonly("ant_steps", [](const PlanOutput& o) { return o.result.ant_steps; })
       .def_property_readonly("seed", [](const PlanOutput& o) { return o.result.seed; })
       .def_property_readonly("diagonal", [](const PlanOutput& o) { return std::string(to_string(o.result.rule)); })
       .def_property_readonly("params", [](const PlanOutput& o) { return params_dict(o.result.params); })

@@ -92,7 +92,8 @@ class History(Mapping[str, np.ndarray]):
 class Result:
     """One run: ``path`` (serials), ``length``, ``optimal_length`` (c*, by A*),
     ``found_iteration`` (1-based history row where ``length`` was first reached; 0 if never),
-    ``seconds``, ``status`` (``"solved"``, ``"unreachable"`` or ``"no_path"``), ``history``,
+    ``seconds`` (wall), ``cpu_seconds`` (of the thread that ran it), ``ant_steps`` (the ants'
+    moves and backtracks over the run; 0 for the GA), ``status`` (``"solved"``, ``"unreachable"`` or ``"no_path"``), ``history``,
     and what produced it: ``algorithm``, ``seed``, ``diagonal``, ``params``."""
 
     __slots__ = ("_core", "algorithm", "start", "goal", "_history")
@@ -112,6 +113,8 @@ class Result:
     ga_generations = property(lambda self: self._core.ga_generations, doc="GA rows at the head of the history")
     ants = property(lambda self: self._core.ants, doc="ants (or GA individuals) per iteration")
     seconds = property(lambda self: self._core.seconds)
+    cpu_seconds = property(lambda self: self._core.cpu_seconds, doc="CPU time of the thread that ran it")
+    ant_steps = property(lambda self: self._core.ant_steps, doc="ant steps over the run (0 for the GA)")
     seed = property(lambda self: self._core.seed)
     diagonal = property(lambda self: self._core.diagonal)
     params = property(lambda self: self._core.params, doc="every parameter value the run used")
@@ -148,6 +151,8 @@ class Result:
             "optimal_length": self.optimal_length if math.isfinite(self.optimal_length) else None,
             "found_iteration": self.found_iteration,
             "seconds": self.seconds,
+            "cpu_seconds": self.cpu_seconds,
+            "ant_steps": self.ant_steps,
             "path": self.path,
             **{f"param_{k}": v for k, v in self.params.items()},
         }

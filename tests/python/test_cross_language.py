@@ -1,5 +1,6 @@
 """The same seed gives the same run from the C++ CLI (acoga-bench) and from Python."""
 
+import csv
 import json
 import os
 import subprocess
@@ -9,7 +10,7 @@ import numpy as np
 import pytest
 
 import acoga
-from conftest import REPO
+from conftest import MOVINGAI, REPO
 
 BENCH = Path(os.environ.get("ACOGA_BENCH", REPO / "build" / "cpp" / "bench" / "acoga-bench"))
 
@@ -43,14 +44,28 @@ def test_cli_and_python_agree_run_for_run(algorithm):
 
 
 def test_cli_bad_input_is_one_line_and_exit_2(tmp_path):
+    bad_map = tmp_path / "bad.map"
+    bad_map.write_text("type octile\nheight 2\nwidth 2\nmap\n..\n.x\n")
+    arena = MOVINGAI / "arena.map"
+    scen = MOVINGAI / "arena.map.scen"
+    map01 = str(REPO / "maps" / "map01.map")
     cases = [
         ["--map", str(tmp_path / "none.map"), "--start", "1", "--goal", "2"],
-        ["--map", str(REPO / "maps" / "map01.map"), "--start", "1", "--goal", "100", "--algorithm", "pso"],
-        ["--map", str(REPO / "maps" / "map01.map"), "--start", "1", "--goal", "100", "--param", "betta=1"],
-        ["--map", str(REPO / "maps" / "map01.map"), "--start", "1", "--goal", "100", "--param", "rho=2"],
-        ["--map", str(REPO / "maps" / "map01.map"), "--start", "0", "--goal", "100"],
-        ["--map", str(REPO / "maps" / "map01.map"), "--scen", str(tmp_path / "none.scen")],
-        ["--map", str(REPO / "maps" / "map01.map")],
+        ["--map", str(bad_map), "--start", "1", "--goal", "2"],
+        ["--map", map01, "--start", "1", "--goal", "100", "--algorithm", "pso"],
+        ["--map", map01, "--start", "1", "--goal", "100", "--param", "betta=1"],
+        ["--map", map01, "--start", "1", "--goal", "100", "--param", "rho=2"],
+        ["--map", map01, "--start", "1", "--goal", "100", "--param", "ants=x"],
+        ["--map", map01, "--start", "1", "--goal", "100", "--runs", "0"],
+        ["--map", map01, "--start", "1", "--goal", "100", "--diagonal", "sometimes"],
+        ["--map", map01, "--start", "0", "--goal", "100"],
+        ["--map", map01, "--start", "1", "--goal", "9,10"],
+        ["--map", map01, "--scen", str(tmp_path / "none.scen")],
+        ["--map", str(arena), "--scen", str(scen), "--scenarios", "100:500"],
+        ["--map", str(arena), "--scen", str(scen), "--bucket", "999"],
+        ["--map", map01, "--scen", str(scen)],  # a scenario file for another map
+        ["--map", map01, "--start", "1", "--goal", "100", "--output", str(tmp_path / "no" / "dir.jsonl")],
+        ["--map", map01],
         ["--bogus"],
     ]
     for args in cases:
@@ -59,3 +74,26 @@ def test_cli_bad_input_is_one_line_and_exit_2(tmp_path):
         assert out.stdout == ""
         lines = out.stderr.strip().splitlines()
         assert len(lines) == 1 and lines[0].startswith("acoga-bench: error: "), out.stderr
+
+
+def test_cli_records_in_jsonl_and_csv_have_the_same_columns(tmp_path):
+    common = ["--map", str(MOVINGAI / "arena.map"), "--scen", str(MOVINGAI / "arena.map.scen"),
+              "--scenarios", "0:130:40", "--algorithm", "aca,astar", "--runs", "2",
+              "--param", "iterations=5", "--no-progress"]
+    out = _bench(*common)
+    assert out.returncode == 0, out.stderr
+    records = [json.loads(line) for line in out.stdout.splitlines()]
+    assert len(records) == 4 * 2 * 2
+    for r in records:
+        assert r["valid"] is True and r["version"] == acoga.__version__
+        assert r["optimal_length"] == pytest.approx(r["listed_optimal_length"], abs=1e-3)
+        assert r["gap"] >= 0
+        assert r["ant_steps"] > 0 if r["algorithm"] == "aca" else r["ant_steps"] == 0
+    assert "peak resident memory" in out.stderr and "planner" in out.stderr
+    csv_path = tmp_path / "runs.csv"
+    out = _bench(*common, "--format", "csv", "--output", str(csv_path))
+    assert out.returncode == 0 and out.stdout == "", out.stderr
+    with open(csv_path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert list(rows[0]) == list(records[0])
+    assert [float(r["length"]) for r in rows] == [r["length"] for r in records]
