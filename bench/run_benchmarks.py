@@ -1,0 +1,407 @@
+#!/usr/bin/env python3
+"""Regenerates the measurements in bench/README.md, writing raw results under bench/results/.
+
+    python3 bench/run_benchmarks.py TASK...        (from the repository root)
+
+Tasks (``all`` runs them in this order):
+  steps     instructions per ant step: valgrind --tool=callgrind on ACA, 40 ants, map04 1 -> 100,
+            counted inside plan_with only; where they go, by source file (a -g build, build/prof)
+  scaling   one case a map, thesis maps to 512 x 512: time per iteration, ant steps per CPU
+            second, peak memory (--threads 2: two runs in flight), arrival rate, gap; A* beside it
+  threads   throughput of acoga-bench --threads 1 against 2, and of acoga.plan_many workers 1
+            against 2 (wall clock, repeated, with the load average at the time)
+  python    acoga.plan against acoga-bench on the same runs
+  quality   the four planners on a spread of each benchmark map's buckets
+  report    the tables of bench/README.md, from the results, into bench/results/tables.md
+
+It needs acoga-bench built (``bash tests/run_all.sh`` or ``cmake --build build/cpp``), valgrind
+for ``steps``, and the acoga package importable for ``threads`` and ``python`` (run it with the
+Python that has acoga installed). Results carry the git commit of the build; commit first.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gzip
+import json
+import math
+import os
+import re
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Dict, Iterable, List, Optional, Sequence, Tuple
+
+REPO = Path(__file__).resolve().parents[1]
+MOVINGAI_REL = "../shared/benchmarks/movingai"  # the benchmarks sit beside the repository
+RESULTS = REPO / "bench" / "results"
+BENCH = Path(os.environ.get("ACOGA_BENCH", REPO / "build" / "cpp" / "bench" / "acoga-bench"))
+PROF = REPO / "build" / "prof"
+
+# (name, map, start, goal) of the thesis cases, rule "always" (maps/thesis.toml)
+THESIS = [("map01", "maps/map01.map", 1, 100), ("map02", "maps/map02.map", 1, 100),
+          ("map03", "maps/map03.map", 1, 100), ("map04", "maps/map04.map", 1, 100),
+          ("map05", "maps/map05.map", 6, 96), ("map05b", "maps/map05.map", 41, 70)]
+# Moving AI maps of the scaling table and the quality study, smallest first: (map, scen)
+MOVINGAI = [("random-32-32-10", "random-32-32-10-random-1.scen"), ("arena", "arena.map.scen"),
+            ("Berlin_0_256", "Berlin_0_256.map.scen"), ("64room_005", "64room_005.map.scen"),
+            ("maze512-8-4", "maze512-8-4.map.scen"), ("random512-40-5", "random512-40-5.map.scen")]
+PLANNERS = ["aca", "aca-ga", "ga-aca", "ga"]
+STEP_CASES = [("default", "always"), ("thesis", "always"), ("default", "only_when_no_obstacle")]
+
+
+def rel(p: Path) -> str:
+    return os.path.relpath(p, REPO)
+
+
+def movingai(name: str) -> str:
+    return f"{MOVINGAI_REL}/{name}"
+
+
+def run(cmd: Sequence[str], **kw) -> subprocess.CompletedProcess:
+    print("  $", " ".join(str(c) for c in cmd), flush=True)
+    r = subprocess.run([str(c) for c in cmd], cwd=REPO, capture_output=True, text=True, **kw)
+    if r.returncode != 0:
+        sys.exit(f"command failed ({r.returncode}): {r.stderr.strip()}")
+    return r
+
+
+def bench(*args: str) -> Tuple[List[dict], str]:
+    r = run([BENCH, *args, "--no-progress"])
+    return [json.loads(line) for line in r.stdout.splitlines()], r.stderr
+
+
+def write_jsonl_gz(path: Path, records: Iterable[dict]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with gzip.open(path, "wt") as f:
+        for r in records:
+            f.write(json.dumps(r, separators=(",", ":")) + "\n")
+
+
+def read_jsonl_gz(path: Path) -> List[dict]:
+    with gzip.open(path, "rt") as f:
+        return [json.loads(line) for line in f]
+
+
+def load() -> float:
+    return os.getloadavg()[0]
+
+
+def scenarios(scen: str) -> List[Tuple[int, float]]:
+    """(bucket, listed optimum) of every scenario, in file order."""
+    out = []
+    with open(REPO / movingai(scen)) as f:
+        for line in f:
+            fields = line.split()
+            if len(fields) == 9:
+                out.append((int(fields[0]), float(fields[8])))
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+def task_steps(args) -> None:
+    out = {"cases": []}
+    for preset, rule in STEP_CASES:
+        cmd = ["valgrind", "--tool=callgrind", "--toggle-collect=acoga::plan_with(*",
+               "--callgrind-out-file=/dev/null", BENCH, "--map", "maps/map04.map", "--start", "1", "--goal", "100",
+               "--diagonal", rule, "--preset", preset, "--algorithm", "aca", "--runs", "3", "--threads", "1",
+               "--no-progress"]
+        r = run(cmd)
+        collected = int(re.search(r"Collected : ([\d,]+)", r.stderr).group(1).replace(",", ""))
+        steps = sum(json.loads(line)["ant_steps"] for line in r.stdout.splitlines())
+        shown = [rel(c) if isinstance(c, Path) else c for c in cmd]
+        out["cases"].append({"preset": preset, "diagonal": rule, "instructions": collected, "ant_steps": steps,
+                             "per_step": collected / steps, "command": " ".join(shown)})
+        print(f"    {preset}/{rule}: {collected / steps:.1f} instructions per ant step")
+    # Where they go: the same run on a -g build, costs by source file (inlined code included).
+    if not (PROF / "bench" / "acoga-bench").exists() or args.rebuild_prof:
+        run(["cmake", "-S", ".", "-B", PROF, "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_FLAGS=-g",
+             "-DBUILD_TESTING=OFF"])
+    run(["cmake", "--build", PROF, "--target", "acoga-bench", "-j", "2"])
+    cg = RESULTS / "callgrind.map04.out"
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    r = run(["valgrind", "--tool=callgrind", "--toggle-collect=acoga::plan_with(*", f"--callgrind-out-file={cg}",
+             PROF / "bench" / "acoga-bench", "--map", "maps/map04.map", "--start", "1", "--goal", "100",
+             "--diagonal", "always", "--algorithm", "aca", "--runs", "3", "--threads", "1", "--no-progress"])
+    steps = sum(json.loads(line)["ant_steps"] for line in r.stdout.splitlines())
+    ann = run(["callgrind_annotate", "--inclusive=no", "--threshold=100", str(cg)]).stdout
+    cg.unlink()
+    by_file: Dict[str, int] = {}
+    for line in ann.splitlines():
+        m = re.match(r"\s*([\d,]+)\s+(?:\([^)]*\)\s+)?(\S+?\.(?:hpp|h|tcc|cpp|c)|\?\?\?):", line)
+        if m:
+            name = Path(m.group(2)).name
+            by_file[name] = by_file.get(name, 0) + int(m.group(1).replace(",", ""))
+    total = sum(by_file.values())
+    out["breakdown_per_step"] = {k: v / steps for k, v in sorted(by_file.items(), key=lambda kv: -kv[1]) if v / steps >= 0.5}
+    out["breakdown_total_per_step"] = total / steps
+    (RESULTS / "steps.json").write_text(json.dumps(out, indent=1) + "\n")
+
+
+# ---------------------------------------------------------------------------------------------
+def scaling_cases() -> List[Tuple[str, List[str]]]:
+    cases = [(name, ["--map", m, "--start", str(s), "--goal", str(g), "--diagonal", "always"])
+             for name, m, s, g in THESIS]
+    for name, scen in MOVINGAI:  # the file's last (longest) scenario
+        n = len(scenarios(scen))
+        cases.append((name, ["--map", movingai(name + ".map"), "--scen", movingai(scen), "--scenarios", f"{n - 1}:{n}"]))
+    return cases
+
+
+def task_scaling(args) -> None:
+    records = []
+    for name, case in scaling_cases():
+        small = not case[1].startswith(MOVINGAI_REL) or name in ("random-32-32-10", "arena")
+        runs = "20" if small else str(args.large_runs)
+        for alg in PLANNERS + ["astar"]:
+            recs, _ = bench(*case, "--algorithm", alg, "--runs", runs if alg != "astar" else "5", "--threads", "2")
+            for r in recs:
+                r["case_name"] = name
+            records += recs
+            print(f"    {name} {alg}: peak {recs[-1]['peak_rss_mb']:.1f} MB, load {load():.1f}")
+    write_jsonl_gz(RESULTS / "scaling.jsonl.gz", records)
+
+
+# ---------------------------------------------------------------------------------------------
+def wall(cmd: Sequence[str]) -> float:
+    t0 = time.perf_counter()
+    run(cmd)
+    return time.perf_counter() - t0
+
+
+def task_threads(args) -> None:
+    import acoga  # noqa: PLC0415
+
+    cases = [("map04 aca, 400 runs", ["--map", "maps/map04.map", "--start", "1", "--goal", "100", "--diagonal",
+                                      "always", "--algorithm", "aca", "--runs", "400"]),
+             ("Berlin_0_256 aca, bucket 46, 8 runs",
+              ["--map", movingai("Berlin_0_256.map"), "--scen", movingai("Berlin_0_256.map.scen"), "--bucket", "46",
+               "--per-bucket", "1", "--algorithm", "aca", "--runs", "8"])]
+    out = []
+    for label, case in cases:
+        times: Dict[int, List[float]] = {1: [], 2: []}
+        loads = []
+        for _ in range(args.repeats):
+            for t in (1, 2):
+                loads.append(load())
+                times[t].append(wall([BENCH, *case, "--threads", str(t), "--no-progress", "--output", os.devnull]))
+        out.append({"what": "acoga-bench " + label, "command": " ".join(map(str, [rel(BENCH), *case])),
+                    "seconds_1": times[1], "seconds_2": times[2], "load": loads,
+                    "speedup": statistics.median(times[1]) / statistics.median(times[2])})
+        print(f"    {label}: speed-up {out[-1]['speedup']:.2f}")
+    grid = acoga.Grid.from_file(REPO / "maps" / "map04.map")
+    times = {1: [], 2: []}
+    loads = []
+    for _ in range(args.repeats):
+        for w in (1, 2):
+            loads.append(load())
+            t0 = time.perf_counter()
+            acoga.plan_many(grid, 1, 100, "aca", 400, workers=w, diagonal="always")
+            times[w].append(time.perf_counter() - t0)
+    out.append({"what": "acoga.plan_many map04 aca, 400 seeds", "seconds_1": times[1], "seconds_2": times[2],
+                "load": loads, "speedup": statistics.median(times[1]) / statistics.median(times[2])})
+    print(f"    plan_many: speed-up {out[-1]['speedup']:.2f}")
+    (RESULTS / "threads.json").write_text(json.dumps({"cpus": os.cpu_count(), "cases": out}, indent=1) + "\n")
+
+
+# ---------------------------------------------------------------------------------------------
+def task_python(args) -> None:
+    import acoga  # noqa: PLC0415
+
+    out = []
+    for label, mapfile, start, goal, rule, runs in [("map04 1->100", "maps/map04.map", 1, 100, "always", 200),
+                                                    ("arena, last scenario", movingai("arena.map"), None, None,
+                                                     "only_when_no_obstacle", 40)]:
+        grid = acoga.Grid.from_file(REPO / mapfile)
+        if start is None:
+            sc = acoga.read_scenarios(REPO / movingai("arena.map.scen"))[-1]
+            start, goal = sc.start_serial(grid), sc.goal_serial(grid)
+        cli, _ = bench("--map", mapfile, "--start", str(start), "--goal", str(goal), "--diagonal", rule,
+                       "--algorithm", "aca", "--runs", str(runs), "--threads", "1")
+        py_wall, py_cpu = [], []
+        for s in range(runs):
+            t0, c0 = time.perf_counter(), time.thread_time()
+            r = acoga.plan(grid, start, goal, "aca", seed=s, diagonal=rule)
+            py_cpu.append(time.thread_time() - c0)
+            py_wall.append(time.perf_counter() - t0)
+            assert r.length == cli[s]["length"], "Python and the CLI must give the same run"
+        row = {"case": label, "runs": runs, "python_wall_ms": statistics.median(py_wall) * 1e3,
+               "python_cpu_ms": statistics.median(py_cpu) * 1e3,
+               "cli_wall_ms": statistics.median(r["seconds"] for r in cli) * 1e3,
+               "cli_cpu_ms": statistics.median(r["cpu_seconds"] for r in cli) * 1e3}
+        row["overhead_cpu"] = row["python_cpu_ms"] / row["cli_cpu_ms"] - 1
+        out.append(row)
+        print(f"    {label}: Python {row['python_cpu_ms']:.3f} ms, CLI {row['cli_cpu_ms']:.3f} ms CPU per run")
+    (RESULTS / "python.json").write_text(json.dumps(out, indent=1) + "\n")
+
+
+# ---------------------------------------------------------------------------------------------
+def spread(top: int, n: int) -> List[int]:
+    """n buckets evenly spread over 0..top, both ends included."""
+    return sorted({round(i * top / (n - 1)) for i in range(n)}) if n > 1 else [top]
+
+
+def quality_plan(args) -> List[Tuple[str, str, List[int], int, int]]:
+    """(map, scen, buckets, scenarios per bucket, runs) for each map."""
+    plan = []
+    for name, scen in MOVINGAI:
+        top = max(b for b, _ in scenarios(scen))
+        # Runs on the 512 x 512 maps take tens of seconds each (bench/README.md, scaling).
+        per_bucket, runs = {"Berlin_0_256": (2, 3), "64room_005": (1, 2), "maze512-8-4": (1, 2),
+                            "random512-40-5": (1, 2)}.get(name, (3, 5))
+        plan.append((name, scen, spread(top, args.buckets), per_bucket, runs))
+    return plan
+
+
+def task_quality(args) -> None:
+    for name, scen, buckets, per_bucket, runs in quality_plan(args):
+        path = RESULTS / "quality" / f"{name}.jsonl.gz"
+        if path.exists() and not args.force:
+            print(f"    {name}: kept {rel(path)} (--force reruns it)")
+            continue
+        recs, _ = bench("--map", movingai(name + ".map"), "--scen", movingai(scen), "--bucket",
+                        ",".join(map(str, buckets)), "--per-bucket", str(per_bucket), "--algorithm", "all",
+                        "--runs", str(runs), "--threads", "2")
+        write_jsonl_gz(path, recs)
+        print(f"    {name}: {len(recs)} runs, load {load():.1f}")
+
+
+# ---------------------------------------------------------------------------------------------
+def med(xs: Iterable[float]) -> float:
+    v = [x for x in xs if x is not None and not (isinstance(x, float) and math.isnan(x))]
+    return statistics.median(v) if v else math.nan
+
+
+def mean(xs: Iterable[float]) -> float:
+    v = [x for x in xs if x is not None]
+    return statistics.fmean(v) if v else math.nan
+
+
+def optimal(r: dict) -> bool:
+    return r["status"] == "solved" and abs(r["length"] - r["optimal_length"]) <= 1e-9 * max(1.0, r["optimal_length"])
+
+
+def fmt(x: float, spec: str) -> str:
+    return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else format(x, spec)
+
+
+def task_report(args) -> None:
+    lines: List[str] = []
+    add = lines.append
+    if (RESULTS / "steps.json").exists():
+        s = json.loads((RESULTS / "steps.json").read_text())
+        add("### Instructions per ant step (ACA, 40 ants, map04 1 -> 100, 3 seeds)\n")
+        add("| preset | diagonal rule | instructions | ant steps | per step |\n|---|---|---|---|---|")
+        for c in s["cases"]:
+            add(f"| {c['preset']} | {c['diagonal']} | {c['instructions']:,} | {c['ant_steps']:,} | {c['per_step']:.1f} |")
+        add("\nBy source file (default preset, rule always; a -g build, inlined code counted where it is written):\n")
+        add("| file | per step |\n|---|---|")
+        for k, v in s["breakdown_per_step"].items():
+            add(f"| {k} | {v:.1f} |")
+        add("")
+    if (RESULTS / "scaling.jsonl.gz").exists():
+        recs = read_jsonl_gz(RESULTS / "scaling.jsonl.gz")
+        add("### Scaling (one case a map; --threads 2; medians of the runs)\n")
+        add("| case | cells | c* | planner | runs | ms / iteration | ant steps / s | peak MB | arrived | optimal | mean gap | A* ms |")
+        add("|---|---|---|---|---|---|---|---|---|---|---|---|")
+        names = list(dict.fromkeys(r["case_name"] for r in recs))
+        for name in names:
+            rs = [r for r in recs if r["case_name"] == name]
+            astar = [r for r in rs if r["algorithm"] == "astar"]
+            size = _map_size(rs[0]["map"])
+            for alg in PLANNERS:
+                a = [r for r in rs if r["algorithm"] == alg]
+                if not a:
+                    continue
+                add(f"| {name} | {size[0]}x{size[1]} | {a[0]['optimal_length']:.1f} | {alg} | {len(a)} | "
+                    f"{fmt(med(r['cpu_seconds'] / max(1, r['iterations']) * 1e3 for r in a), '.3g')} | "
+                    f"{fmt(med(r['ant_steps'] / r['cpu_seconds'] if r['ant_steps'] else None for r in a), '.3g')} | "
+                    f"{max(r['peak_rss_mb'] for r in a):.1f} | {fmt(mean(r['arrival_rate'] for r in a) * 100, '.0f')}% | "
+                    f"{100 * sum(optimal(r) for r in a) / len(a):.0f}% | {fmt(mean(r['gap'] for r in a) * 100, '.1f')}% | "
+                    f"{fmt(med(r['cpu_seconds'] for r in astar) * 1e3, '.3g')} |")
+        add("")
+    if (RESULTS / "threads.json").exists():
+        t = json.loads((RESULTS / "threads.json").read_text())
+        add("### Threads (wall clock, medians)\n")
+        add("| what | 1 thread s | 2 threads s | speed-up | load average during |\n|---|---|---|---|---|")
+        for c in t["cases"]:
+            add(f"| {c['what']} | {med(c['seconds_1']):.3f} | {med(c['seconds_2']):.3f} | {c['speedup']:.2f} | "
+                f"{min(c['load']):.1f} to {max(c['load']):.1f} |")
+        add("")
+    if (RESULTS / "python.json").exists():
+        p = json.loads((RESULTS / "python.json").read_text())
+        add("### acoga.plan against acoga-bench (same seeds, same runs; medians per run)\n")
+        add("| case | runs | Python CPU ms | CLI CPU ms | Python wall ms | CLI wall ms | Python costs more by |")
+        add("|---|---|---|---|---|---|---|")
+        for r in p:
+            add(f"| {r['case']} | {r['runs']} | {r['python_cpu_ms']:.3f} | {r['cli_cpu_ms']:.3f} | "
+                f"{r['python_wall_ms']:.3f} | {r['cli_wall_ms']:.3f} | {100 * r['overhead_cpu']:.1f}% |")
+        add("")
+    qdir = RESULTS / "quality"
+    if qdir.exists():
+        add("### Quality by bucket (share of runs that reached c*, and mean gap to c*)\n")
+        for name, scen in MOVINGAI:
+            path = qdir / f"{name}.jsonl.gz"
+            if not path.exists():
+                continue
+            recs = read_jsonl_gz(path)
+            add(f"**{name}** ({len(recs)} runs)\n")
+            add("| bucket | c* | " + " | ".join(f"{a} at c* | {a} gap" for a in PLANNERS) + " |")
+            add("|---|---|" + "---|---|" * len(PLANNERS))
+            for b in sorted({r["bucket"] for r in recs}):
+                rb = [r for r in recs if r["bucket"] == b]
+                cells = []
+                for a in PLANNERS:
+                    ra = [r for r in rb if r["algorithm"] == a]
+                    cells.append(f"{100 * sum(optimal(r) for r in ra) / max(1, len(ra)):.0f}%")
+                    cells.append(f"{fmt(mean(r['gap'] for r in ra) * 100, '.1f')}%")
+                copt = sorted({round(r["optimal_length"], 1) for r in rb})
+                add(f"| {b} | {copt[0]}" + (f"-{copt[-1]}" if len(copt) > 1 else "") + " | " + " | ".join(cells) + " |")
+            add("")
+    (RESULTS / "tables.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+def _map_size(mapfile: str) -> Tuple[int, int]:
+    w = h = 0
+    with open(REPO / mapfile) as f:
+        for line in f:
+            if line.startswith("width"):
+                w = int(line.split()[1])
+            elif line.startswith("height"):
+                h = int(line.split()[1])
+            elif line.strip() == "map":
+                break
+    return w, h
+
+
+TASKS = {"steps": task_steps, "scaling": task_scaling, "threads": task_threads, "python": task_python,
+         "quality": task_quality, "report": task_report}
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("tasks", nargs="+", choices=[*TASKS, "all"])
+    ap.add_argument("--repeats", type=int, default=5, help="threads: repetitions of each timing (default 5)")
+    ap.add_argument("--large-runs", type=int, default=4, help="scaling: runs on the large maps (default 4)")
+    ap.add_argument("--buckets", type=int, default=6, help="quality: buckets spread over each map (default 6)")
+    ap.add_argument("--force", action="store_true", help="quality: rerun maps that have results")
+    ap.add_argument("--rebuild-prof", action="store_true", help="steps: reconfigure build/prof")
+    args = ap.parse_args(argv)
+    if not BENCH.exists():
+        sys.exit(f"acoga-bench is not built at {BENCH} (bash tests/run_all.sh builds it)")
+    dirty = subprocess.run(["git", "status", "--porcelain", "cpp", "bench"], cwd=REPO, capture_output=True,
+                           text=True).stdout.strip()
+    if dirty and "report" not in args.tasks:
+        print("warning: uncommitted changes under cpp/ or bench/; the records' git commit will not match", flush=True)
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    for task in (list(TASKS) if "all" in args.tasks else args.tasks):
+        print(f"== {task} (load average {load():.1f})", flush=True)
+        TASKS[task](args)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
