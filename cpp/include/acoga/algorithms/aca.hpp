@@ -33,17 +33,20 @@ struct AntColony {
   ops::Shortcut shortcut{};
 
   // Runs p.iterations iterations on `tau`, recording each as a history row of the ACA phase.
-  void iterate(const Problem& problem, const Params& p, Rng& rng, ops::PheromoneField& tau, Recorder& rec) const {
+  template <class Field>
+  void iterate(const Problem& problem, const Params& p, Rng& rng, Field& tau, Recorder& rec) const {
     const ops::TransitionRule rule{p.alpha, p.q0};
-    const Eigen::VectorXd eta_beta = ops::heuristic_weights(problem, p.C, p.beta);
-    ops::Colony colony(problem, p.ants);
+    // beta = 0 makes every heuristic weight 1: the rule then skips the heuristic altogether.
+    const Eigen::VectorXd eta_beta = p.beta == 0 ? Eigen::VectorXd() : ops::heuristic_weights(problem, p.C, p.beta);
+    ops::Colony colony(problem, p.ants, p.max_steps);
     const ops::PheromoneUpdate update = ops::make_pheromone_update(p);
     Path best;
     std::visit(
         [&](const auto& u) {
           for (int it = 0; it < p.iterations; ++it) {
             ops::Construction c = colony.construct(
-                rule, tau, eta_beta, p.dead_end, rng, [&](const std::vector<ops::Move>& step) { u.after_step(tau, step); });
+                rule, tau, eta_beta, p.dead_end, rng, [&](const ops::StepMoves& step) { u.after_step(tau, step); });
+            rec.count_steps(c.steps);
             if (p.shortcut == Switch::on) c = colony.refine(c, [&](Path& path) { return shortcut(problem, path); });
             double best_length = c.best_length;
             if (c.best >= 0) best = colony.ant(c.best).path;
@@ -61,7 +64,8 @@ struct AntColony {
         update);
   }
 
-  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, ops::PheromoneField& tau) const {
+  template <class Field>
+  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, Field& tau) const {
     Recorder rec(result);
     iterate(problem, p, rng, tau, rec);
     result.ants = p.ants;

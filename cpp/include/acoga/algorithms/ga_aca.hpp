@@ -15,7 +15,8 @@
 
 namespace acoga::algorithms {
 
-inline void lay_pheromone(ops::PheromoneField& tau, const Problem& problem, std::vector<Path> paths, double Q) {
+template <class Field>
+void lay_pheromone(Field& tau, const Problem& problem, std::vector<Path> paths, double Q) {
   std::sort(paths.begin(), paths.end());
   paths.erase(std::unique(paths.begin(), paths.end()), paths.end());
   const double k = double(paths.size());
@@ -26,9 +27,14 @@ struct GaAca {
   GeneticAlgorithm ga;
   AntColony<> colony;
 
-  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, ops::PheromoneField& tau) const {
+  // `tau` may come empty: the field is (re)made after the GA phase, so that the GA's population
+  // and the field, both large on a large map, are never held at once.
+  template <class Field>
+  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, Field& tau) const {
     Recorder rec(result);
-    lay_pheromone(tau, problem, ga.evolve(problem, p, p.generations, Phase::ga, rng, rec), p.Q);
+    std::vector<Path> population = ga.evolve(problem, p, p.generations, Phase::ga, rng, rec);
+    tau = Field(problem.grid().size(), tau.levels());
+    lay_pheromone(tau, problem, std::move(population), p.Q);
     result.ga_generations = p.generations;
     colony.iterate(problem, p, rng, tau, rec);
     result.ants = p.ants;

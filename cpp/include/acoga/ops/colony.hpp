@@ -2,6 +2,12 @@
 // start at the start cell and move in synchronous steps; an ant that reaches the goal stops;
 // after every step a callback sees the moves just made (the local pheromone update). An ant
 // with no legal candidate is in a dead end, where the policy drops it or steps it back.
+//
+// On a large map a backtracking ant is a depth-first search, and its walk can run to a good
+// share of the map's cells. So a walking ant keeps its way as one byte a step (the directions
+// it took), and its path in cells is written out only when asked for (Colony::ant): that is
+// four times less memory for the walks, and on the thesis's maps only the best ant's path of an
+// iteration is ever written out.
 #pragma once
 
 #include <Eigen/Core>
@@ -20,11 +26,18 @@
 namespace acoga::ops {
 
 struct Ant {
-  Path path;
-  double length = 0;     // orthogonal + diagonal * sqrt 2, exact for equal move counts
-  int orthogonal = 0, diagonal = 0;
+  Path path;  // from the start to where the ant stands: valid when had from Colony::ant()
+  Cell here = 0;
+  VisitedSet::Bit at = 0;  // `here` as a position in `tabu`
+  int diagonal = 0;        // diagonal moves on the path (the others are orthogonal)
   bool arrived = false;
   bool active = false;
+  bool path_written = false;
+  double length = 0;  // orthogonal + diagonal * sqrt 2, exact for equal move counts
+  // The direction of each step of the path: way[0, steps). Grown by hand (doubling), since the
+  // compiler will not inline vector<uint8_t>::push_back into the inner loop.
+  std::vector<std::uint8_t> way;
+  std::size_t steps = 0;
   VisitedSet tabu;
 };
 
@@ -34,96 +47,171 @@ struct Construction {
   int best = -1;             // the shortest of them (the first on ties)
   double best_length = std::numeric_limits<double>::infinity();
   double mean_length = std::numeric_limits<double>::quiet_NaN();
+  long long steps = 0;       // ant steps taken: moves, backtracks and drops
 };
 
+// One move made, direction d from cell c, kept as 8 c + d: its index in the pheromone field.
 struct Move {
-  Cell cell;
-  int direction;
+  std::uint32_t index;
+  Cell cell() const noexcept { return static_cast<Cell>(index >> 3); }
+  int direction() const noexcept { return static_cast<int>(index & 7); }
+};
+
+// The moves of one synchronous step, in ant order, as after_step sees them.
+struct StepMoves {
+  const Move* first;
+  std::size_t count;
+  const Move* begin() const noexcept { return first; }
+  const Move* end() const noexcept { return first + count; }
+  std::size_t size() const noexcept { return count; }
+  bool empty() const noexcept { return count == 0; }
 };
 
 class Colony {
  public:
-  Colony(const Problem& problem, int ants) : problem_(&problem) {
+  // An ant still walking after `max_steps` steps (0: no limit) is dropped.
+  Colony(const Problem& problem, int ants, long long max_steps = 0)
+      : problem_(&problem),
+        max_steps_(max_steps > 0 ? max_steps : -1),
+        prefetch_(problem.grid().size() >= prefetch_cells) {
     ants_.resize(static_cast<std::size_t>(ants));
-    for (auto& a : ants_) a.tabu = VisitedSet(problem.grid().size());
-    step_moves_.reserve(static_cast<std::size_t>(ants));
+    for (auto& a : ants_) a.tabu = VisitedSet(problem.grid().size(), problem.grid().width());
+    step_moves_.resize(static_cast<std::size_t>(ants));
+    active_.reserve(static_cast<std::size_t>(ants));
   }
 
   int size() const noexcept { return static_cast<int>(ants_.size()); }
-  const Ant& ant(int k) const noexcept { return ants_[static_cast<std::size_t>(k)]; }
+  // The ant with its path written out (once an iteration).
+  const Ant& ant(int k) const {
+    Ant& a = ants_[static_cast<std::size_t>(k)];
+    if (!a.path_written) {
+      a.path.resize(a.steps + 1);
+      a.path[0] = problem_->start();
+      const MoveTable& moves = problem_->moves();
+      for (std::size_t i = 0; i < a.steps; ++i) a.path[i + 1] = moves.neighbor(a.path[i], a.way[i]);
+      a.path_written = true;
+    }
+    return a;
+  }
 
-  // `after_step(const std::vector<Move>&)` runs after every synchronous step.
-  template <class AfterStep>
-  Construction construct(const TransitionRule& rule, const PheromoneField& tau, const Eigen::VectorXd& eta_beta,
+  // `after_step(const StepMoves&)` runs after every synchronous step. Ants take their
+  // turns in ant order within a step, so a seed fixes every draw.
+  template <class Field, class AfterStep>
+  Construction construct(const TransitionRule& rule, const Field& tau, const Eigen::VectorXd& eta_beta,
                          DeadEnd dead_end, Rng& rng, AfterStep&& after_step) {
     const MoveTable& moves = problem_->moves();
     const Cell start = problem_->start(), goal = problem_->goal();
-    for (auto& a : ants_) {
+    active_.clear();
+    for (Ant& a : ants_) {
       a.tabu.clear();
-      a.path.clear();
-      a.path.push_back(start);
-      a.tabu.insert(start);
+      a.steps = 0;
+      a.path_written = false;
+      a.here = start;
+      a.at = a.tabu.bit_of(start);
+      a.tabu.insert_new(a.at);
       a.length = 0;
-      a.orthogonal = a.diagonal = 0;
+      a.diagonal = 0;
       a.arrived = start == goal;
       a.active = !a.arrived;
+      if (a.active) active_.push_back(&a);
     }
-    int active = start == goal ? 0 : size();
-    while (active > 0) {
-      step_moves_.clear();
-      for (auto& a : ants_) {
-        if (!a.active) continue;
-        const Cell here = a.path.back();
-        std::uint8_t candidates = moves.mask(here);
-        for (std::uint8_t m = candidates; m; m = static_cast<std::uint8_t>(m & (m - 1))) {
-          const int d = TransitionRule::lowest_bit(m);
-          if (a.tabu.contains(moves.neighbor(here, d))) candidates = static_cast<std::uint8_t>(candidates & ~(1u << d));
-        }
-        const int d = rule(here, candidates, tau, moves, eta_beta, rng);
-        if (d < 0) {
-          if (dead_end == DeadEnd::backtrack && a.path.size() > 1) {
-            a.path.pop_back();  // the dead end stays tabu, so it is not entered again
-            const int back = moves.direction_between(a.path.back(), here);
-            (is_diagonal(back) ? a.diagonal : a.orthogonal) -= 1;
-          } else {
-            a.active = false;
-            --active;
-          }
-          continue;
-        }
-        const Cell next = moves.neighbor(here, d);
-        a.path.push_back(next);
-        a.tabu.insert(next);
-        (is_diagonal(d) ? a.diagonal : a.orthogonal) += 1;
-        step_moves_.push_back({here, d});
-        if (next == goal) {
-          a.length = a.orthogonal + a.diagonal * sqrt2;
-          a.arrived = true;
-          a.active = false;
-          --active;
-        }
-      }
-      if (!step_moves_.empty()) after_step(step_moves_);
-    }
-    return summarize();
+    // The engine is copied in and out so that its state can stay in registers.
+    Rng local = rng;
+    const long long steps = rule.bind(tau, moves, eta_beta, [&](const auto& choose) {
+      return walk(choose, moves, goal, dead_end, local, after_step);
+    });
+    rng = local;
+    return summarize(steps);
   }
 
-  // Applies `improve(Path&)` to every arrived ant's path and summarizes again.
+  // Applies `improve(Path&)` to every arrived ant's path (written out first) and summarizes
+  // again; the ants' step records are not updated, and are not read again this iteration.
   template <class Improve>
   Construction refine(const Construction& c, Improve&& improve) {
     for (int k : c.arrived) {
+      ant(k);
       Ant& a = ants_[static_cast<std::size_t>(k)];
       if (improve(a.path)) a.length = path_length(problem_->grid(), a.path);
     }
-    return summarize();
+    return summarize(c.steps);
   }
 
  private:
-  Construction summarize() const {
+  // The synchronous steps until every ant has arrived or stopped; returns the ant steps taken.
+  // Only the ants still walking are visited: on large maps a few long walks outlast the rest
+  // by far, and the finished ones must cost nothing. What the loop reads is copied into locals
+  // (`choose` too), which the loop's stores cannot alias.
+  template <class Rule, class AfterStep>
+  long long walk(const Rule rule, const MoveTable& moves, const Cell goal, const DeadEnd dead_end, Rng& engine,
+                 AfterStep& after_step) {
+    PairedUniform rng(engine);
+    const std::uint8_t* const legal = moves.masks();
+    long long n = 0;
+    // All ants step together, so the limit is on the synchronous steps: nothing per ant step.
+    for (long long t = 0; !active_.empty(); ++t) {
+      if (t == max_steps_) {
+        for (Ant* a : active_) a->active = false;
+        break;
+      }
+      n += static_cast<long long>(active_.size());
+      Move* const first = step_moves_.data();  // one slot an ant, so no capacity checks
+      Move* out = first;
+      Ant** const walking = active_.data();
+      Ant** const end = walking + active_.size();
+      Ant** still = walking;
+      for (Ant** it = walking; it != end; ++it) {
+        Ant* const a = *it;
+        const Cell here = a->here;
+        const int d = rule(here, legal[here] & ~a->tabu.around(a->at), rng);
+        if (d < 0) {
+          if (dead_end == DeadEnd::backtrack && a->steps > 0) {
+            const int back = a->way[--a->steps];  // the dead end stays tabu, so it is not entered again
+            a->here = here - static_cast<Cell>(rule.offset[static_cast<std::size_t>(back)]);
+            a->diagonal -= back & 1;
+            a->at = a->tabu.step(a->at, opposite(back));
+            *still++ = a;
+          } else {
+            a->active = false;
+          }
+          continue;
+        }
+        const Cell next = here + static_cast<Cell>(rule.offset[static_cast<std::size_t>(d)]);
+        // This ant steps from `next` again only after every other walking ant: time enough for
+        // what that step reads to arrive from memory, which on large maps is most of its cost
+        // (on small ones everything is in cache already, and the requests would only cost).
+        if (prefetch_) {
+          rule.prefetch(next);
+          __builtin_prefetch(legal + next);
+        }
+        if (a->steps == a->way.size()) a->way.resize(2 * a->way.size() + 64);
+        a->way[a->steps++] = static_cast<std::uint8_t>(d);
+        a->here = next;
+        a->at = a->tabu.step(a->at, d);
+        a->tabu.insert_new(a->at);
+        a->diagonal += d & 1;
+        *out++ = {static_cast<std::uint32_t>(here) * 8 + static_cast<std::uint32_t>(d)};
+        if (next == goal) {
+          a->length = double(a->steps - static_cast<std::size_t>(a->diagonal)) + a->diagonal * sqrt2;
+          a->arrived = true;
+          a->active = false;
+        } else {
+          *still++ = a;
+        }
+      }
+      active_.resize(static_cast<std::size_t>(still - walking));
+      const StepMoves made{first, static_cast<std::size_t>(out - first)};
+      if (!made.empty()) after_step(made);
+    }
+    return n;
+  }
+
+  Construction summarize(long long steps) const {
     Construction c;
+    c.steps = steps;
+    c.arrived.reserve(ants_.size());
     double total = 0;
     for (int k = 0; k < size(); ++k) {
-      const Ant& a = ant(k);
+      const Ant& a = ants_[static_cast<std::size_t>(k)];
       if (!a.arrived) continue;
       c.arrived.push_back(k);
       total += a.length;
@@ -134,8 +222,13 @@ class Colony {
   }
 
   const Problem* problem_;
-  std::vector<Ant> ants_;
+  long long max_steps_;  // -1: no limit
+  bool prefetch_;
+  // From this size (128 x 128) the pheromone field (64 bytes a cell) outgrows a core's L2 cache.
+  static constexpr Cell prefetch_cells = 16384;
+  mutable std::vector<Ant> ants_;  // mutable: ant() writes paths out on demand
   std::vector<Move> step_moves_;
+  std::vector<Ant*> active_;  // the ants still walking, in ant order
 };
 
 }  // namespace acoga::ops

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "acoga/astar.hpp"
 #include "acoga/moves.hpp"
@@ -38,21 +39,70 @@ inline PheromoneLevels resolve_levels(const Problem& problem, const Params& p) {
   return l;
 }
 
-class PheromoneField {
+// `Value` is the storage type; values are computed in double either way.
+template <class Value>
+class BasicPheromoneField {
  public:
   using Array = Eigen::Array<double, Eigen::Dynamic, 8, Eigen::RowMajor>;
 
-  PheromoneField(Cell cells, PheromoneLevels levels) : levels_(levels), raw_(cells, 8) {
-    raw_.setConstant(levels.tau0);
+  BasicPheromoneField(Cell cells, PheromoneLevels levels)
+      : levels_(levels),
+        raw_(cells, 8),
+        // Stored values reach tau_max / scale: fold before that leaves Value's range.
+        fold_below_(std::max(levels.tau_max / (double(std::numeric_limits<Value>::max()) / 16), 1e-280)) {
+    raw_.setConstant(static_cast<Value>(levels.tau0));
   }
 
   const PheromoneLevels& levels() const noexcept { return levels_; }
 
-  double get(Cell c, int d) const noexcept { return clamp(raw_(c, d) * scale_); }
-  void set(Cell c, int d, double value) noexcept { raw_(c, d) = clamp(value) / scale_; }
+  // Writes clamp to [tau_min, tau_max] and the scale only ever shrinks, so a stored value never
+  // reads above tau_max (to Value's precision): only the lower bound needs applying on a read.
+  double get(Cell c, int d) const noexcept { return std::max(double(raw_(c, d)) * scale_, levels_.tau_min); }
+  void set(Cell c, int d, double value) noexcept { raw_(c, d) = static_cast<Value>(clamp(value) * inverse_scale_); }
+
+  // get() as plain data, for the transition rule's inner loop: row(c)[d] is get(c, d). Valid
+  // until the next evaporate_all() (which changes the scale); other writes show through it.
+  struct Reader {
+    const Value* raw;
+    double scale, tau_min;
+    struct Row {
+      const Value* values;
+      double scale, tau_min;
+      double operator[](unsigned d) const noexcept { return std::max(double(values[d]) * scale, tau_min); }
+    };
+    Row row(Cell c) const noexcept { return {raw + static_cast<std::size_t>(c) * 8, scale, tau_min}; }
+    void prefetch(Cell c) const noexcept { __builtin_prefetch(raw + static_cast<std::size_t>(c) * 8); }
+  };
+  Reader reader() const noexcept { return {raw_.data(), scale_, levels_.tau_min}; }
+  // Until the first evaporate_all() (for ever, under ACS) every stored value is its effective
+  // value: writes clamp, and the local update stays between two values within the bounds.
+  struct ExactReader {
+    const Value* raw;
+    const Value* row(Cell c) const noexcept { return raw + static_cast<std::size_t>(c) * 8; }
+    void prefetch(Cell c) const noexcept { __builtin_prefetch(row(c)); }
+  };
+  bool exact() const noexcept { return exact_; }
+  ExactReader exact_reader() const noexcept { return {raw_.data()}; }
 
   // Thesis Step 4, eq. 6: tau <- (1 - rho) tau + rho * tau0 on a move just made.
   void local_update(Cell c, int d, double rho) noexcept { set(c, d, (1 - rho) * get(c, d) + rho * levels_.tau0); }
+
+  // The same on every move of one synchronous step (`moves` holds .index = 8 cell + direction).
+  // The result lies between the value and tau0, both within the bounds, so it needs no
+  // clamping; the constants are read once, as every store would otherwise make the compiler
+  // reload them.
+  template <class Moves>
+  void local_update(const Moves& moves, double rho) noexcept {
+    const double keep = 1 - rho, add = rho * levels_.tau0, lo = levels_.tau_min;
+    const double scale = scale_, inverse = inverse_scale_;
+    Value* raw = raw_.data();
+    if (exact_) {
+      for (const auto& m : moves) raw[m.index] = static_cast<Value>(keep * raw[m.index] + add);
+    } else {
+      for (const auto& m : moves)
+        raw[m.index] = static_cast<Value>((keep * std::max(raw[m.index] * scale, lo) + add) * inverse);
+    }
+  }
 
   // Thesis eq. 7 and 8 on every move of a path: tau <- (1 - rate) tau + rate * Q / L.
   void reinforce(const MoveTable& moves, const Path& path, double length, double rate, double Q) {
@@ -64,22 +114,29 @@ class PheromoneField {
     for_each_move(moves, path, [&](Cell c, int d) { set(c, d, get(c, d) + amount); });
   }
 
-  // Every move at once: tau <- (1 - rho) tau, in O(1).
+  // Every move at once: tau <- (1 - rho) tau, in O(1). The scale is folded back into the values
+  // only when the stored values near the top of Value's range: for floats and the automatic
+  // levels, once in about 120 iterations at rho = 0.5 (once in 18 at rho = 0.99; for doubles,
+  // once in 900), so its O(cells) pass is a small share of an iteration.
   void evaporate_all(double rho) {
+    exact_ = false;
     if (rho >= 1) {
       raw_.setZero();
-      scale_ = 1;
+      scale_ = inverse_scale_ = 1;
       return;
     }
     scale_ *= 1 - rho;
-    if (scale_ < 1e-150) {  // fold the scale back in before it underflows: rare, O(cells)
-      raw_ *= scale_;
+    if (scale_ < fold_below_) {
+      raw_ = (raw_.template cast<double>() * scale_).template cast<Value>();
       scale_ = 1;
     }
+    inverse_scale_ = 1 / scale_;
   }
 
   // The effective values (bounds applied), cells x 8, for analysis and plots.
-  Array values() const { return (raw_ * scale_).cwiseMax(levels_.tau_min).cwiseMin(levels_.tau_max); }
+  Array values() const {
+    return (raw_.template cast<double>() * scale_).cwiseMax(levels_.tau_min).cwiseMin(levels_.tau_max);
+  }
 
   template <class F>
   static void for_each_move(const MoveTable& moves, const Path& path, F&& f) {
@@ -93,8 +150,16 @@ class PheromoneField {
   double clamp(double v) const noexcept { return std::min(std::max(v, levels_.tau_min), levels_.tau_max); }
 
   PheromoneLevels levels_;
-  Array raw_;
-  double scale_ = 1;
+  Eigen::Array<Value, Eigen::Dynamic, 8, Eigen::RowMajor> raw_;
+  double fold_below_;
+  double scale_ = 1, inverse_scale_ = 1;  // effective value = max(raw * scale, tau_min)
+  bool exact_ = true;                     // effective value = raw
 };
+
+// The field in doubles. The planners keep theirs in floats: it is a run's largest structure
+// (cells x 8 values; 8 MB instead of 16 MB on a 512 x 512 map, per run in flight), and seven
+// digits are far finer than any choice of the rule depends on.
+using PheromoneField = BasicPheromoneField<double>;
+using CompactPheromoneField = BasicPheromoneField<float>;
 
 }  // namespace acoga::ops
