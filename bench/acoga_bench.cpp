@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -23,10 +24,15 @@
 namespace acoga::bench {
 namespace {
 
+// The process's peak resident memory. Linux's VmHWM starts afresh at exec; getrusage's maximum
+// does not (it keeps the parent's, when a large process such as Python started this one).
 double peak_rss_mb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::atof(line.c_str() + 6) / 1024.0;
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) / 1024.0;  // Linux reports kilobytes
+  return double(u.ru_maxrss) / 1024.0;  // kilobytes on Linux
 }
 
 // Refuses a run that could not fit in memory, rather than have the system kill it: the

@@ -6,12 +6,15 @@
 Tasks (``all`` runs them in this order):
   steps     instructions per ant step: valgrind --tool=callgrind on ACA, 40 ants, map04 1 -> 100,
             counted inside plan_with only; where they go, by source file (a -g build, build/prof)
+  iteration-cost  one short query on open maps from 16 x 16 to 1024 x 1024: an iteration's cost
+            against the per-run setup
   scaling   one case a map, thesis maps to 512 x 512: time per iteration, ant steps per CPU
             second, peak memory (--threads 2: two runs in flight), arrival rate, gap; A* beside it
   threads   throughput of acoga-bench --threads 1 against 2, and of acoga.plan_many workers 1
             against 2 (wall clock, repeated, with the load average at the time)
   python    acoga.plan against acoga-bench on the same runs
-  quality   the four planners on a spread of each benchmark map's buckets
+  quality   the four planners on a spread of each benchmark map's buckets (default preset)
+  quality-thesis  the same with the thesis preset (beta = 0, ants dropped in dead ends)
   report    the tables of bench/README.md, from the results, into bench/results/tables.md
 
 It needs acoga-bench built (``bash tests/run_all.sh`` or ``cmake --build build/cpp``), valgrind
@@ -165,6 +168,32 @@ def task_scaling(args) -> None:
 
 
 # ---------------------------------------------------------------------------------------------
+def task_iteration_cost(args) -> None:
+    """The same short query (10 cells diagonally apart) on open maps of growing size: the cost of
+    an iteration must stay put, while the per-run setup (field, heuristic, move table) grows."""
+    folder = REPO / "build" / "bench-maps"
+    folder.mkdir(parents=True, exist_ok=True)
+    out = []
+    for n in (16, 64, 256, 512, 1024):
+        path = folder / f"open{n}.map"
+        if not path.exists():
+            path.write_text(f"type octile\nheight {n}\nwidth {n}\nmap\n" + ("." * n + "\n") * n)
+        row = {"size": n}
+        for its in (1, 101):
+            recs, _ = bench("--map", str(path), "--start", "3,3", "--goal", "13,13", "--algorithm", "aca", "--runs",
+                            "10", "--threads", "1", "--param", f"iterations={its}")
+            row[f"cpu_{its}"] = med(r["cpu_seconds"] for r in recs)
+            row[f"steps_{its}"] = med(r["ant_steps"] for r in recs)
+            row["peak_rss_mb"] = recs[-1]["peak_rss_mb"]
+        row["iteration_ms"] = (row["cpu_101"] - row["cpu_1"]) / 100 * 1e3
+        row["setup_ms"] = row["cpu_1"] * 1e3 - row["iteration_ms"]
+        row["steps_per_iteration"] = (row["steps_101"] - row["steps_1"]) / 100
+        out.append(row)
+        print(f"    {n} x {n}: {row['iteration_ms']:.3f} ms an iteration, setup {row['setup_ms']:.2f} ms")
+    (RESULTS / "iteration_cost.json").write_text(json.dumps(out, indent=1) + "\n")
+
+
+# ---------------------------------------------------------------------------------------------
 def wall(cmd: Sequence[str]) -> float:
     t0 = time.perf_counter()
     run(cmd)
@@ -255,17 +284,27 @@ def quality_plan(args) -> List[Tuple[str, str, List[int], int, int]]:
     return plan
 
 
-def task_quality(args) -> None:
+def quality(args, preset: str, folder: str) -> None:
     for name, scen, buckets, per_bucket, runs in quality_plan(args):
-        path = RESULTS / "quality" / f"{name}.jsonl.gz"
+        path = RESULTS / folder / f"{name}.jsonl.gz"
         if path.exists() and not args.force:
             print(f"    {name}: kept {rel(path)} (--force reruns it)")
             continue
+        if preset == "thesis":  # dropped ants make these runs short; one scenario a bucket, three seeds
+            per_bucket, runs = 1, 3
         recs, _ = bench("--map", movingai(name + ".map"), "--scen", movingai(scen), "--bucket",
                         ",".join(map(str, buckets)), "--per-bucket", str(per_bucket), "--algorithm", "all",
-                        "--runs", str(runs), "--threads", "2")
+                        "--runs", str(runs), "--threads", "2", "--preset", preset)
         write_jsonl_gz(path, recs)
         print(f"    {name}: {len(recs)} runs, load {load():.1f}")
+
+
+def task_quality(args) -> None:
+    quality(args, "default", "quality")
+
+
+def task_quality_thesis(args) -> None:
+    quality(args, "thesis", "quality-thesis")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -301,11 +340,20 @@ def task_report(args) -> None:
         for k, v in s["breakdown_per_step"].items():
             add(f"| {k} | {v:.1f} |")
         add("")
+    if (RESULTS / "iteration_cost.json").exists():
+        rows = json.loads((RESULTS / "iteration_cost.json").read_text())
+        add("### One query, growing open maps (ACA, 40 ants, (3,3) -> (13,13); medians of 10 seeds)\n")
+        add("| map | ms an iteration | ant steps an iteration | setup ms a run | peak MB |\n|---|---|---|---|---|")
+        for r in rows:
+            add(f"| {r['size']} x {r['size']} | {r['iteration_ms']:.3f} | {r['steps_per_iteration']:.0f} | "
+                f"{r['setup_ms']:.2f} | {r['peak_rss_mb']:.1f} |")
+        add("")
     if (RESULTS / "scaling.jsonl.gz").exists():
         recs = read_jsonl_gz(RESULTS / "scaling.jsonl.gz")
         add("### Scaling (one case a map; --threads 2; medians of the runs)\n")
-        add("| case | cells | c* | planner | runs | ms / iteration | ant steps / s | peak MB | arrived | optimal | mean gap | A* ms |")
-        add("|---|---|---|---|---|---|---|---|---|---|---|---|")
+        add("| case | map | c* | planner | runs | ms / iteration | ant steps / iteration | ant steps / s | peak MB | "
+            "arrived | optimal | mean gap | A* ms |")
+        add("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         names = list(dict.fromkeys(r["case_name"] for r in recs))
         for name in names:
             rs = [r for r in recs if r["case_name"] == name]
@@ -317,6 +365,7 @@ def task_report(args) -> None:
                     continue
                 add(f"| {name} | {size[0]}x{size[1]} | {a[0]['optimal_length']:.1f} | {alg} | {len(a)} | "
                     f"{fmt(med(r['cpu_seconds'] / max(1, r['iterations']) * 1e3 for r in a), '.3g')} | "
+                    f"{fmt(med(r['ant_steps'] / max(1, r['iterations']) if r['ant_steps'] else None for r in a), '.3g')} | "
                     f"{fmt(med(r['ant_steps'] / r['cpu_seconds'] if r['ant_steps'] else None for r in a), '.3g')} | "
                     f"{max(r['peak_rss_mb'] for r in a):.1f} | {fmt(mean(r['arrival_rate'] for r in a) * 100, '.0f')}% | "
                     f"{100 * sum(optimal(r) for r in a) / len(a):.0f}% | {fmt(mean(r['gap'] for r in a) * 100, '.1f')}% | "
@@ -339,29 +388,35 @@ def task_report(args) -> None:
             add(f"| {r['case']} | {r['runs']} | {r['python_cpu_ms']:.3f} | {r['cli_cpu_ms']:.3f} | "
                 f"{r['python_wall_ms']:.3f} | {r['cli_wall_ms']:.3f} | {100 * r['overhead_cpu']:.1f}% |")
         add("")
-    qdir = RESULTS / "quality"
-    if qdir.exists():
-        add("### Quality by bucket (share of runs that reached c*, and mean gap to c*)\n")
-        for name, scen in MOVINGAI:
-            path = qdir / f"{name}.jsonl.gz"
-            if not path.exists():
-                continue
-            recs = read_jsonl_gz(path)
-            add(f"**{name}** ({len(recs)} runs)\n")
-            add("| bucket | c* | " + " | ".join(f"{a} at c* | {a} gap" for a in PLANNERS) + " |")
-            add("|---|---|" + "---|---|" * len(PLANNERS))
-            for b in sorted({r["bucket"] for r in recs}):
-                rb = [r for r in recs if r["bucket"] == b]
-                cells = []
-                for a in PLANNERS:
-                    ra = [r for r in rb if r["algorithm"] == a]
-                    cells.append(f"{100 * sum(optimal(r) for r in ra) / max(1, len(ra)):.0f}%")
-                    cells.append(f"{fmt(mean(r['gap'] for r in ra) * 100, '.1f')}%")
-                copt = sorted({round(r["optimal_length"], 1) for r in rb})
-                add(f"| {b} | {copt[0]}" + (f"-{copt[-1]}" if len(copt) > 1 else "") + " | " + " | ".join(cells) + " |")
-            add("")
+    for folder, title in (("quality", "default preset"), ("quality-thesis", "thesis preset")):
+        if (RESULTS / folder).exists():
+            add(f"### Quality by bucket, {title}\n")
+            add("Each cell: share of runs that reached c*, mean gap to c* of the runs that found a path, "
+                "and (when some found none) the share that found one.\n")
+            for name, _ in MOVINGAI:
+                if (RESULTS / folder / f"{name}.jsonl.gz").exists():
+                    lines.extend(quality_table(name, read_jsonl_gz(RESULTS / folder / f"{name}.jsonl.gz")))
     (RESULTS / "tables.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
+
+
+def quality_table(name: str, recs: List[dict]) -> List[str]:
+    out = [f"**{name}** ({len(recs)} runs; {len({r['case'] for r in recs})} scenarios)\n",
+           "| bucket | c* | " + " | ".join(PLANNERS) + " |", "|---|---|" + "---|" * len(PLANNERS)]
+    for b in sorted({r["bucket"] for r in recs}):
+        rb = [r for r in recs if r["bucket"] == b]
+        cells = []
+        for a in PLANNERS:
+            ra = [r for r in rb if r["algorithm"] == a]
+            solved = [r for r in ra if r["status"] == "solved"]
+            cell = (f"{100 * sum(optimal(r) for r in ra) / max(1, len(ra)):.0f}% / "
+                    f"{fmt(mean(r['gap'] for r in solved) * 100, '.1f')}%")
+            if len(solved) < len(ra):
+                cell += f" (found {100 * len(solved) / len(ra):.0f}%)"
+            cells.append(cell)
+        copt = sorted({round(r["optimal_length"], 1) for r in rb})
+        out.append(f"| {b} | {copt[0]}" + (f"-{copt[-1]}" if len(copt) > 1 else "") + " | " + " | ".join(cells) + " |")
+    return out + [""]
 
 
 def _map_size(mapfile: str) -> Tuple[int, int]:
@@ -377,8 +432,8 @@ def _map_size(mapfile: str) -> Tuple[int, int]:
     return w, h
 
 
-TASKS = {"steps": task_steps, "scaling": task_scaling, "threads": task_threads, "python": task_python,
-         "quality": task_quality, "report": task_report}
+TASKS = {"steps": task_steps, "iteration-cost": task_iteration_cost, "scaling": task_scaling, "threads": task_threads, "python": task_python,
+         "quality": task_quality, "quality-thesis": task_quality_thesis, "report": task_report}
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:

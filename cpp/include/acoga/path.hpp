@@ -2,8 +2,11 @@
 // A path is a sequence of cell indices from start to goal.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -73,22 +76,20 @@ inline PathCheck check_path(const Grid& grid, const MoveTable& moves, Cell start
 
 // Chronological loop erasure: when a cell comes back, the segment between its two visits is cut
 // out (the thesis's deletion of repeated cells). The result visits each cell once.
+//
+// Computed the equivalent way (Lawler): keep the first cell, jump past its last visit, keep the
+// cell there, and so on. The last visits come from one sort of (cell, position) pairs, 8 bytes
+// an entry: on a large map the GA's walks run to tens of thousands of cells, where a hash map
+// costs six times the memory and more time.
 inline Path erase_loops(const Path& path) {
+  std::vector<std::pair<Cell, std::uint32_t>> last(path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) last[i] = {path[i], static_cast<std::uint32_t>(i)};
+  std::sort(last.begin(), last.end());
+  const auto last_visit = [&](Cell c) {  // the pair after the last one of c holds a larger cell
+    return std::prev(std::upper_bound(last.begin(), last.end(), std::make_pair(c, ~std::uint32_t{0})))->second;
+  };
   Path out;
-  out.reserve(path.size());
-  std::unordered_map<Cell, std::size_t> position;
-  position.reserve(path.size());
-  for (Cell c : path) {
-    auto it = position.find(c);
-    if (it == position.end()) {
-      position.emplace(c, out.size());
-      out.push_back(c);
-      continue;
-    }
-    const std::size_t keep = it->second + 1;
-    for (std::size_t j = keep; j < out.size(); ++j) position.erase(out[j]);
-    out.resize(keep);
-  }
+  for (std::size_t i = 0; i < path.size(); i = last_visit(path[i]) + std::size_t{1}) out.push_back(path[i]);
   return out;
 }
 

@@ -212,7 +212,8 @@ class Colony {
   const Problem* problem_;
   long long max_steps_;  // -1: no limit
   bool prefetch_;
-  // From this size (128 x 128) the pheromone field (64 bytes a cell) outgrows a core's L2 cache.
+  // From this size (128 x 128) what a step reads (pheromone 32 bytes a cell, heuristic 8, legal
+  // moves 1) passes half a megabyte and no longer stays in a core's L2 cache (1 MB here).
   static constexpr Cell prefetch_cells = 16384;
   mutable std::vector<Ant> ants_;  // mutable: ant() writes paths out on demand
   std::vector<Move> step_moves_;

@@ -3,8 +3,9 @@
 // paths with no other cell in common are not crossed.
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <optional>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -20,14 +21,19 @@ struct SharedCell {
   std::size_t in_a, in_b;
 };
 
+// b's interior cells are looked up in a sorted copy (8 bytes an entry, no hashing): the paths of
+// a large map run to tens of thousands of cells. A cell b passes twice is found at its first visit.
 inline std::vector<SharedCell> shared_cells(const Path& a, const Path& b) {
   std::vector<SharedCell> out;
   if (a.size() < 3 || b.size() < 3) return out;
-  std::unordered_map<Cell, std::size_t> in_b;
-  in_b.reserve(b.size());
-  for (std::size_t j = 1; j + 1 < b.size(); ++j) in_b.emplace(b[j], j);
-  for (std::size_t i = 1; i + 1 < a.size(); ++i)
-    if (auto it = in_b.find(a[i]); it != in_b.end()) out.push_back({a[i], i, it->second});
+  std::vector<std::pair<Cell, std::uint32_t>> in_b;
+  in_b.reserve(b.size() - 2);
+  for (std::size_t j = 1; j + 1 < b.size(); ++j) in_b.emplace_back(b[j], static_cast<std::uint32_t>(j));
+  std::sort(in_b.begin(), in_b.end());
+  for (std::size_t i = 1; i + 1 < a.size(); ++i) {
+    const auto it = std::lower_bound(in_b.begin(), in_b.end(), std::make_pair(a[i], std::uint32_t{0}));
+    if (it != in_b.end() && it->first == a[i]) out.push_back({a[i], i, it->second});
+  }
   return out;
 }
 

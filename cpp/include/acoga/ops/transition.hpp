@@ -2,11 +2,12 @@
 // with the largest tau^alpha * eta^beta (exploitation), otherwise a draw by roulette over those
 // weights (biased exploration).
 //
-// This runs once per ant step, so it is written for the instruction count: bind() fixes the
-// pheromone, moves and heuristic once per construction as plain pointers, with alpha == 1 (no
-// pow) decided at compile time; a step visits only the candidate directions, not all eight; and
-// it draws one uniform number: u <= q0 exploits and needs only the largest weight; otherwise u
-// is uniform on (q0, 1), and (u - q0) / (1 - q0) is the roulette's draw.
+// This runs once per ant step, so it is written for the instruction count. bind() fixes the
+// pheromone, moves and heuristic once per construction as plain data, and decides at compile
+// time what a step need not do: pow when alpha = 1, the heuristic when beta = 0, scaling and
+// bounding the pheromone while the field is exact (ACS). A step visits only the candidate
+// directions, not all eight, and draws one uniform number: u <= q0 exploits and needs only the
+// largest weight; otherwise u is uniform on (q0, 1), and (u - q0) / (1 - q0) is the roulette's.
 #pragma once
 
 #include <Eigen/Core>
