@@ -6,6 +6,7 @@
 Tasks (``all`` runs them in this order):
   steps     instructions per ant step: valgrind --tool=callgrind on ACA, 40 ants, map04 1 -> 100,
             counted inside plan_with only; where they go, by source file (a -g build, build/prof)
+  thesis    the thesis's six cases, default and thesis presets, every planner, 100 seeds
   iteration-cost  one short query on open maps from 16 x 16 to 1024 x 1024: an iteration's cost
             against the per-run setup
   scaling   one case a map, thesis maps to 512 x 512: time per iteration, ant steps per CPU
@@ -168,9 +169,24 @@ def task_scaling(args) -> None:
 
 
 # ---------------------------------------------------------------------------------------------
+def task_thesis(args) -> None:
+    """The thesis's six cases, both presets, every planner, 100 seeds (its studies' size)."""
+    records = []
+    for name, m, s, g in THESIS:
+        for preset in ("default", "thesis"):
+            recs, _ = bench("--map", m, "--start", str(s), "--goal", str(g), "--diagonal", "always", "--algorithm",
+                            "all", "--runs", "100", "--preset", preset, "--threads", "2")
+            for r in recs:
+                r["case_name"] = name
+            records += recs
+    write_jsonl_gz(RESULTS / "thesis.jsonl.gz", records)
+
+
+# ---------------------------------------------------------------------------------------------
 def task_iteration_cost(args) -> None:
     """The same short query (10 cells diagonally apart) on open maps of growing size: the cost of
-    an iteration must stay put, while the per-run setup (field, heuristic, move table) grows."""
+    an iteration must stay put, while the per-run setup (field, heuristic, move table) grows.
+    An iteration's cost is the difference between runs of 1001 and 1 iterations, over 1000."""
     folder = REPO / "build" / "bench-maps"
     folder.mkdir(parents=True, exist_ok=True)
     out = []
@@ -179,15 +195,15 @@ def task_iteration_cost(args) -> None:
         if not path.exists():
             path.write_text(f"type octile\nheight {n}\nwidth {n}\nmap\n" + ("." * n + "\n") * n)
         row = {"size": n}
-        for its in (1, 101):
+        for its in (1, 1001):
             recs, _ = bench("--map", str(path), "--start", "3,3", "--goal", "13,13", "--algorithm", "aca", "--runs",
                             "10", "--threads", "1", "--param", f"iterations={its}")
             row[f"cpu_{its}"] = med(r["cpu_seconds"] for r in recs)
             row[f"steps_{its}"] = med(r["ant_steps"] for r in recs)
             row["peak_rss_mb"] = recs[-1]["peak_rss_mb"]
-        row["iteration_ms"] = (row["cpu_101"] - row["cpu_1"]) / 100 * 1e3
+        row["iteration_ms"] = (row["cpu_1001"] - row["cpu_1"]) / 1000 * 1e3
         row["setup_ms"] = row["cpu_1"] * 1e3 - row["iteration_ms"]
-        row["steps_per_iteration"] = (row["steps_101"] - row["steps_1"]) / 100
+        row["steps_per_iteration"] = (row["steps_1001"] - row["steps_1"]) / 1000
         out.append(row)
         print(f"    {n} x {n}: {row['iteration_ms']:.3f} ms an iteration, setup {row['setup_ms']:.2f} ms")
     (RESULTS / "iteration_cost.json").write_text(json.dumps(out, indent=1) + "\n")
@@ -340,6 +356,22 @@ def task_report(args) -> None:
         for k, v in s["breakdown_per_step"].items():
             add(f"| {k} | {v:.1f} |")
         add("")
+    if (RESULTS / "thesis.jsonl.gz").exists():
+        recs = read_jsonl_gz(RESULTS / "thesis.jsonl.gz")
+        add("### The thesis's cases (rule always, 100 seeds; share of runs at c*, median CPU ms a run)\n")
+        add("| case | c* | preset | " + " | ".join(PLANNERS) + " |\n|---|---|---|" + "---|" * len(PLANNERS))
+        for name, m, st, g in THESIS:
+            for preset in ("default", "thesis"):
+                rs = [r for r in recs if r["case_name"] == name and r["preset"] == preset]
+                if not rs:
+                    continue
+                cells = []
+                for a in PLANNERS:
+                    ra = [r for r in rs if r["algorithm"] == a]
+                    cells.append(f"{100 * sum(optimal(r) for r in ra) / len(ra):.0f}%, "
+                                 f"{med(r['cpu_seconds'] for r in ra) * 1e3:.2f} ms")
+                add(f"| {m.split('/')[-1][:-4]} {st}->{g} | {rs[0]['optimal_length']:.4f} | {preset} | " + " | ".join(cells) + " |")
+        add("")
     if (RESULTS / "iteration_cost.json").exists():
         rows = json.loads((RESULTS / "iteration_cost.json").read_text())
         add("### One query, growing open maps (ACA, 40 ants, (3,3) -> (13,13); medians of 10 seeds)\n")
@@ -402,7 +434,7 @@ def task_report(args) -> None:
 
 def quality_table(name: str, recs: List[dict]) -> List[str]:
     out = [f"**{name}** ({len(recs)} runs; {len({r['case'] for r in recs})} scenarios)\n",
-           "| bucket | c* | " + " | ".join(PLANNERS) + " |", "|---|---|" + "---|" * len(PLANNERS)]
+           "| bucket | c* | " + " | ".join(PLANNERS) + " | ACA walk / c* |", "|---|---|" + "---|" * len(PLANNERS) + "---|"]
     for b in sorted({r["bucket"] for r in recs}):
         rb = [r for r in recs if r["bucket"] == b]
         cells = []
@@ -414,8 +446,12 @@ def quality_table(name: str, recs: List[dict]) -> List[str]:
             if len(solved) < len(ra):
                 cell += f" (found {100 * len(solved) / len(ra):.0f}%)"
             cells.append(cell)
+        # Steps an ACA ant takes in an iteration (moves and backtracks), against the optimum.
+        walk = mean(r["ant_steps"] / (r["param_ants"] * r["iterations"]) / r["optimal_length"]
+                    for r in rb if r["algorithm"] == "aca" and r["iterations"] and r["optimal_length"] > 0)
         copt = sorted({round(r["optimal_length"], 1) for r in rb})
-        out.append(f"| {b} | {copt[0]}" + (f"-{copt[-1]}" if len(copt) > 1 else "") + " | " + " | ".join(cells) + " |")
+        out.append(f"| {b} | {copt[0]}" + (f"-{copt[-1]}" if len(copt) > 1 else "") + " | " + " | ".join(cells) +
+                   f" | {fmt(walk, '.1f')} |")
     return out + [""]
 
 
@@ -432,7 +468,7 @@ def _map_size(mapfile: str) -> Tuple[int, int]:
     return w, h
 
 
-TASKS = {"steps": task_steps, "iteration-cost": task_iteration_cost, "scaling": task_scaling, "threads": task_threads, "python": task_python,
+TASKS = {"steps": task_steps, "thesis": task_thesis, "iteration-cost": task_iteration_cost, "scaling": task_scaling, "threads": task_threads, "python": task_python,
          "quality": task_quality, "quality-thesis": task_quality_thesis, "report": task_report}
 
 

@@ -105,6 +105,9 @@ class Colony {
     for (Ant& a : ants_) {
       a.tabu.clear();
       a.steps = 0;
+      // A path written out is let go: over the iterations most ants would otherwise come to
+      // hold the longest path they ever had, which on a large map is megabytes a colony.
+      if (a.path_written) Path().swap(a.path);
       a.path_written = false;
       a.here = start;
       a.at = a.tabu.bit_of(start);
