@@ -11,17 +11,11 @@ from __future__ import annotations
 
 import itertools
 import os
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict, Iterable, Iterator, List, Mapping, Sequence, Set, Tuple
 
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover
-    import tomli as tomllib
-
-from .experiment import Case
+from .experiment import Case, read_toml
 from .grid import Grid, PathLike
 from .paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES
 from .planning import ALGORITHMS, PRESETS, ParamValue, resolve_params
@@ -111,12 +105,7 @@ def load_campaign(path: PathLike) -> Campaign:
     """Read and check a campaign file: every map, start, goal, algorithm and parameter value is
     checked here, before anything runs. Errors name the file and the key."""
     p = Path(path)
-    try:
-        doc = tomllib.loads(p.read_text())
-    except FileNotFoundError:
-        raise FileNotFoundError(f"no such file: {p}") from None
-    except tomllib.TOMLDecodeError as e:
-        raise ValueError(f"{p}: {e}") from None
+    doc = read_toml(p)
     w = _Where(p)
     _no_unknown(w, "", doc, TOP_KEYS)
     preset = doc.get("preset", "default")

@@ -40,15 +40,21 @@ class Case:
         return Grid.from_file(self.map)
 
 
-def load_cases(path: PathLike = THESIS_CASES) -> List[Case]:
-    """Cases from a TOML file of ``[[case]]`` tables (the format of ``maps/thesis.toml``)."""
+def read_toml(path: PathLike) -> Dict[str, Any]:
+    """A TOML file as a dict; a missing file or a syntax error is an error naming the file."""
     p = Path(path)
     try:
-        doc = tomllib.loads(p.read_text())
+        return tomllib.loads(p.read_text())
     except FileNotFoundError:
         raise FileNotFoundError(f"no such file: {p}") from None
     except tomllib.TOMLDecodeError as e:
         raise ValueError(f"{p}: {e}") from None
+
+
+def load_cases(path: PathLike = THESIS_CASES) -> List[Case]:
+    """Cases from a TOML file of ``[[case]]`` tables (the format of ``maps/thesis.toml``)."""
+    p = Path(path)
+    doc = read_toml(p)
     cases = []
     for i, c in enumerate(doc.get("case", [])):
         try:

@@ -9,25 +9,8 @@ using namespace acoga;
 
 namespace {
 
-// The message of the ParseError that parsing `text` throws, or "" when it parses.
-std::string map_error(const std::string& text) {
-  try {
-    io::parse_map(text, "bad.map");
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-std::string scen_error(const std::string& text) {
-  std::istringstream in(text);
-  try {
-    io::parse_scenarios(in, "bad.scen");
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string map_error(const std::string& text) { return test::map_error(text, "bad.map"); }
+std::string scen_error(const std::string& text) { return test::scen_error(text, "bad.scen"); }
 
 const std::string header = "type octile\nheight 2\nwidth 3\nmap\n";
 

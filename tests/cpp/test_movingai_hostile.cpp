@@ -7,30 +7,15 @@
 
 #include "acoga/detail/text.hpp"
 #include "acoga/io/movingai.hpp"
+#include "test_support.hpp"
 
 using namespace acoga;
 using namespace std::string_literals;
 
 namespace {
 
-std::string map_error(const std::string& text) {
-  try {
-    io::parse_map(text, "h.map");
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-std::string scen_error(const std::string& text) {
-  std::istringstream in(text);
-  try {
-    io::parse_scenarios(in, "h.scen");
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string map_error(const std::string& text) { return test::map_error(text, "h.map"); }
+std::string scen_error(const std::string& text) { return test::scen_error(text, "h.scen"); }
 
 const std::string scen_head = "version 1\n0\tm.map\t2\t2\t0\t0\t1\t1\t";
 

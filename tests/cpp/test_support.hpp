@@ -1,5 +1,6 @@
 #pragma once
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,27 @@ inline Grid drawn(std::initializer_list<const char*> rows_top_first) {
     text += row + "\n";
   }
   return io::parse_map(text, "<drawn>");
+}
+
+// The message of the ParseError that parsing `text` as a map (scenario file) named `source`
+// throws, or "" when it parses.
+inline std::string map_error(const std::string& text, const std::string& source) {
+  try {
+    io::parse_map(text, source);
+  } catch (const ParseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+inline std::string scen_error(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  try {
+    io::parse_scenarios(in, source);
+  } catch (const ParseError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 // A path written in the thesis's serials (1-based), as cell indices.
