@@ -42,7 +42,7 @@ struct Params {
   int population = 40;
   int generations = 20;
   int elitism = 1;
-  int max_steps = 0;  // 0: automatic (see ops::resolve_step_limit)
+  int max_steps = 0;  // 0: no limit
   DeadEnd dead_end = DeadEnd::backtrack;
   PheromoneModel pheromone = PheromoneModel::acs;
   Reinforce reinforce = Reinforce::iteration_best;
