@@ -5,7 +5,8 @@
 
 Tasks (``all`` runs them in this order):
   steps     instructions per ant step: valgrind --tool=callgrind on ACA, 40 ants, map04 1 -> 100,
-            counted inside plan_with only; where they go, by source file (a -g build, build/prof)
+            counted in the construction (the ants' steps) and in the whole run (plan_with); where
+            the run's go, by source file (a -g build, build/prof)
   thesis    the thesis's six cases, default and thesis presets, every planner, 100 seeds
   iteration-cost  one short query on open maps from 16 x 16 to 1024 x 1024: an iteration's cost
             against the per-run setup
@@ -107,22 +108,29 @@ def scenarios(scen: str) -> List[Tuple[int, float]]:
 
 # ---------------------------------------------------------------------------------------------
 def task_steps(args) -> None:
+    """Two counts a case: the construction alone (TransitionRule::bind: the ants' steps with the
+    rule, the tabu test and the local update), which is what an ant step costs, and the whole
+    run (plan_with: also the per-path work after each construction: writing paths out, the
+    shortcut, the global update, the history)."""
     out = {"cases": []}
     for preset, rule in STEP_CASES:
-        cmd = ["valgrind", "--tool=callgrind", "--toggle-collect=acoga::plan_with(*",
-               "--callgrind-out-file=/dev/null", BENCH, "--map", "maps/map04.map", "--start", "1", "--goal", "100",
-               "--diagonal", rule, "--preset", preset, "--algorithm", "aca", "--runs", "3", "--threads", "1",
-               "--no-progress"]
-        r = run(cmd)
-        collected = int(re.search(r"Collected : ([\d,]+)", r.stderr).group(1).replace(",", ""))
-        steps = sum(json.loads(line)["ant_steps"] for line in r.stdout.splitlines())
-        shown = [rel(c) if isinstance(c, Path) else c for c in cmd]
-        out["cases"].append({"preset": preset, "diagonal": rule, "instructions": collected, "ant_steps": steps,
-                             "per_step": collected / steps, "command": " ".join(shown)})
-        print(f"    {preset}/{rule}: {collected / steps:.1f} instructions per ant step")
+        row = {"preset": preset, "diagonal": rule}
+        for part, fn in (("construction", "*acoga::ops::TransitionRule::bind<*"), ("run", "acoga::plan_with(*")):
+            cmd = ["valgrind", "--tool=callgrind", f"--toggle-collect={fn}", "--callgrind-out-file=/dev/null", BENCH,
+                   "--map", "maps/map04.map", "--start", "1", "--goal", "100", "--diagonal", rule, "--preset", preset,
+                   "--algorithm", "aca", "--runs", "3", "--threads", "1", "--no-progress"]
+            r = run(cmd)
+            collected = int(re.search(r"Collected : ([\d,]+)", r.stderr).group(1).replace(",", ""))
+            row["ant_steps"] = sum(json.loads(line)["ant_steps"] for line in r.stdout.splitlines())
+            row[f"{part}_instructions"] = collected
+            row[f"{part}_per_step"] = collected / row["ant_steps"]
+            row[f"{part}_command"] = " ".join(rel(c) if isinstance(c, Path) else c for c in cmd)
+        out["cases"].append(row)
+        print(f"    {preset}/{rule}: {row['construction_per_step']:.1f} instructions per ant step in the construction, "
+              f"{row['run_per_step']:.1f} over the whole run")
     # Where they go: the same run on a -g build, costs by source file (inlined code included).
     if not (PROF / "bench" / "acoga-bench").exists() or args.rebuild_prof:
-        run(["cmake", "-S", ".", "-B", PROF, "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_FLAGS=-g",
+        run(["cmake", "-S", ".", "-B", PROF, "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_FLAGS=-g", f"-DPython3_EXECUTABLE={sys.executable}",
              "-DBUILD_TESTING=OFF"])
     run(["cmake", "--build", PROF, "--target", "acoga-bench", "-j", "2"])
     cg = RESULTS / "callgrind.map04.out"
@@ -347,10 +355,13 @@ def task_report(args) -> None:
     if (RESULTS / "steps.json").exists():
         s = json.loads((RESULTS / "steps.json").read_text())
         add("### Instructions per ant step (ACA, 40 ants, map04 1 -> 100, 3 seeds)\n")
-        add("| preset | diagonal rule | instructions | ant steps | per step |\n|---|---|---|---|---|")
+        add("| preset | diagonal rule | ant steps | construction: instructions | per step | whole run: instructions | per step |")
+        add("|---|---|---|---|---|---|---|")
         for c in s["cases"]:
-            add(f"| {c['preset']} | {c['diagonal']} | {c['instructions']:,} | {c['ant_steps']:,} | {c['per_step']:.1f} |")
-        add("\nBy source file (default preset, rule always; a -g build, inlined code counted where it is written):\n")
+            add(f"| {c['preset']} | {c['diagonal']} | {c['ant_steps']:,} | {c['construction_instructions']:,} | "
+                f"{c['construction_per_step']:.1f} | {c['run_instructions']:,} | {c['run_per_step']:.1f} |")
+        add("\nThe whole run by source file (default preset, rule always; a -g build, inlined code counted where it is "
+            "written):\n")
         add("| file | per step |\n|---|---|")
         for k, v in s["breakdown_per_step"].items():
             add(f"| {k} | {v:.1f} |")

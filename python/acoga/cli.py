@@ -282,15 +282,30 @@ def _parser() -> argparse.ArgumentParser:
 
     params = sub.add_parser("params", help="list the planner parameters",
                             description="Every planner parameter: range, default, thesis value, meaning.")
+    params.add_argument("--markdown", action="store_true", help="as the Markdown table of the README")
     params.set_defaults(run=_cmd_params)
     return p
 
 
 def _cmd_params(args: argparse.Namespace) -> int:
+    if args.markdown:
+        print(params_markdown())
+        return 0
     for p in parameters():
         print(f"{p.name:15} {p.range_text():32} default {p.default!s:15} thesis {p.thesis}")
         print(f"{'':15} {p.doc}")
     return 0
+
+
+def params_markdown() -> str:
+    """The parameter table of the README, which tests/python/test_cli.py holds to this."""
+    def cell(v: object) -> str:
+        return str(v).replace("|", "\\|")
+
+    rows = ["| name | range | default | thesis | meaning |", "|---|---|---|---|---|"]
+    rows += [f"| `{p.name}` | {cell(p.range_text())} | {cell(p.default)} | {cell(p.thesis)} | {cell(p.doc)} |"
+             for p in parameters()]
+    return "\n".join(rows)
 
 
 def main(argv: Optional[List[str]] = None) -> int:

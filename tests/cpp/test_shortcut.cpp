@@ -44,3 +44,28 @@ TEST(Shortcut, NeverLengthensAPathOnRandomWalks) {
     }
   }
 }
+
+TEST(Shortcut, OneObjectReusedGivesWhatFreshOnesGive) {
+  // The planners keep one Shortcut a run and its per-cell scratch between calls: every call
+  // must leave the scratch as it found it, whatever the path held (repeated cells included).
+  const Grid g = test::drawn({"..........", "..##......", "..#....##.", ".......#..", "....##....",
+                              "...###....", "..........", ".#.....##.", ".#......#.", ".........."});
+  const Problem problem(g, 0, 99, DiagonalRule::only_when_no_obstacle);
+  const Grid other(4, 4);
+  const Problem small(other, 0, 15, DiagonalRule::always);
+  Rng rng(5);
+  ops::Shortcut reused;
+  std::vector<Path> paths = ops::initial_population(problem, 20, rng);
+  Path looped = paths.front();
+  looped.insert(looped.begin() + 1, {looped[1], looped[0], looped[1]});  // revisits the start
+  paths.push_back(looped);
+  for (const Path& p : paths) {
+    Path a = p, b = p;
+    EXPECT_EQ(reused(problem, a), ops::Shortcut{}(problem, b));
+    EXPECT_EQ(a, b);
+    Path c = test::serials({1, 2, 3, 7, 6, 10, 11, 16});  // on another grid in between
+    Path d = c;
+    EXPECT_EQ(reused(small, c), ops::Shortcut{}(small, d));
+    EXPECT_EQ(c, d);
+  }
+}

@@ -78,3 +78,11 @@ def test_unreachable_goal_is_exit_1(tmp_path):
     m.write_text("type octile\nheight 1\nwidth 3\nmap\n.@.\n")
     out = acoga("plan", str(m), "--start", "1", "--goal", "3")
     assert out.returncode == 1 and "no path: unreachable" in out.stdout
+
+
+def test_readme_parameter_table_is_the_module_s() -> None:
+    # The README's table is `acoga params --markdown`: a parameter added in C++ must show up there.
+    from acoga.cli import params_markdown
+
+    readme = (REPO / "README.md").read_text()
+    assert params_markdown() in readme, "regenerate the README's table with `acoga params --markdown`"

@@ -4,40 +4,57 @@
 // cell adjacent (by a legal move) to a cell two or more places ahead.
 #pragma once
 
-#include <unordered_map>
+#include <cstdint>
+#include <vector>
 
 #include "acoga/path.hpp"
 #include "acoga/problem.hpp"
 
 namespace acoga::ops {
 
-struct Shortcut {
-  // Returns true when the path changed.
+class Shortcut {
+ public:
+  // Returns true when the path changed. A cell that occurs twice counts at its first place.
   bool operator()(const Problem& problem, Path& path) const {
-    if (path.size() < 3) return false;
+    const std::size_t n = path.size();
+    if (n < 3) return false;
     const MoveTable& moves = problem.moves();
-    std::unordered_map<Cell, std::size_t> position;
-    position.reserve(path.size() * 2);
-    for (std::size_t i = 0; i < path.size(); ++i) position.emplace(path[i], i);
-    Path out;
-    out.reserve(path.size());
-    std::size_t i = 0;
-    while (true) {
-      out.push_back(path[i]);
-      if (i + 1 == path.size()) break;
+    const std::uint8_t* const legal = moves.masks();
+    const Cell* const offset = moves.offsets();
+    // Every arrived ant's path goes through here each iteration, so the cells' places are kept
+    // in a per-cell array (4 bytes a cell, an eighth of the pheromone field) rather than a hash
+    // map: a lookup is one load, and only the path's own entries are set and reset. Place 0
+    // (the start) doubles as "not on the path": no jump ever goes back to it.
+    if (place_.size() != static_cast<std::size_t>(problem.grid().size()))
+      place_.assign(static_cast<std::size_t>(problem.grid().size()), 0);
+    std::uint32_t* const place = place_.data();
+    for (std::size_t i = 1; i < n; ++i) {
+      std::uint32_t& at = place[path[i]];
+      if (at == 0 && path[i] != path[0]) at = static_cast<std::uint32_t>(i);
+    }
+    out_.clear();
+    for (std::size_t i = 0;;) {
+      const Cell here = path[i];
+      out_.push_back(here);
+      if (i + 1 == n) break;
       std::size_t next = i + 1;
-      const std::uint8_t mask = moves.mask(path[i]);
-      for (int d = 0; d < 8; ++d) {
-        if (!((mask >> d) & 1u)) continue;
-        const auto it = position.find(moves.neighbor(path[i], d));
-        if (it != position.end() && it->second > next) next = it->second;
+      for (unsigned m = legal[here]; m != 0; m &= m - 1) {
+        const std::uint32_t at = place[here + offset[__builtin_ctz(m)]];
+        if (at > next) next = at;
       }
       i = next;
     }
-    if (out.size() == path.size()) return false;
-    path.swap(out);
+    for (Cell c : path) place[c] = 0;
+    if (out_.size() == n) return false;
+    path.swap(out_);
     return true;
   }
+
+ private:
+  // Scratch kept between calls. A Shortcut belongs to one run (the planners are made per run),
+  // so it is never shared between threads.
+  mutable std::vector<std::uint32_t> place_;
+  mutable Path out_;
 };
 
 }  // namespace acoga::ops
