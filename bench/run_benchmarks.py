@@ -51,9 +51,10 @@ THESIS = [("map01", "maps/map01.map", 1, 100), ("map02", "maps/map02.map", 1, 10
           ("map05", "maps/map05.map", 6, 96), ("map05b", "maps/map05.map", 41, 70)]
 # Moving AI maps of the scaling table and the quality study, smallest first: (map, scen)
 MOVINGAI = [("random-32-32-10", "random-32-32-10-random-1.scen"), ("arena", "arena.map.scen"),
-            ("64room_005", "64room_005.map.scen"), ("Berlin_0_256", "Berlin_0_256.map.scen"),
+            ("Berlin_0_256", "Berlin_0_256.map.scen"), ("64room_005", "64room_005.map.scen"),
             ("maze512-8-4", "maze512-8-4.map.scen"), ("random512-40-5", "random512-40-5.map.scen")]
-LARGE = ("Berlin_0_256", "maze512-8-4", "random512-40-5")  # runs of seconds to a minute each
+# 256 x 256 and 512 x 512 (64room_005 is 512 x 512: 64 rooms): runs of seconds to a minute each
+LARGE = ("Berlin_0_256", "64room_005", "maze512-8-4", "random512-40-5")
 PLANNERS = ["aca", "aca-ga", "ga-aca", "ga"]
 STEP_CASES = [("default", "always"), ("thesis", "always"), ("default", "only_when_no_obstacle")]
 
@@ -302,7 +303,7 @@ def quality_plan(args) -> List[Tuple[str, str, List[int], int, int]]:
     for name, scen in MOVINGAI:
         top = max(b for b, _ in scenarios(scen))
         # Runs on the 512 x 512 maps take tens of seconds each (bench/README.md, scaling).
-        per_bucket, runs = {"Berlin_0_256": (2, 3), "maze512-8-4": (1, 2), "random512-40-5": (1, 2)}.get(name, (3, 5))
+        per_bucket, runs = (2, 3) if name == "Berlin_0_256" else (1, 2) if name in LARGE else (3, 5)
         plan.append((name, scen, spread(top, args.buckets), per_bucket, runs))
     return plan
 
