@@ -1,12 +1,10 @@
 add_executable(acoga-bench acoga_bench.cpp)
 target_link_libraries(acoga-bench PRIVATE acoga Threads::Threads)
-# The commit a record was made with, when the source is a git checkout.
-find_package(Git QUIET)
-if(GIT_FOUND)
-  execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse --short=12 HEAD
-                  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" OUTPUT_VARIABLE _acoga_commit
-                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
-if(_acoga_commit)
-  target_compile_definitions(acoga-bench PRIVATE ACOGA_GIT_COMMIT="${_acoga_commit}")
-endif()
+# The commit a record was made with (bench/git_commit.cmake), refreshed at every build.
+set(_acoga_commit_header "${CMAKE_CURRENT_BINARY_DIR}/generated/acoga_git_commit.h")
+add_custom_target(acoga-bench-commit
+                  COMMAND "${CMAKE_COMMAND}" "-DSRC=${PROJECT_SOURCE_DIR}" "-DOUT=${_acoga_commit_header}"
+                          -P "${CMAKE_CURRENT_SOURCE_DIR}/git_commit.cmake"
+                  BYPRODUCTS "${_acoga_commit_header}" VERBATIM)
+add_dependencies(acoga-bench acoga-bench-commit)
+target_include_directories(acoga-bench PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")

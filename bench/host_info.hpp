@@ -7,6 +7,10 @@
 #include <fstream>
 #include <string>
 
+#if __has_include("acoga_git_commit.h")
+#include "acoga_git_commit.h"  // generated at every build by bench/git_commit.cmake
+#endif
+
 namespace acoga::bench {
 
 inline std::string host_name() {
