@@ -85,13 +85,24 @@ class Colony {
   const Ant& ant(int k) const {
     Ant& a = ants_[static_cast<std::size_t>(k)];
     if (!a.path_written) {
-      a.path.resize(a.steps + 1);
-      a.path[0] = problem_->start();
-      const MoveTable& moves = problem_->moves();
-      for (std::size_t i = 0; i < a.steps; ++i) a.path[i + 1] = moves.neighbor(a.path[i], a.way[i]);
+      write_out(a, a.path);
       a.path_written = true;
     }
     return a;
+  }
+  double length(int k) const { return ants_[static_cast<std::size_t>(k)].length; }
+  // f(cell, direction) for each move of ant k's path, read from its step record: what the Ant
+  // System's deposit needs, with no path written out.
+  template <class F>
+  void for_each_move(int k, F&& f) const {
+    const Ant& a = ants_[static_cast<std::size_t>(k)];
+    const Cell* const offset = problem_->moves().offsets();
+    Cell c = problem_->start();
+    for (std::size_t i = 0; i < a.steps; ++i) {
+      const int d = a.way[i];
+      f(c, d);
+      c += offset[d];
+    }
   }
 
   // `after_step(const StepMoves&)` runs after every synchronous step. Ants take their
@@ -127,14 +138,21 @@ class Colony {
     return summarize(steps);
   }
 
-  // Applies `improve(Path&)` to every arrived ant's path (written out first) and summarizes
-  // again; the ants' step records are not updated, and are not read again this iteration.
+  // Applies `improve(Path&)` to every arrived ant's path and summarizes again. Each path is
+  // written out into one scratch path in turn and an improved one is kept as the ant's step
+  // record again: on a 512 x 512 map forty written-out paths would be tens of megabytes.
   template <class Improve>
   Construction refine(const Construction& c, Improve&& improve) {
+    const MoveTable& moves = problem_->moves();
     for (int k : c.arrived) {
-      ant(k);
       Ant& a = ants_[static_cast<std::size_t>(k)];
-      if (improve(a.path)) a.length = path_length(problem_->grid(), a.path);
+      write_out(a, scratch_);
+      if (!improve(scratch_)) continue;
+      a.length = path_length(problem_->grid(), scratch_);
+      a.steps = scratch_.size() - 1;
+      for (std::size_t i = 0; i < a.steps; ++i)
+        a.way[i] = static_cast<std::uint8_t>(moves.direction_between(scratch_[i], scratch_[i + 1]));
+      a.path_written = false;
     }
     return summarize(c.steps);
   }
@@ -208,6 +226,13 @@ class Colony {
     return n;
   }
 
+  void write_out(const Ant& a, Path& path) const {
+    path.resize(a.steps + 1);
+    path[0] = problem_->start();
+    const Cell* const offset = problem_->moves().offsets();
+    for (std::size_t i = 0; i < a.steps; ++i) path[i + 1] = path[i] + offset[a.way[i]];
+  }
+
   Construction summarize(long long steps) const {
     Construction c;
     c.steps = steps;
@@ -232,6 +257,7 @@ class Colony {
   static constexpr Cell prefetch_cells = 16384;
   mutable std::vector<Ant> ants_;  // mutable: ant() writes paths out on demand
   std::vector<Move> step_moves_;
+  Path scratch_;  // refine's written-out path
   std::vector<Ant*> active_;  // the ants still walking, in ant order
 };
 

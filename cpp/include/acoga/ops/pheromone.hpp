@@ -109,9 +109,10 @@ class BasicPheromoneField {
     for_each_move(moves, path, [&](Cell c, int d) { set(c, d, (1 - rate) * get(c, d) + rate * Q / length); });
   }
 
-  // Ant System deposit: tau <- tau + amount on every move of a path.
+  // Ant System deposit: tau <- tau + amount on a move, or on every move of a path.
+  void deposit(Cell c, int d, double amount) { set(c, d, get(c, d) + amount); }
   void deposit(const MoveTable& moves, const Path& path, double amount) {
-    for_each_move(moves, path, [&](Cell c, int d) { set(c, d, get(c, d) + amount); });
+    for_each_move(moves, path, [&](Cell c, int d) { deposit(c, d, amount); });
   }
 
   // Every move at once: tau <- (1 - rho) tau, in O(1). The scale is folded back into the values

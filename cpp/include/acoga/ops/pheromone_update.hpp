@@ -59,7 +59,10 @@ struct AntSystemUpdate {
   template <class Field>
   void after_iteration(Field& tau, const MoveTable& moves, const IterationPaths& it) const {
     tau.evaporate_all(rho);
-    for (int k : it.construction.arrived) tau.deposit(moves, it.colony.ant(k).path, Q / it.colony.ant(k).length);
+    for (int k : it.construction.arrived) {
+      const double amount = Q / it.colony.length(k);
+      it.colony.for_each_move(k, [&](Cell c, int d) { tau.deposit(c, d, amount); });
+    }
     // A crossover child better than every ant (ACA-GA) deposits too.
     if (it.best && it.best_length < it.construction.best_length) tau.deposit(moves, *it.best, Q / it.best_length);
   }
