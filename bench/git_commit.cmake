@@ -10,6 +10,7 @@ if(GIT_FOUND)
   if(_rc EQUAL 0 AND _head)
     set(_commit "${_head}")
     execute_process(COMMAND "${GIT_EXECUTABLE}" status --porcelain --untracked-files=no -- cpp bench
+                            ":!bench/results" ":!bench/study"
                     WORKING_DIRECTORY "${SRC}" OUTPUT_VARIABLE _dirty ERROR_QUIET)
     if(_dirty)
       set(_commit "${_commit}-dirty")

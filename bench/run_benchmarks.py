@@ -494,7 +494,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     args = ap.parse_args(argv)
     if not BENCH.exists():
         sys.exit(f"acoga-bench is not built at {BENCH} (bash tests/run_all.sh builds it)")
-    dirty = subprocess.run(["git", "status", "--porcelain", "cpp", "bench"], cwd=REPO, capture_output=True,
+    dirty = subprocess.run(["git", "status", "--porcelain", "cpp", "bench", ":!bench/results", ":!bench/study"], cwd=REPO, capture_output=True,
                            text=True).stdout.strip()
     if dirty and "report" not in args.tasks:
         print("warning: uncommitted changes under cpp/ or bench/; the records' git commit will not match", flush=True)
