@@ -1,5 +1,5 @@
-# Writes OUT, a header defining ACOGA_GIT_COMMIT as the checkout's commit (with "-dirty" when the
-# C++ sources or bench/ differ from it), or "unknown" outside a git checkout. It runs at every
+# Writes OUT, a header defining ACOGA_GIT_COMMIT as the checkout's commit (with "-dirty" when cpp/
+# or bench/, its results aside, differ from it), or "unknown" outside a git checkout. It runs at every
 # build, not at configure time, so records never carry the commit of an older build tree; the
 # file is rewritten only when its text changes, so an unchanged commit recompiles nothing.
 set(_commit "unknown")

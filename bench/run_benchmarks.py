@@ -262,6 +262,10 @@ def task_threads(args) -> None:
 
 # ---------------------------------------------------------------------------------------------
 def task_python(args) -> None:
+    """acoga.plan one run at a time against acoga-bench --threads 1 on the same seeds, alternating
+    for --repeats rounds. This machine's speed drifts by tens of percent from one second to the
+    next, so the two are also compared within each Python call: its CPU time against the CPU time
+    the C++ run measured of itself (what the CLI reports as a run's cpu_seconds), paired run by run."""
     import acoga  # noqa: PLC0415
 
     out = []
@@ -272,22 +276,34 @@ def task_python(args) -> None:
         if start is None:
             sc = acoga.read_scenarios(REPO / movingai("arena.map.scen"))[-1]
             start, goal = sc.start_serial(grid), sc.goal_serial(grid)
-        cli, _ = bench("--map", mapfile, "--start", str(start), "--goal", str(goal), "--diagonal", rule,
-                       "--algorithm", "aca", "--runs", str(runs), "--threads", "1")
-        py_wall, py_cpu = [], []
-        for s in range(runs):
-            t0, c0 = time.perf_counter(), time.thread_time()
-            r = acoga.plan(grid, start, goal, "aca", seed=s, diagonal=rule)
-            py_cpu.append(time.thread_time() - c0)
-            py_wall.append(time.perf_counter() - t0)
-            assert r.length == cli[s]["length"], "Python and the CLI must give the same run"
-        row = {"case": label, "runs": runs, "python_wall_ms": statistics.median(py_wall) * 1e3,
-               "python_cpu_ms": statistics.median(py_cpu) * 1e3,
-               "cli_wall_ms": statistics.median(r["seconds"] for r in cli) * 1e3,
-               "cli_cpu_ms": statistics.median(r["cpu_seconds"] for r in cli) * 1e3}
-        row["overhead_cpu"] = row["python_cpu_ms"] / row["cli_cpu_ms"] - 1
+        rounds = []
+        for _ in range(args.repeats):
+            cli, _ = bench("--map", mapfile, "--start", str(start), "--goal", str(goal), "--diagonal", rule,
+                           "--algorithm", "aca", "--runs", str(runs), "--threads", "1")
+            py_wall, py_cpu, paired = [], [], []
+            for s in range(runs):
+                t0, c0 = time.perf_counter(), time.thread_time()
+                r = acoga.plan(grid, start, goal, "aca", seed=s, diagonal=rule)
+                py_cpu.append(time.thread_time() - c0)
+                py_wall.append(time.perf_counter() - t0)
+                paired.append(py_cpu[-1] / r.cpu_seconds - 1)
+                assert r.length == cli[s]["length"], "Python and the CLI must give the same run"
+            rounds.append({"python_wall_ms": statistics.median(py_wall) * 1e3,
+                           "python_cpu_ms": statistics.median(py_cpu) * 1e3,
+                           "cli_wall_ms": statistics.median(r["seconds"] for r in cli) * 1e3,
+                           "cli_cpu_ms": statistics.median(r["cpu_seconds"] for r in cli) * 1e3,
+                           "paired_overhead": statistics.median(paired)})
+        row = {"case": label, "runs": runs, "rounds": rounds}
+        for key in rounds[0]:
+            row[key] = statistics.median(r[key] for r in rounds)
+        ratios = [r["python_cpu_ms"] / r["cli_cpu_ms"] - 1 for r in rounds]
+        row["overhead_cpu"] = statistics.median(ratios)
+        row["overhead_cpu_range"] = [min(ratios), max(ratios)]
+        row["paired_overhead"] = statistics.median(r["paired_overhead"] for r in rounds)
         out.append(row)
-        print(f"    {label}: Python {row['python_cpu_ms']:.3f} ms, CLI {row['cli_cpu_ms']:.3f} ms CPU per run")
+        print(f"    {label}: Python {row['python_cpu_ms']:.3f} ms, CLI {row['cli_cpu_ms']:.3f} ms CPU per run "
+              f"(overhead {100 * row['overhead_cpu']:.1f}%, rounds {100 * min(ratios):.1f} to {100 * max(ratios):.1f}%; "
+              f"paired {100 * row['paired_overhead']:.2f}%)")
     (RESULTS / "python.json").write_text(json.dumps(out, indent=1) + "\n")
 
 
@@ -424,12 +440,15 @@ def task_report(args) -> None:
         add("")
     if (RESULTS / "python.json").exists():
         p = json.loads((RESULTS / "python.json").read_text())
-        add("### acoga.plan against acoga-bench (same seeds, same runs; medians per run)\n")
-        add("| case | runs | Python CPU ms | CLI CPU ms | Python wall ms | CLI wall ms | Python costs more by |")
-        add("|---|---|---|---|---|---|---|")
+        add("### acoga.plan against acoga-bench (same seeds, same runs; medians over the rounds of the medians per run)\n")
+        add("| case | runs a round | rounds | Python CPU ms | CLI CPU ms | Python wall ms | CLI wall ms | Python costs more by "
+            "| range over the rounds | paired, same call |")
+        add("|---|---|---|---|---|---|---|---|---|---|")
         for r in p:
-            add(f"| {r['case']} | {r['runs']} | {r['python_cpu_ms']:.3f} | {r['cli_cpu_ms']:.3f} | "
-                f"{r['python_wall_ms']:.3f} | {r['cli_wall_ms']:.3f} | {100 * r['overhead_cpu']:.1f}% |")
+            lo, hi = r["overhead_cpu_range"]
+            add(f"| {r['case']} | {r['runs']} | {len(r['rounds'])} | {r['python_cpu_ms']:.3f} | {r['cli_cpu_ms']:.3f} | "
+                f"{r['python_wall_ms']:.3f} | {r['cli_wall_ms']:.3f} | {100 * r['overhead_cpu']:.1f}% | "
+                f"{100 * lo:.1f}% to {100 * hi:.1f}% | {100 * r['paired_overhead']:.2f}% |")
         add("")
     for folder, title in (("quality", "default preset"), ("quality-thesis", "thesis preset")):
         if (RESULTS / folder).exists():
@@ -486,7 +505,7 @@ TASKS = {"steps": task_steps, "thesis": task_thesis, "iteration-cost": task_iter
 def main(argv: Optional[Sequence[str]] = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("tasks", nargs="+", choices=[*TASKS, "all"])
-    ap.add_argument("--repeats", type=int, default=5, help="threads: repetitions of each timing (default 5)")
+    ap.add_argument("--repeats", type=int, default=5, help="threads, python: repetitions of each timing (default 5)")
     ap.add_argument("--large-runs", type=int, default=4, help="scaling: runs on the large maps (default 4)")
     ap.add_argument("--buckets", type=int, default=6, help="quality: buckets spread over each map (default 6)")
     ap.add_argument("--force", action="store_true", help="quality: rerun maps that have results")
