@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "acoga/ops/colony.hpp"
 #include "acoga/ops/heuristic.hpp"
+#include "acoga/ops/shortcut.hpp"
 #include "test_support.hpp"
 
 using namespace acoga;
@@ -100,4 +102,45 @@ TEST(Colony, TabuListsAreClearedBetweenIterations) {
       for (Cell c : colony.ant(k).path) EXPECT_TRUE(colony.ant(k).tabu.contains(c));
     }
   }
+}
+
+// refine() keeps each improved path as the ant's step record, not as written-out cells: what
+// ant(k), length(k) and for_each_move(k) give afterwards must all be the improved path.
+TEST(Colony, RefinedPathsAreWhatTheAntsGiveAfterwards) {
+  const Grid g = test::drawn({"..........", "..##......", "..#....##.", ".......#..", "....##....",
+                              "...###....", "..........", ".#.....##.", ".#......#.", ".........."});
+  const Problem problem(g, 0, 99, DiagonalRule::always);
+  ops::Colony colony(problem, 12);
+  const Outcome r = construct(colony, problem, DeadEnd::backtrack, 3, 0);  // beta 0: wandering paths
+  ASSERT_FALSE(r.construction.arrived.empty());
+  std::vector<Path> expected;
+  for (int k : r.construction.arrived) {
+    Path p = colony.ant(k).path;
+    // An improvement that cuts the path to its loop-free shortcut, and says whether it changed.
+    ops::Shortcut{}(problem, p);
+    expected.push_back(p);
+  }
+  int changed = 0;
+  const ops::Construction c = colony.refine(r.construction, [&](Path& p) {
+    const std::size_t before = p.size();
+    ops::Shortcut{}(problem, p);
+    changed += p.size() != before;
+    return p.size() != before;
+  });
+  EXPECT_GT(changed, 0) << "the test needs paths the shortcut changes";
+  for (std::size_t i = 0; i < c.arrived.size(); ++i) {
+    const int k = c.arrived[i];
+    EXPECT_EQ(colony.ant(k).path, expected[i]);
+    EXPECT_DOUBLE_EQ(colony.length(k), path_length(g, expected[i]));
+    Path walked{problem.start()};
+    colony.for_each_move(k, [&](Cell from, int d) {
+      EXPECT_EQ(from, walked.back());
+      walked.push_back(problem.moves().neighbor(from, d));
+    });
+    EXPECT_EQ(walked, expected[i]);
+    EXPECT_TRUE(check_path(g, problem.moves(), 0, 99, colony.ant(k).path).valid);
+  }
+  EXPECT_DOUBLE_EQ(c.best_length, path_length(g, expected[static_cast<std::size_t>(
+                                                     std::find(c.arrived.begin(), c.arrived.end(), c.best) -
+                                                     c.arrived.begin())]));
 }
