@@ -174,6 +174,11 @@ int run(const Options& o) {
             .add("peak_rss_mb", peak_rss_mb());
         if (o.history) rec.add_array("history_best", r.history.best).add_array("history_mean", r.history.mean)
                           .add_array("history_arrived", r.history.arrived);
+        if (o.path) {
+          std::vector<long long> serials;
+          for (Cell c : r.path) serials.push_back(Grid::serial_of(c));
+          rec.add_array("path", serials);
+        }
         if (csv) {
           if (!header_written) rec.write_csv_header(out);
           header_written = true;

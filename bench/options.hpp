@@ -17,7 +17,7 @@ namespace acoga::bench {
 inline const char* usage = R"(usage: acoga-bench --map FILE (--start S --goal G | --scen FILE [--scenarios RANGE] [--bucket LIST]
                    [--per-bucket K]) [--algorithm LIST] [--runs N] [--seed BASE] [--threads T]
                    [--diagonal RULE] [--preset NAME] [--param NAME=VALUE]... [--format jsonl|csv]
-                   [--output FILE] [--history] [--progress | --no-progress] [--list-params]
+                   [--output FILE] [--history] [--path] [--progress | --no-progress] [--list-params]
 
 Benchmark acoga's planners on a Moving AI map: one line per run on stdout (JSON Lines by
 default), a summary table on stderr at the end.
@@ -45,6 +45,7 @@ Output
   --format F          jsonl (default) or csv
   --output FILE       write the records to FILE instead of stdout
   --history           add the per-iteration best-so-far and mean lengths to each record
+  --path              add the returned path (serials, start to goal) to each record
   --progress          a progress line on stderr (default: only when stderr is a terminal)
   --list-params       print every parameter with its range, default and meaning, and exit
   -h, --help          this text
@@ -65,6 +66,7 @@ struct Options {
   unsigned long long seed = 0;
   DiagonalRule rule = default_diagonal_rule;
   bool history = false;
+  bool path = false;
   int progress = -1;  // -1: when stderr is a terminal
 };
 
@@ -176,6 +178,7 @@ inline Options parse_options(const std::vector<std::string>& args) {
     else if (a == "--format") o.format = value();
     else if (a == "--output") o.output = value();
     else if (a == "--history") o.history = true;
+    else if (a == "--path") o.path = true;
     else if (a == "--progress") o.progress = 1;
     else if (a == "--no-progress") o.progress = 0;
     else if (a == "--param") {

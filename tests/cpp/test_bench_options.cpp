@@ -62,11 +62,12 @@ TEST(BenchOptions, DefaultsAndEveryOption) {
   EXPECT_EQ(d.format, "jsonl");
   EXPECT_EQ(d.progress, -1);
   EXPECT_FALSE(d.history);
+  EXPECT_FALSE(d.path);
 
   const Options o = parse_options(with_map({"--algorithm", "ga,astar", "--runs", "7", "--seed", "12", "--threads", "2",
                                             "--diagonal", "always", "--preset", "thesis", "--param", "beta=7",
                                             "--param", "dead_end=backtrack", "--format", "csv", "--output", "x.csv",
-                                            "--history", "--no-progress"}));
+                                            "--history", "--path", "--no-progress"}));
   EXPECT_EQ(o.algorithms, (std::vector<std::string>{"ga", "astar"}));
   EXPECT_EQ(o.runs, 7);
   EXPECT_EQ(o.seed, 12u);
@@ -75,6 +76,7 @@ TEST(BenchOptions, DefaultsAndEveryOption) {
   EXPECT_EQ(o.format, "csv");
   EXPECT_EQ(o.output, "x.csv");
   EXPECT_TRUE(o.history);
+  EXPECT_TRUE(o.path);
   EXPECT_EQ(o.progress, 0);
   const Params p = params_of(o);
   EXPECT_EQ(p.beta, 7.0);                   // --param over the preset
