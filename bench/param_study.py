@@ -2,7 +2,7 @@
 """The parameter study behind acoga's defaults (issue: defaults that beat the published code).
 
 Tuning set: the three classic 20 x 20 maps of public ant-colony path-planning code
-(../shared/benchmarks/small/, top-left to bottom-right) under the rules `always` (theirs) and
+(maps/benchmarks/small/, top-left to bottom-right) under the rules `always` (theirs) and
 `only_when_no_obstacle`. Held out: 20 x 20 maps this script generates (blocks and U-shaped
 traps, seeded), the thesis's maps, and the Moving AI map random-32-32-10.
 
@@ -28,7 +28,7 @@ import acoga
 import acoga.experiment
 
 REPO = Path(__file__).resolve().parents[1]
-SHARED = REPO.parent / "shared" / "benchmarks"
+BENCHMARKS = REPO / "maps" / "benchmarks"
 CLASSIC = ["aco20_classic_112obst", "aco20_winsleo_51obst", "aco20_weilei001_118obst"]
 RULES = ["always", "only_when_no_obstacle"]
 COLONIES = ["aca", "ga-aca", "aca-ga"]
@@ -39,7 +39,7 @@ Case = Tuple[str, acoga.Grid, int, int, str]
 def classic_cases() -> List[Case]:
     out = []
     for name in CLASSIC:
-        g = acoga.Grid.from_array(np.loadtxt(SHARED / "small" / f"{name}.txt"))
+        g = acoga.Grid.from_array(np.loadtxt(BENCHMARKS / "small" / f"{name}.txt"))
         for rule in RULES:
             out.append((name, g, g.serial(0, 19), g.serial(19, 0), rule))
     return out
@@ -75,8 +75,8 @@ def held_out_cases() -> List[Case]:
             out.append((f"generated{seed}", g, g.serial(0, 19), g.serial(19, 0), rule))
     for case in acoga.experiment.load_cases():
         out.append((case.id, case.grid(), case.start, case.goal, "always"))
-    g = acoga.Grid.from_file(SHARED / "movingai" / "random-32-32-10.map")
-    scen = acoga.read_scenarios(SHARED / "movingai" / "random-32-32-10-random-1.scen")
+    g = acoga.Grid.from_file(BENCHMARKS / "movingai" / "random-32-32-10.map")
+    scen = acoga.read_scenarios(BENCHMARKS / "movingai" / "random-32-32-10-random-1.scen")
     longest = sorted(scen, key=lambda s: -s.optimal_length)[:3]
     for i, s in enumerate(longest):
         out.append((f"random-32-32-10#{s.line}", g, s.start_serial(g), s.goal_serial(g), "only_when_no_obstacle"))

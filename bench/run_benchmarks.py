@@ -40,7 +40,7 @@ from pathlib import Path
 from typing import Dict, Iterable, List, Optional, Sequence, Tuple
 
 REPO = Path(__file__).resolve().parents[1]
-MOVINGAI_REL = "../shared/benchmarks/movingai"  # the benchmarks sit beside the repository
+MOVINGAI_REL = "maps/benchmarks/movingai"  # relative to the repository, where acoga-bench runs
 RESULTS = REPO / "bench" / "results"
 BENCH = Path(os.environ.get("ACOGA_BENCH", REPO / "build" / "cpp" / "bench" / "acoga-bench"))
 PROF = REPO / "build" / "prof"

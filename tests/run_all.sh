@@ -56,7 +56,7 @@ mkdir -p build/fuzz/corpus build/fuzz/artifacts
 if ! build/fuzz/tests/fuzz/fuzz_movingai -max_total_time="${FUZZ_SECONDS:-45}" -max_len=16384 -timeout=10 \
     -rss_limit_mb=2048 -print_final_stats=1 -dict=tests/fuzz/movingai.dict \
     -artifact_prefix=build/fuzz/artifacts/ build/fuzz/corpus \
-    ../shared/benchmarks/movingai tests/data/fuzz/movingai maps >build/fuzz/ci_run.log 2>&1; then
+    maps/benchmarks/movingai tests/data/fuzz/movingai maps >build/fuzz/ci_run.log 2>&1; then
   tail -n 60 build/fuzz/ci_run.log
   echo "fuzzing found a failing input: see build/fuzz/artifacts/" >&2
   exit 1

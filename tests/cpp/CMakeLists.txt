@@ -5,9 +5,7 @@ add_executable(acoga_tests ${_acoga_test_sources})
 target_link_libraries(acoga_tests PRIVATE acoga GTest::gtest GTest::gtest_main)
 # acoga-bench's option parsing and case selection are headers, tested here.
 target_include_directories(acoga_tests PRIVATE "${PROJECT_SOURCE_DIR}/bench")
-# Tests find the repository's maps and the shared benchmarks (../shared beside the clone).
-target_compile_definitions(acoga_tests PRIVATE
-  ACOGA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  ACOGA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+# Tests find the repository's maps, the benchmark maps among them (maps/benchmarks/).
+target_compile_definitions(acoga_tests PRIVATE ACOGA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(acoga_tests DISCOVERY_TIMEOUT 60)

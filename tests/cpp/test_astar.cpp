@@ -57,8 +57,8 @@ namespace {
 
 // Every scenario of the file (or every `stride`-th one), under the Moving AI rule.
 void expect_scenario_optima(const std::string& map_name, std::size_t stride) {
-  const Grid g = io::read_map(test::shared_path("benchmarks/movingai/" + map_name));
-  const auto scen = io::read_scenarios(test::shared_path("benchmarks/movingai/" + map_name + ".scen"));
+  const Grid g = io::read_map(test::repo_path("maps/benchmarks/movingai/" + map_name));
+  const auto scen = io::read_scenarios(test::repo_path("maps/benchmarks/movingai/" + map_name + ".scen"));
   ASSERT_FALSE(scen.empty());
   const MoveTable moves(g, DiagonalRule::only_when_no_obstacle);
   std::size_t checked = 0;

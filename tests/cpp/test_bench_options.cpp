@@ -205,7 +205,7 @@ TEST(BenchCases, CellsFromSerialsAndXYAndScenarioFiles) {
   o.start = "6,0";  // map04: (6, 0) is an obstacle
   EXPECT_NE(failure_of([&] { cases_of(o, g); }).find("is an obstacle"), std::string::npos);
 
-  const std::string dir = test::shared_path("benchmarks/movingai/");
+  const std::string dir = test::repo_path("maps/benchmarks/movingai/");
   const Grid arena = io::read_map(dir + "arena.map");
   Options s = parse_options(Args{"--map", dir + "arena.map", "--scen", dir + "arena.map.scen", "--bucket", "3",
                                  "--per-bucket", "2"});

@@ -40,7 +40,7 @@ TEST(FuzzRegressions, KeptInputsParseOrFailCleanly) {
 
 TEST(FuzzRegressions, RealBenchmarkFilesPassTheFuzzChecks) {
   // The fuzz run's seeds: every real .map and .scen must parse and survive the invariants.
-  for (const auto& e : fs::recursive_directory_iterator(acoga::test::shared_path("benchmarks/movingai"))) {
+  for (const auto& e : fs::recursive_directory_iterator(acoga::test::repo_path("maps/benchmarks/movingai"))) {
     if (!e.is_regular_file()) continue;
     SCOPED_TRACE(e.path().string());
     std::ifstream in(e.path(), std::ios::binary);

@@ -10,7 +10,6 @@
 namespace acoga::test {
 
 inline std::string repo_path(const std::string& rel) { return std::string(ACOGA_SOURCE_DIR) + "/" + rel; }
-inline std::string shared_path(const std::string& rel) { return std::string(ACOGA_SHARED_DIR) + "/" + rel; }
 
 // A grid from rows drawn top row first, '#' or '@' blocked, anything else free.
 inline Grid drawn(std::initializer_list<const char*> rows_top_first) {

@@ -249,7 +249,7 @@ def test_without_the_dask_extra_a_scheduler_is_a_clear_error(tmp_path):
     assert r.returncode == 2 and "acoga: error: --scheduler needs dask.distributed: pip install 'acoga[dask]'" in r.stderr
 
 
-def test_the_smoke_campaign_is_valid(shared):
+def test_the_smoke_campaign_is_valid():
     c = load_campaign(REPO / "bench" / "campaigns" / "smoke.toml")
     assert c.algorithms == tuple(acoga.ALGORITHMS) and len(c.cases) >= 3 and len(c.settings) >= 2
     assert any(x.id.startswith("random32_") for x in c.cases)  # a .scen selection

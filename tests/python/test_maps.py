@@ -1,4 +1,4 @@
-"""Every real map in ../shared/benchmarks loads through Grid.from_file, with the size, obstacle
+"""Every real map in maps/benchmarks loads through Grid.from_file, with the size, obstacle
 share and known cells its source gives, and A* and ACA-GA plan a path on each."""
 
 import math
@@ -10,9 +10,9 @@ import pytest
 import acoga
 from acoga import Grid, check_path, load_map, read_scenarios, shortest_path
 
-from conftest import SHARED
+from conftest import BENCHMARKS
 
-BENCH = SHARED / "benchmarks"
+BENCH = BENCHMARKS
 ROS = BENCH / "ros"
 MOVINGAI = BENCH / "movingai"
 SMALL = BENCH / "small"

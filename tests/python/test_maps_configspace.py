@@ -9,9 +9,9 @@ from hypothesis import strategies as st
 
 from acoga import Grid, coarsen, inflate, load_map, shortest_path
 
-from conftest import SHARED
+from conftest import BENCHMARKS
 
-TB3 = SHARED / "benchmarks" / "ros" / "turtlebot3_navigation2" / "map.yaml"
+TB3 = BENCHMARKS / "ros" / "turtlebot3_navigation2" / "map.yaml"
 
 
 def brute_inflate(a: np.ndarray, r: float, outside_blocked: bool = True) -> np.ndarray:

@@ -13,9 +13,9 @@ from hypothesis import strategies as st
 from acoga import Grid, MapInfo, load_map
 from acoga.cli import main
 
-from conftest import SHARED
+from conftest import BENCHMARKS
 
-TB3 = SHARED / "benchmarks" / "ros" / "turtlebot3_navigation2" / "map.yaml"
+TB3 = BENCHMARKS / "ros" / "turtlebot3_navigation2" / "map.yaml"
 
 
 def test_cell_centres_follow_ros():
