@@ -1,10 +1,16 @@
 """acoga: mobile-robot path planning on grid maps with ant colony optimization (ACA), a genetic
-algorithm (GA) and their hybrids (GA-ACA, ACA-GA), after C. Wang's 2017 thesis."""
+algorithm (GA) and their hybrids (GA-ACA, ACA-GA), after C. Wang's 2017 thesis.
+
+The public API is re-exported here. Below it: the core types (``grid``, ``paths``, ``planning``
+over the compiled ``_core``), the map formats (``io``), figures (``plots``), many runs and their
+indexes (``experiments``) and the command line (``cli``); ARCHITECTURE.md draws how they depend.
+"""
 
 from ._core import __version__
-from .configspace import coarsen, inflate
+from .experiments import indexes
+from .experiments.experiment import Case, load_cases, run_experiment
 from .grid import Grid
-from .maps import LoadedMap, detect_format, load_map
+from .io import LoadedMap, MapInfo, Scenario, coarsen, detect_format, inflate, load_map, read_scenarios
 from .paths import (
     DEFAULT_DIAGONAL_RULE,
     DIAGONAL_RULES,
@@ -25,8 +31,6 @@ from .planning import (
     plan_many,
     resolve_params,
 )
-from .scenarios import Scenario, read_scenarios
-from .world import MapInfo
 
 __all__ = [
     "__version__",
@@ -55,4 +59,8 @@ __all__ = [
     "MapInfo",
     "inflate",
     "coarsen",
+    "Case",
+    "load_cases",
+    "run_experiment",
+    "indexes",
 ]

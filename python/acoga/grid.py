@@ -2,23 +2,23 @@
 
 from __future__ import annotations
 
-import operator
-import os
 from pathlib import Path
-from typing import Any, Tuple, Union
+from typing import Any, Callable, Optional, Tuple
 
 import numpy as np
 
 from . import _core
+from ._internal import PathLike, as_int
 
-PathLike = Union[str, "os.PathLike[str]"]
+# Grid.from_file reads every format that acoga.io knows, and acoga.io builds on Grid: it hands
+# its reader over when it is imported (the package's __init__ imports it), so that the lowest
+# type never imports the file formats above it.
+_file_reader: Optional[Callable[..., "Grid"]] = None
 
 
-def _as_int(value: Any, what: str) -> int:
-    try:
-        return operator.index(value)
-    except TypeError:
-        raise TypeError(f"{what} must be an integer, got {type(value).__name__}") from None
+def set_file_reader(reader: Callable[..., "Grid"]) -> None:
+    global _file_reader
+    _file_reader = reader
 
 
 class Grid:
@@ -58,9 +58,9 @@ class Grid:
         comes from the file's first bytes; ``options`` are those of :func:`acoga.load_map`
         (``unknown="free"``, ``threshold`` ...). Use ``load_map`` to get the resolution and
         origin too."""
-        from .maps import load_map  # maps builds on Grid
-
-        return load_map(path, **options).grid
+        if _file_reader is None:  # only if acoga.grid was loaded without the package
+            raise RuntimeError("Grid.from_file needs acoga.io: import acoga")
+        return _file_reader(path, **options)
 
     @classmethod
     def from_movingai(cls, text: str, source: str = "<string>") -> "Grid":
@@ -98,11 +98,11 @@ class Grid:
         return self._core.to_array()
 
     def is_free(self, serial: int) -> bool:
-        return self._core.is_free(_as_int(serial, "serial"))
+        return self._core.is_free(as_int(serial, "serial"))
 
     def serial(self, x: int, y: int) -> int:
         """The serial of cell (x, y), x the column from the left, y the row from the bottom."""
-        x, y = _as_int(x, "x"), _as_int(y, "y")
+        x, y = as_int(x, "x"), as_int(y, "y")
         if not (0 <= x < self.width and 0 <= y < self.height):
             raise ValueError(f"cell ({x}, {y}) is off the {self.width} x {self.height} map")
         return y * self.width + x + 1
@@ -126,7 +126,7 @@ class Grid:
         return _core.distance_matrix(self._core)
 
     def _check_serial(self, serial: Any, what: str = "serial") -> int:
-        s = _as_int(serial, what)
+        s = as_int(serial, what)
         if not 1 <= s <= self.size:
             raise ValueError(f"{what} {s} is off the map (serials run from 1 to {self.size})")
         return s

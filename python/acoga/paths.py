@@ -8,7 +8,8 @@ from typing import List, Sequence, Tuple
 import numpy as np
 
 from . import _core
-from .grid import Grid, _as_int
+from ._internal import as_int
+from .grid import Grid
 
 DIAGONAL_RULES: Tuple[str, ...] = tuple(_core.DIAGONAL_RULES)
 DEFAULT_DIAGONAL_RULE: str = _core.DEFAULT_DIAGONAL_RULE
@@ -32,7 +33,7 @@ def shortest_path(
     unknown. An unreachable goal gives ``(math.inf, [])``.
     """
     length, path = _core.shortest_path(
-        grid._core, _as_int(start, "start"), _as_int(goal, "goal"), diagonal
+        grid._core, as_int(start, "start"), as_int(goal, "goal"), diagonal
     )
     return (math.inf if math.isinf(length) else float(length)), path.tolist()
 
@@ -43,7 +44,7 @@ def check_path(
     """``(True, "")`` when the path runs from start to goal by legal moves under the rule,
     through free cells, none twice; otherwise ``(False, reason)``."""
     return _core.check_path(
-        grid._core, _as_int(start, "start"), _as_int(goal, "goal"), _serials(path), diagonal
+        grid._core, as_int(start, "start"), as_int(goal, "goal"), _serials(path), diagonal
     )
 
 

@@ -11,7 +11,8 @@ from typing import Any, Dict, Iterable, Iterator, List, Mapping, Optional, Seque
 import numpy as np
 
 from . import _core
-from .grid import Grid, _as_int
+from ._internal import as_int, finite_or_none
+from .grid import Grid
 from .paths import DEFAULT_DIAGONAL_RULE
 
 ALGORITHMS: Tuple[str, ...] = tuple(_core.ALGORITHMS)
@@ -52,6 +53,31 @@ def parameters() -> List[Parameter]:
 def resolve_params(preset: str = "default", **params: ParamValue) -> Dict[str, ParamValue]:
     """The full parameter set a run would use: the preset with ``params`` applied, validated."""
     return dict(_core.resolve_params(preset, params))
+
+
+def parse_param(name: str, text: str) -> ParamValue:
+    """A parameter's value from text (``"7"``, ``"0.25"``, ``"backtrack"``), as the C++ table
+    reads it for ``acoga-bench --param``; an unknown name or a bad value is a ValueError."""
+    return _parse_param(name, text)
+
+
+def _record_of(core):  # TEMP until _core.RunResult.record() lands
+    if hasattr(core, "record"):
+        return core.record()
+    f = lambda v: v if math.isfinite(v) else None
+    return {"seed": core.seed, "diagonal": core.diagonal, **{f"param_{k}": v for k, v in core.params.items()},
+            "status": core.status, "length": core.length if core.path else None, "optimal_length": f(core.optimal_length),
+            "found_iteration": core.found_iteration, "iterations": len(core.history()["best"]), "ga_generations": core.ga_generations,
+            "ants": core.ants, "ant_steps": core.ant_steps, "seconds": core.seconds, "cpu_seconds": f(core.cpu_seconds)}
+
+
+def _parse_param(name, text):  # TEMP until _core.parse_param lands
+    if hasattr(_core, "parse_param"):
+        return _core.parse_param(name, text)
+    kinds = {p.name: p.kind for p in parameters()}
+    if name not in kinds:
+        raise ValueError(f"unknown parameter {name!r}")
+    return int(text) if kinds[name] == "int" else float(text) if kinds[name] == "float" else text
 
 
 class History(Mapping[str, np.ndarray]):
@@ -138,24 +164,24 @@ class Result:
             return math.nan if self.path else math.inf
         return (self.length - self.optimal_length) / self.optimal_length
 
-    def to_dict(self) -> Dict[str, Any]:
-        """A flat record (JSON-ready) of the run: what produced it and what it found."""
-        return {
-            "algorithm": self.algorithm,
-            "seed": self.seed,
-            "start": self.start,
-            "goal": self.goal,
-            "diagonal": self.diagonal,
-            "status": self.status,
-            "length": self.length if self.path else None,
-            "optimal_length": self.optimal_length if math.isfinite(self.optimal_length) else None,
-            "found_iteration": self.found_iteration,
-            "seconds": self.seconds,
-            "cpu_seconds": self.cpu_seconds,
-            "ant_steps": self.ant_steps,
-            "path": self.path,
-            **{f"param_{k}": v for k, v in self.params.items()},
-        }
+    def to_dict(self, history: bool = True) -> Dict[str, Any]:
+        """The run as one flat, JSON-ready record: the query (``algorithm``, ``start``,
+        ``goal``), then the fields the C++ core defines for every run (``seed``, ``diagonal``,
+        every parameter as ``param_NAME``, ``status``, ``length``, ``optimal_length``,
+        ``found_iteration``, ``iterations``, ``ga_generations``, ``ants``, ``ant_steps``,
+        ``seconds``, ``cpu_seconds``; NaN and infinity as None), the ``path`` and, unless
+        ``history=False``, the ``history`` columns as lists. Experiments, campaigns and the
+        command line write this record, each with its own fields added."""
+        record: Dict[str, Any] = {"algorithm": self.algorithm, "start": self.start, "goal": self.goal,
+                                  **_record_of(self._core), "path": self.path}
+        if history:
+            h = self.history
+            record["history"] = {
+                **{c: [finite_or_none(v) for v in h[c].tolist()] for c in ("best", "iteration_best", "mean")},
+                "arrived": h["arrived"].tolist(),
+                "phase": h["phase"].tolist(),
+            }
+        return record
 
     def __repr__(self) -> str:
         return (
@@ -192,7 +218,7 @@ def plan(
     ``acoga.parameters()``. The run depends on ``seed`` alone. An unreachable goal gives a result
     with status ``"unreachable"``, an empty path and ``length = inf``.
     """
-    start, goal = _as_int(start, "start"), _as_int(goal, "goal")
+    start, goal = as_int(start, "start"), as_int(goal, "goal")
     core = _core.plan(
         grid._core, start, goal, algorithm, _check_seed(seed), diagonal,
         preset, params, bool(keep_pheromone),
@@ -222,10 +248,10 @@ def plan_many(
         seed_list = [_check_seed(s) for s in seeds]  # type: ignore[union-attr]
     if workers is None:
         workers = os.cpu_count() or 1
-    workers = _as_int(workers, "workers")
+    workers = as_int(workers, "workers")
     if workers < 1:
         raise ValueError(f"workers must be at least 1, got {workers}")
-    start, goal = _as_int(start, "start"), _as_int(goal, "goal")
+    start, goal = as_int(start, "start"), as_int(goal, "goal")
     cores = _core.plan_many(
         grid._core, start, goal, algorithm, seed_list, workers, diagonal,
         preset, params, bool(keep_pheromone),

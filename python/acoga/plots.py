@@ -8,17 +8,14 @@ from __future__ import annotations
 import math
 from typing import Any, Dict, List, Mapping, Optional, Sequence
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.colors import ListedColormap
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")  # files, not windows: works on machines with no display
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.colors import ListedColormap  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-
-from .grid import Grid, PathLike  # noqa: E402
-from .indexes import _floats  # noqa: E402
-from .paths import path_length  # noqa: E402
+from ._internal import PathLike, floats
+from .grid import Grid
+from .paths import path_length
 
 COLORS = {"ga": "tab:green", "aca": "tab:blue", "ga-aca": "tab:orange", "aca-ga": "tab:red"}
 
@@ -96,7 +93,7 @@ def plot_evolution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]
     for column, ax, label in ((("best"), axes[0], "(a) best length so far"),
                               (("mean"), axes[1], "(b) mean length of the iteration")):
         for algorithm, recs in records_by_algorithm.items():
-            q = _bands([_floats(r["history"][column]) for r in recs])
+            q = _bands([floats(r["history"][column]) for r in recs])
             if q is None:
                 continue
             it = np.arange(1, q.shape[1] + 1)

@@ -63,13 +63,13 @@ def key(r: dict) -> tuple:
 
 
 def by_key(records: list) -> dict:
-    """Records by run key, without the one field that may differ between two runs (seconds);
+    """Records by run key, without the fields that may differ between two runs (the timings);
     a key found twice is a failure."""
     out = {}
     for r in records:
         k = key(r)
         assert k not in out, f"run {k} is in the file twice"
-        out[k] = {f: v for f, v in r.items() if f != "seconds"}
+        out[k] = {f: v for f, v in r.items() if f not in ("seconds", "cpu_seconds")}
     return out
 
 

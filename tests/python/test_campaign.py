@@ -10,11 +10,12 @@ import time
 import pytest
 
 import acoga
-from acoga.campaign import load_campaign, run_key
-from acoga.campaign_run import run_campaign
-from acoga.campaign_summary import write_summary
-from acoga.experiment import index_rows, read_jsonl
-from acoga.runlog import RunLog
+from acoga.experiments.campaign import load_campaign, run_key
+from acoga.experiments.campaign_run import run_campaign
+from acoga.experiments.campaign_summary import write_summary
+from acoga.experiments.records import read_jsonl
+from acoga.experiments.tables import index_rows
+from acoga.experiments.runlog import RunLog
 
 from campaign_util import MAPS, assert_same_runs, by_key, key, lines, write_campaign, written
 from conftest import REPO
@@ -232,8 +233,8 @@ def test_cli_help_and_check(tmp_path):
 
 def test_a_single_machine_needs_no_dask(tmp_path):
     toml = write_campaign(tmp_path / "c", seeds=1)
-    code = ("import sys; from pathlib import Path; from acoga.campaign import load_campaign; "
-            "from acoga.campaign_run import run_campaign; "
+    code = ("import sys; from pathlib import Path; from acoga.experiments.campaign import load_campaign; "
+            "from acoga.experiments.campaign_run import run_campaign; "
             f"run_campaign(load_campaign({str(toml)!r}), Path({str(tmp_path / 'out')!r}), progress=False); "
             "assert not {'dask', 'distributed'} & set(sys.modules), 'dask imported'")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)

@@ -11,8 +11,8 @@ import time
 
 import pytest
 
-from acoga.campaign import load_campaign
-from acoga.campaign_run import run_campaign
+from acoga.experiments.campaign import load_campaign
+from acoga.experiments.campaign_run import run_campaign
 
 from campaign_util import assert_same_runs, lines, write_campaign, written
 
@@ -50,7 +50,7 @@ def test_a_cluster_gives_the_same_runs_as_local_threads(tmp_path, cluster):
     assert stats.ran == c.runs and stats.where.startswith("Dask cluster tcp://127.0.0.1:")
     got, want = lines(tmp_path / "dask" / "runs.jsonl"), lines(tmp_path / "local" / "runs.jsonl")
     assert len(got) == len(want) == c.runs
-    assert_same_runs(got, want)  # line by line, in key order: all fields but seconds
+    assert_same_runs(got, want)  # line by line, in key order: all fields but the timings
 
 
 def test_a_killed_worker_loses_no_run_and_duplicates_none(tmp_path, cluster):

@@ -48,7 +48,7 @@ def test_experiment_writes_runs_tables_and_plots(tmp_path):
         (["plan", "missing.map"], "no such file"),
         (["plan", MAP01, "--param", "betta=1"], "unknown parameter 'betta'"),
         (["plan", MAP01, "--param", "rho=2"], "parameter 'rho' = 2 is out of range"),
-        (["plan", MAP01, "--param", "ants=many"], "is not a valid int"),
+        (["plan", MAP01, "--param", "ants=many"], "parameter 'ants' must be a whole number, got 'many'"),
         (["plan", MAP01, "--start", "0"], "start 0 is off the map"),
         (["plan", MAP01, "--start", "3,x"], "expected a serial or x,y"),
         (["experiment", MAP01, "--out", "/tmp/x", "--algorithms", "pso"], "unknown algorithm 'pso'"),
@@ -82,7 +82,7 @@ def test_unreachable_goal_is_exit_1(tmp_path):
 
 def test_readme_parameter_table_is_the_module_s() -> None:
     # The README's table is `acoga params --markdown`: a parameter added in C++ must show up there.
-    from acoga.cli import params_markdown
+    from acoga.cli.main import params_markdown
 
     readme = (REPO / "README.md").read_text()
     assert params_markdown() in readme, "regenerate the README's table with `acoga params --markdown`"

@@ -3,8 +3,10 @@ import json
 import pytest
 
 import acoga
-from acoga.experiment import (Case, index_rows, load_cases, read_jsonl, run_experiment, write_jsonl)
-from acoga.indexes import summarize
+from acoga.experiments.experiment import Case, load_cases, run_experiment
+from acoga.experiments.records import read_jsonl, write_jsonl
+from acoga.experiments.tables import index_rows
+from acoga.experiments.indexes import summarize
 
 QUICK = dict(ants=10, iterations=12, population=10, generations=4)
 

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from acoga.indexes import convergence_iteration, optimum_found_iteration, smoothed, summarize
+from acoga.experiments.indexes import convergence_iteration, optimum_found_iteration, smoothed, summarize
 
 NAN = float("nan")
 

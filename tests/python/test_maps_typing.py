@@ -6,7 +6,8 @@ import sys
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[2] / "python" / "acoga"
-MODULES = ["maps.py", "ros.py", "images.py", "world.py", "configspace.py", "cli_maps.py"]
+MODULES = ["io/__init__.py", "io/maps.py", "io/ros.py", "io/images.py", "io/world.py", "io/configspace.py",
+           "io/scenarios.py", "cli/maps.py", "_internal.py"]
 
 
 def test_map_modules_pass_mypy_strict():

@@ -7,9 +7,10 @@ import matplotlib.image
 import numpy as np
 import pytest
 
-from acoga.experiment import THESIS_CASES, read_jsonl
-from acoga.indexes import summarize
-from acoga.report import read_thesis_tables, reproduce
+from acoga.experiments.experiment import THESIS_CASES
+from acoga.experiments.records import read_jsonl
+from acoga.experiments.indexes import summarize
+from acoga.experiments.report import read_thesis_tables, reproduce
 
 
 def check_png(path):

@@ -37,6 +37,8 @@ def text_of(path: Path) -> str:
 def test_no_tracked_file_refers_outside_the_repository():
     offenders = []
     for path in tracked_files():
+        if path == Path(__file__).resolve():
+            continue  # its examples of what to catch
         for n, line in enumerate(text_of(path).splitlines(), 1):
             if OUTSIDE.search(line):
                 offenders.append(f"{path.relative_to(REPO)}:{n}: {line.strip()[:120]}")

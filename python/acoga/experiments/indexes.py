@@ -30,6 +30,8 @@ from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence
 
 import numpy as np
 
+from .._internal import floats
+
 CONVERGENCE_TOL = 0.05
 CONVERGENCE_WINDOW = 10
 OPTIMUM_TOL = 1e-9  # relative: a length this close to c* has reached it
@@ -93,8 +95,8 @@ def summarize(records: Iterable[Mapping[str, Any]], tol: float = CONVERGENCE_TOL
         raise ValueError("no runs to summarize")
     optimum = float(recs[0]["optimal_length"])
     lengths = [float(r["length"]) for r in recs if r.get("length") is not None]
-    found = [optimum_found_iteration(_floats(r["history"]["best"]), optimum) for r in recs]
-    conv = [convergence_iteration(_floats(r["history"]["mean"]), tol, window) for r in recs]
+    found = [optimum_found_iteration(floats(r["history"]["best"]), optimum) for r in recs]
+    conv = [convergence_iteration(floats(r["history"]["mean"]), tol, window) for r in recs]
     i_max = statistics.mean(len(r["history"]["best"]) for r in recs)
     per_iteration = [r["seconds"] / len(r["history"]["best"]) for r in recs if r["history"]["best"]]
     t0 = statistics.mean(per_iteration) if per_iteration else math.nan
@@ -124,8 +126,3 @@ def summarize(records: Iterable[Mapping[str, Any]], tol: float = CONVERGENCE_TOL
         "converged_rate": _pct(len(conv_hits) / len(recs)),
         "iterations": i_max,
     }
-
-
-def _floats(values: Sequence[Optional[float]]) -> List[float]:
-    """JSON writes NaN as null; read it back as NaN."""
-    return [math.nan if v is None else float(v) for v in values]

@@ -12,9 +12,9 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 from .campaign import Campaign, describe, sort_records
 from .campaign_run import RUNS, RunStats
-from .experiment import group_records, index_rows, read_jsonl
 from .machine import machine_info
-from .report import index_markdown, markdown_table, write_table_csv
+from .records import read_jsonl
+from .tables import group_records, index_markdown, index_rows, markdown_table, write_table_csv
 
 BY = ("preset", "case", "setting", "algorithm")
 
@@ -69,7 +69,7 @@ def _safe(name: str) -> str:
 
 
 def _plots(campaign: Campaign, records: Sequence[Mapping[str, Any]], out: Path) -> List[Tuple[str, str]]:
-    from . import plots
+    from .. import plots
 
     (out / "plots").mkdir(exist_ok=True)
     figures = []

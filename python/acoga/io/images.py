@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, NamedTuple, Tuple
 
 import numpy as np
 
-from . import _core
+from .. import _core
 
 if TYPE_CHECKING:
     from PIL.Image import Image as PILImage

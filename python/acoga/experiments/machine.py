@@ -8,7 +8,7 @@ import subprocess
 from pathlib import Path
 from typing import Dict
 
-from . import __version__
+from .._core import __version__
 
 
 def cpu_model() -> str:

@@ -3,18 +3,28 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 from typing import Dict, List, Optional, Sequence
 
-from . import __version__, cli_maps
-from .grid import Grid
-from .paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES, check_path, shortest_path
-from .planning import ALGORITHMS, PRESETS, ParamValue, parameters, plan
+from .._core import __version__
+from ..grid import Grid
+from ..paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES, check_path, shortest_path
+from ..planning import ALGORITHMS, PRESETS, ParamValue, parameters, parse_param, plan
+from . import maps as cli_maps
+
+
+# Larger maps are not drawn as text: a screen cannot show them, and --plot FILE draws any map.
+ASCII_MAP_MAX = 120
 
 
 def ascii_map(grid: Grid, path: Sequence[int] = ()) -> str:
-    """The map as text, top row first: ``#`` obstacle, ``.`` free, ``*`` path, ``S``/``G`` its ends."""
+    """The map as text, top row first: ``#`` obstacle, ``.`` free, ``*`` path, ``S``/``G`` its
+    ends; for a map wider or taller than ``ASCII_MAP_MAX`` cells, a line saying so."""
+    if max(grid.width, grid.height) > ASCII_MAP_MAX:
+        return (f"(the {grid.width} x {grid.height} map is too large to draw as text; "
+                "--plot FILE draws it)")
     a = grid.to_array()
     rows = [["#" if v else "." for v in row] for row in a]
     for i, s in enumerate(path):
@@ -38,19 +48,13 @@ def _cell(grid: Grid, text: Optional[str], default: int, what: str) -> int:
 
 
 def parse_param_options(items: Sequence[str]) -> Dict[str, ParamValue]:
-    """``NAME=VALUE`` strings to typed parameter values, by the parameter table."""
-    kinds = {p.name: p.kind for p in parameters()}
+    """``NAME=VALUE`` strings to typed parameter values, read by the C++ parameter table."""
     out: Dict[str, ParamValue] = {}
     for item in items:
         name, sep, text = item.partition("=")
         if not sep or not name:
             raise ValueError(f"--param takes NAME=VALUE, got {item!r}")
-        if name not in kinds:
-            raise ValueError(f"unknown parameter {name!r} (known: {', '.join(kinds)})")
-        try:
-            out[name] = int(text) if kinds[name] == "int" else float(text) if kinds[name] == "float" else text
-        except ValueError:
-            raise ValueError(f"parameter {name!r}: {text!r} is not a valid {kinds[name]}") from None
+        out[name] = parse_param(name, text)
     return out
 
 
@@ -77,12 +81,11 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         r = plan(grid, start, goal, args.algorithm, args.seed, args.diagonal, preset=args.preset,
                  **overrides)  # type: ignore[arg-type]
         length, path, optimum = r.length, r.path, r.optimal_length
-        record.update(r.to_dict())
-        record["found_iteration"] = r.found_iteration
+        record.update(r.to_dict(history=False))
     valid = bool(path) and check_path(grid, start, goal, path, args.diagonal)[0]
     record.update(length=length if path else None, optimal_length=optimum if path else None, valid=valid)
     if args.plot:
-        from .plots import plot_path
+        from ..plots import plot_path
 
         title = f"{args.algorithm.upper()} on {Path(args.map).name}: " + (f"{length:.4f}" if path else "no path")
         plot_path(grid, path, args.plot, title=title, start=start, goal=goal)
@@ -121,9 +124,10 @@ def _add_planner_options(p: argparse.ArgumentParser) -> None:
 
 
 def _cmd_experiment(args: argparse.Namespace) -> int:
-    from .experiment import Case, index_rows, run_experiment, write_jsonl
-    from .plots import plot_distribution, plot_evolution, plot_paths_grid
-    from .report import index_markdown, write_table_csv
+    from ..experiments.experiment import Case, run_experiment
+    from ..experiments.records import write_jsonl
+    from ..experiments.tables import index_markdown, index_rows, write_table_csv
+    from ..plots import plot_distribution, plot_evolution, plot_paths_grid
 
     grid = Grid.from_file(args.map)
     algorithms = [a.strip() for a in args.algorithms.split(",") if a.strip()]
@@ -157,7 +161,7 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
 
 
 def _cmd_reproduce(args: argparse.Namespace) -> int:
-    from .report import reproduce
+    from ..experiments.report import reproduce
 
     presets = [p.strip() for p in args.presets.split(",") if p.strip()]
     for p in presets:
@@ -172,7 +176,7 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
 
 
 def _cmd_campaign(args: argparse.Namespace) -> int:
-    from .campaign import describe, load_campaign
+    from ..experiments.campaign import describe, load_campaign
 
     campaign = load_campaign(args.file)
     if args.workers is not None and args.scheduler:
@@ -184,8 +188,8 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
         return 0
     if args.out is None:
         raise ValueError("campaign: --out DIR is required (or --check)")
-    from .campaign_run import RUNS, run_campaign
-    from .campaign_summary import write_summary
+    from ..experiments.campaign_run import RUNS, run_campaign
+    from ..experiments.campaign_summary import write_summary
 
     out = Path(args.out)
     stats = run_campaign(campaign, out, scheduler=args.scheduler, workers=args.workers,
@@ -310,8 +314,16 @@ def params_markdown() -> str:
 
 def main(argv: Optional[List[str]] = None) -> int:
     args = _parser().parse_args(cli_maps.join_negative_values(sys.argv[1:] if argv is None else argv))
+    # The command line writes figures to files, on machines with no display too; the library
+    # itself never picks a backend. MPLBACKEND set by the user wins.
+    os.environ.setdefault("MPLBACKEND", "Agg")
     try:
         return int(args.run(args))
+    except BrokenPipeError:
+        # The reader went away (`acoga plan ... | head`): stop quietly. Python would report the
+        # failed flush of stdout at exit, so point stdout at /dev/null first.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     except (ValueError, OSError) as e:  # bad input: a file, a value, a name
         print(f"acoga: error: {e}", file=sys.stderr)
         return 2

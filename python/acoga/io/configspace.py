@@ -17,8 +17,8 @@ import math
 
 import numpy as np
 
-from .grid import Grid
-from .world import _check_factor
+from .._internal import check_factor
+from ..grid import Grid
 
 OUTSIDE_POLICIES = ("obstacle", "free")
 _FAR = np.int32(1 << 30)
@@ -89,7 +89,7 @@ def coarsen(grid: Grid, factor: int) -> Grid:
     is blocked if any of them is. When the size is not a multiple of the factor, the last
     coarse column and top coarse row reach past the map, and the part outside counts as
     blocked: a coarse cell is free only where the whole of it is known to be free."""
-    f = _check_factor(factor)
+    f = check_factor(factor)
     bottom_first = grid.to_array()[::-1].astype(bool)
     h, w = bottom_first.shape
     hc, wc = -(-h // f), -(-w // f)

@@ -10,73 +10,19 @@ import time
 from pathlib import Path
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
-from . import plots
-from .experiment import THESIS_CASES, Case, index_rows, load_cases, read_jsonl, run_experiment, write_jsonl
+from .. import plots
+from ..planning import ALGORITHMS, resolve_params
+from .experiment import THESIS_CASES, Case, load_cases, run_experiment
 from .indexes import CONVERGENCE_TOL, CONVERGENCE_WINDOW
 from .machine import machine_info
-from .planning import ALGORITHMS, resolve_params
+from .records import read_jsonl, write_jsonl
+from .tables import fmt, index_markdown, index_rows, markdown_table, write_table_csv
 
 THESIS_TABLES = THESIS_CASES.with_name("thesis_tables.csv")
-TABLE_COLUMNS = ["preset", "case", "algorithm", "runs", "optimal_length", "best_length", "mean_length",
-                 "worst_length", "std_length", "best_pct", "timing_pct", "robustness_pct", "success_rate",
-                 "arrival_rate", "found_median", "found_q1", "found_q3", "convergence_median", "convergence_q1",
-                 "convergence_q3", "converged_rate", "seconds_per_iteration"]
-
-
 def read_thesis_tables(path: Path = THESIS_TABLES) -> Dict[Tuple[str, int, int, str], Dict[str, str]]:
     """The thesis's Tables 2 to 6, keyed by (map, start, goal, algorithm in lower case)."""
     with open(path, newline="") as f:
         return {(r["map"], int(r["start"]), int(r["goal"]), r["algorithm"].lower()): r for r in csv.DictReader(f)}
-
-
-def _has_setting(rows: Sequence[Mapping[str, Any]]) -> bool:
-    """Rows of a campaign carry its parameter setting beside the case."""
-    return bool(rows) and "setting" in rows[0]
-
-
-def write_table_csv(rows: Sequence[Mapping[str, Any]], path: Path) -> None:
-    columns = TABLE_COLUMNS[:2] + ["setting"] + TABLE_COLUMNS[2:] if _has_setting(rows) else TABLE_COLUMNS
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=columns)
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: ("" if r[k] is None else r[k]) for k in columns})
-
-
-def _fmt(v: Any, digits: int = 2) -> str:
-    if v is None or (isinstance(v, float) and math.isnan(v)):
-        return "–"
-    if isinstance(v, float):
-        return "inf" if math.isinf(v) else f"{v:.{digits}f}"
-    return str(v)
-
-
-def markdown_table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(_fmt(c) if not isinstance(c, str) else c for c in row) + " |" for row in rows]
-    return "\n".join(lines)
-
-
-def index_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
-    header = ["case", "algorithm", "runs", "c*", "best", "mean ± std", "worst", "E_O %", "E_T %", "E_R %",
-              "success %", "arrival %", "found (median [IQR])", "converged (median [IQR])"]
-    setting = _has_setting(rows)
-    if setting:
-        header.insert(1, "setting")
-    body = []
-    for r in rows:
-        body.append([r["case"], *([r["setting"]] if setting else []), r["algorithm"].upper(), r["runs"],
-                     _fmt(r["optimal_length"], 4),
-                     _fmt(r["best_length"], 4), f"{_fmt(r['mean_length'], 4)} ± {_fmt(r['std_length'], 4)}",
-                     _fmt(r["worst_length"], 4), r["best_pct"], _fmt(r["timing_pct"], 4), r["robustness_pct"],
-                     _fmt(r["success_rate"], 0), _fmt(r["arrival_rate"], 1), _iqr(r, "found"), _iqr(r, "convergence")])
-    return markdown_table(header, body)
-
-
-def _iqr(r: Mapping[str, Any], key: str) -> str:
-    if r[f"{key}_median"] is None:
-        return "–"
-    return f"{r[f'{key}_median']:.0f} [{r[f'{key}_q1']:.0f}, {r[f'{key}_q3']:.0f}]"
 
 
 def _thesis_key(case: Case, algorithm: str) -> Tuple[str, int, int, str]:
@@ -90,12 +36,12 @@ def comparison_table(case: Case, rows: Sequence[Mapping[str, Any]], thesis: Mapp
     body = []
     for r in rows:
         t = thesis.get(_thesis_key(case, r["algorithm"]))
-        pair = (lambda key, ours, d=2: f"{t[key]} / {_fmt(ours, d)}") if t else (lambda key, ours, d=2: f"– / {_fmt(ours, d)}")
+        pair = (lambda key, ours, d=2: f"{t[key]} / {fmt(ours, d)}") if t else (lambda key, ours, d=2: f"– / {fmt(ours, d)}")
         body.append([r["algorithm"].upper(), "yes" if t else "no (ours only)",
                      pair("optimal_length", r["best_length"], 4), pair("best_pct", r["best_pct"]),
                      pair("timing_pct", r["timing_pct"], 4), pair("robustness_pct", r["robustness_pct"]),
                      pair("optimal_found_iteration", r["found_median"], 0),
-                     pair("optimal_convergence_iteration", r["convergence_median"], 0), _fmt(r["success_rate"], 0)])
+                     pair("optimal_convergence_iteration", r["convergence_median"], 0), fmt(r["success_rate"], 0)])
     return markdown_table(header, body)
 
 
@@ -147,15 +93,15 @@ def _claims(rows_by_case: Mapping[str, Mapping[str, Mapping[str, Any]]]) -> List
         eo = {a: g1[a]["best_pct"] for a in g1}
         ok = eo["ga-aca"] == 0 and eo["aca-ga"] == 0 and eo["aca"] == 0 and eo["ga"] > 0
         out.append(f"Group 1 (map01): ACA, GA-ACA and ACA-GA find the optimum (E_O = 0) and the GA does not: "
-                   f"{verdict(ok)} (E_O: " + ", ".join(f"{a.upper()} {_fmt(v)}" for a, v in eo.items()) + ").")
+                   f"{verdict(ok)} (E_O: " + ", ".join(f"{a.upper()} {fmt(v)}" for a, v in eo.items()) + ").")
         et = {a: g1[a]["timing_pct"] for a in g1}
         fastest = min(et, key=lambda a: et[a])
         out.append(f"Group 1: ACA-GA has the lowest timing index: {verdict(fastest == 'aca-ga')} (lowest: {fastest.upper()}; "
-                   + ", ".join(f"{a.upper()} {_fmt(v, 4)}" for a, v in et.items()) + ").")
+                   + ", ".join(f"{a.upper()} {fmt(v, 4)}" for a, v in et.items()) + ").")
         er = {a: g1[a]["robustness_pct"] for a in g1}
         out.append(f"Group 1: the hybrids are more robust (lower E_R) than GA and ACA: "
                    f"{lower(max(er['ga-aca'], er['aca-ga']), min(er['ga'], er['aca']))} (E_R: "
-                   + ", ".join(f"{a.upper()} {_fmt(v)}" for a, v in er.items()) + ").")
+                   + ", ".join(f"{a.upper()} {fmt(v)}" for a, v in er.items()) + ").")
     for case_id, group in (("map02", "Group 2 (map02, one trap)"), ("map03", "Group 3 (map03, one deep trap)"),
                            ("map04", "Group 3 (map04, two deep traps)"), ("map05_6_96", "Group 4 (map05, 6 -> 96)"),
                            ("map05_41_70", "Group 4 (map05, 41 -> 70)")):
@@ -165,12 +111,12 @@ def _claims(rows_by_case: Mapping[str, Mapping[str, Mapping[str, Any]]]) -> List
         a, b = g["aca-ga"], g["ga-aca"]
         both = a["best_pct"] == 0 and b["best_pct"] == 0
         out.append(f"{group}: GA-ACA and ACA-GA both find the optimum: {verdict(both)} "
-                   f"(E_O {_fmt(b['best_pct'])} and {_fmt(a['best_pct'])}).")
+                   f"(E_O {fmt(b['best_pct'])} and {fmt(a['best_pct'])}).")
         out.append(f"{group}: ACA-GA is more robust than GA-ACA (lower E_R): {lower(a['robustness_pct'], b['robustness_pct'])} "
-                   f"(ACA-GA {_fmt(a['robustness_pct'])} %, GA-ACA {_fmt(b['robustness_pct'])} %).")
+                   f"(ACA-GA {fmt(a['robustness_pct'])} %, GA-ACA {fmt(b['robustness_pct'])} %).")
         if case_id in ("map02", "map03", "map04"):
             out.append(f"{group}: ACA-GA converges faster than GA-ACA (lower E_T): {lower(a['timing_pct'], b['timing_pct'])} "
-                       f"(ACA-GA {_fmt(a['timing_pct'], 4)}, GA-ACA {_fmt(b['timing_pct'], 4)}).")
+                       f"(ACA-GA {fmt(a['timing_pct'], 4)}, GA-ACA {fmt(b['timing_pct'], 4)}).")
     return out
 
 

@@ -16,16 +16,9 @@ import operator
 from dataclasses import dataclass, replace
 from typing import Iterable, List, Sequence, Tuple
 
+from .._internal import check_factor, finite_number
+
 Point = Tuple[float, float]
-
-
-def _finite(value: object, what: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ValueError(f"{what} must be a number, got {value!r}")
-    v = float(value)
-    if not math.isfinite(v):
-        raise ValueError(f"{what} must be finite, got {value!r}")
-    return v
 
 
 @dataclass(frozen=True)
@@ -51,12 +44,12 @@ class MapInfo:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v <= 0:
                 raise ValueError(f"map {name} must be a positive integer, got {v!r}")
-        res = _finite(self.resolution, "resolution")
+        res = finite_number(self.resolution, "resolution")
         if res <= 0:
             raise ValueError(f"resolution must be positive (metres per cell), got {self.resolution!r}")
         if len(self.origin) != 3:
             raise ValueError(f"origin must be (x, y, yaw), got {self.origin!r}")
-        origin = tuple(_finite(v, "origin") for v in self.origin)
+        origin = tuple(finite_number(v, "origin") for v in self.origin)
         object.__setattr__(self, "resolution", res)
         object.__setattr__(self, "origin", origin)
 
@@ -82,7 +75,7 @@ class MapInfo:
 
         A point on the border between two cells belongs to the upper / right one, as with
         ``floor``; the map's own top and right edges are off the map."""
-        wx, wy = _finite(wx, "world x"), _finite(wy, "world y")
+        wx, wy = finite_number(wx, "world x"), finite_number(wy, "world y")
         lx, ly = self._rotate(wx - self.origin[0], wy - self.origin[1], -1.0)
         fx, fy = math.floor(lx / self.resolution), math.floor(ly / self.resolution)
         if not (0 <= fx < self.width and 0 <= fy < self.height):
@@ -112,7 +105,7 @@ class MapInfo:
 
     def cells(self, metres: float) -> float:
         """A length in metres as a (fractional) number of cells."""
-        return _finite(metres, "length") / self.resolution
+        return finite_number(metres, "length") / self.resolution
 
     @property
     def size_metres(self) -> Point:
@@ -130,7 +123,7 @@ class MapInfo:
     def coarsened(self, factor: int) -> "MapInfo":
         """The info of the map coarsened by ``factor`` (see :func:`acoga.coarsen`): same origin,
         cells ``factor`` times larger, the size rounded up."""
-        f = _check_factor(factor)
+        f = check_factor(factor)
         return replace(
             self,
             width=-(-self.width // f),
@@ -138,18 +131,6 @@ class MapInfo:
             resolution=self.resolution * f,
             unknown_count=0,
         )
-
-
-def _check_factor(factor: object) -> int:
-    if isinstance(factor, bool):
-        raise ValueError(f"coarsening factor must be a positive integer, got {factor!r}")
-    try:
-        f = operator.index(factor)  # type: ignore[arg-type]
-    except TypeError:
-        raise ValueError(f"coarsening factor must be a positive integer, got {factor!r}") from None
-    if f < 1:
-        raise ValueError(f"coarsening factor must be a positive integer, got {f}")
-    return f
 
 
 def parse_point(text: str, what: str) -> Point:

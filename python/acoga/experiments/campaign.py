@@ -15,11 +15,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict, Iterable, Iterator, List, Mapping, Sequence, Set, Tuple
 
-from .experiment import Case, read_toml
-from .grid import Grid, PathLike
-from .paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES
-from .planning import ALGORITHMS, PRESETS, ParamValue, resolve_params
-from .scenarios import read_scenarios
+from .._internal import PathLike, read_toml
+from ..grid import Grid
+from ..io.scenarios import read_scenarios
+from ..paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES
+from ..planning import ALGORITHMS, PRESETS, ParamValue, resolve_params
+from .experiment import Case
 
 RunKey = Tuple[str, str, str, int]  # case id, algorithm, setting name, seed
 

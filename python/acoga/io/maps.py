@@ -30,9 +30,10 @@ from typing import List, NamedTuple, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import _core
+from .. import _core
 from .configspace import coarsen, inflate
-from .grid import Grid, PathLike
+from .._internal import PathLike
+from ..grid import Grid
 from .images import PNG_MAGIC, Raster, read_image
 from .ros import MapServerParams, blocked_of, check_unknown, occupancy, read_yaml
 from .world import MapInfo

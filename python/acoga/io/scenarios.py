@@ -5,8 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import List
 
-from . import _core
-from .grid import Grid, PathLike
+from .. import _core
+from .._internal import PathLike
+from ..grid import Grid
 
 
 class Scenario:

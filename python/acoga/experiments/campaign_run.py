@@ -13,11 +13,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Dict, List, Optional, Sequence
 
-from . import __version__
+from .._core import __version__
+from .._internal import progress_bar
+from ..grid import Grid
+from ..planning import Result, plan_many
 from .campaign import Campaign, Task, check_records, run_key
-from .experiment import _progress_bar, run_record
-from .grid import Grid
-from .planning import Result, plan_many
+from .experiment import run_record
 from .runlog import RunLog
 
 RUNS = "runs.jsonl"
@@ -79,7 +80,7 @@ def run_campaign(campaign: Campaign, out: Path, scheduler: Optional[str] = None,
         todo = sum(len(t.seeds) for t in tasks)
         print(f"acoga: campaign {campaign.name!r}: {campaign.runs} runs, {done_before} done, {todo} to run "
               f"in {len(tasks)} tasks on {where}", file=sys.stderr)
-        bar = _progress_bar(todo, campaign.name, enabled=progress and todo > 0)
+        bar = progress_bar(todo, campaign.name, enabled=progress and todo > 0)
         ran = 0
 
         def consume(records: List[Dict[str, Any]]) -> None:

@@ -10,9 +10,9 @@ import json
 import math
 from typing import Any, Dict, List, Optional, Sequence
 
-from .maps import LoadedMap, load_map
-from .ros import UNKNOWN_POLICIES
-from .world import format_points, parse_point
+from ..io.maps import LoadedMap, load_map
+from ..io.ros import UNKNOWN_POLICIES
+from ..io.world import format_points, parse_point
 
 OUTPUT_FORMATS = ("text", "csv", "json")
 

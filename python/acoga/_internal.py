@@ -1,0 +1,83 @@
+"""Private helpers that several parts of the package share: argument checks, JSON's missing
+numbers, TOML files and progress bars. Nothing here is public API."""
+
+from __future__ import annotations
+
+import math
+import operator
+import os
+import tomllib
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Sequence, Union
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+def as_int(value: Any, what: str) -> int:
+    """An integer argument (numpy integers too, never a float or a bool's cousin str)."""
+    try:
+        return operator.index(value)
+    except TypeError:
+        raise TypeError(f"{what} must be an integer, got {type(value).__name__}") from None
+
+
+def check_factor(factor: object) -> int:
+    """A coarsening factor: a positive integer."""
+    if isinstance(factor, bool):
+        raise ValueError(f"coarsening factor must be a positive integer, got {factor!r}")
+    try:
+        f = operator.index(factor)  # type: ignore[arg-type]
+    except TypeError:
+        raise ValueError(f"coarsening factor must be a positive integer, got {factor!r}") from None
+    if f < 1:
+        raise ValueError(f"coarsening factor must be a positive integer, got {f}")
+    return f
+
+
+def finite_number(value: object, what: str) -> float:
+    """A finite real argument; a bool, a string, NaN or infinity is an error naming ``what``."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{what} must be a number, got {value!r}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"{what} must be finite, got {value!r}")
+    return v
+
+
+def finite_or_none(x: float) -> Optional[float]:
+    """JSON has no NaN or infinity: they are written as null."""
+    return x if math.isfinite(x) else None
+
+
+def floats(values: Sequence[Optional[float]]) -> List[float]:
+    """JSON writes NaN as null; read it back as NaN."""
+    return [math.nan if v is None else float(v) for v in values]
+
+
+def read_toml(path: PathLike) -> Dict[str, Any]:
+    """A TOML file as a dict; a missing file or a syntax error is an error naming the file."""
+    p = Path(path)
+    try:
+        return tomllib.loads(p.read_text())
+    except FileNotFoundError:
+        raise FileNotFoundError(f"no such file: {p}") from None
+    except tomllib.TOMLDecodeError as e:
+        raise ValueError(f"{p}: {e}") from None
+
+
+class _NoBar:
+    def update(self, n: int) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+
+def progress_bar(total: int, label: str, enabled: bool) -> Any:
+    """A tqdm bar on stderr (or one that shows nothing) counting runs."""
+    if not enabled:
+        return _NoBar()
+    from tqdm import tqdm
+
+    # mininterval and delay keep short experiments quiet: the bar appears after a moment.
+    return tqdm(total=total, desc=label, unit="run", delay=1.0, mininterval=0.5, leave=False)
