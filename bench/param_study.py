@@ -25,7 +25,7 @@ from typing import Dict, Iterable, List, Sequence, Tuple
 import numpy as np
 
 import acoga
-import acoga.experiments.experiment
+
 
 REPO = Path(__file__).resolve().parents[1]
 BENCHMARKS = REPO / "maps" / "benchmarks"
@@ -73,7 +73,7 @@ def held_out_cases() -> List[Case]:
         g = acoga.Grid.from_array(generated_map(1000 + seed))
         for rule in RULES:
             out.append((f"generated{seed}", g, g.serial(0, 19), g.serial(19, 0), rule))
-    for case in acoga.experiments.experiment.load_cases():
+    for case in acoga.load_cases():
         out.append((case.id, case.grid(), case.start, case.goal, "always"))
     g = acoga.Grid.from_file(BENCHMARKS / "movingai" / "random-32-32-10.map")
     scen = acoga.read_scenarios(BENCHMARKS / "movingai" / "random-32-32-10-random-1.scen")
