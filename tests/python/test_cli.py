@@ -22,6 +22,23 @@ def test_plan_prints_the_path_and_draws_it(tmp_path):
     assert (tmp_path / "p.png").read_bytes()[:4] == b"\x89PNG"
 
 
+def test_plan_draws_small_maps_as_text_and_says_so_for_large_ones(tmp_path):
+    import numpy as np
+
+    from acoga.cli.main import ASCII_MAP_MAX
+
+    small = acoga("plan", MAP01, "--diagonal", "always")
+    lines = small.stdout.splitlines()
+    assert small.returncode == 0 and len(lines) == 4 + 10  # map, planner, length, path, then the 10 rows
+    assert lines[-1].startswith("S") and lines[4].endswith("G")
+    big = tmp_path / "big.npy"
+    np.save(big, np.zeros((20, ASCII_MAP_MAX + 1), dtype=np.uint8))
+    out = acoga("plan", str(big), "--algorithm", "astar")
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.splitlines()[-1] == (f"(the {ASCII_MAP_MAX + 1} x 20 map is too large to draw as text; "
+                                           "--plot FILE draws it)")
+
+
 def test_plan_json_for_every_algorithm():
     for algorithm in ("astar", "ga", "aca", "ga-aca", "aca-ga"):
         out = acoga("plan", MAP01, "--algorithm", algorithm, "--json", "--param", "iterations=10"
