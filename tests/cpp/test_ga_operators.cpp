@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "acoga/astar.hpp"
 #include "acoga/ops/crossover.hpp"
 #include "acoga/ops/fitness.hpp"
 #include "acoga/ops/mutation.hpp"

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "acoga/astar.hpp"
 #include "acoga/path.hpp"
 #include "acoga/problem.hpp"
 #include "acoga/distance_matrix.hpp"
@@ -17,6 +18,19 @@ TEST(Path, LengthOfThesisExamples) {
   EXPECT_NEAR(path_length(g, test::serials({1, 2, 3, 4, 14, 25, 35, 45, 55, 65, 66, 77, 88, 99, 100})), 15.6569, 1e-4);
   EXPECT_EQ(path_length(g, Path{}), 0.0);
   EXPECT_EQ(path_length(g, Path{5}), 0.0);
+}
+
+TEST(Path, OctileDistanceIsTheOpenMapShortestPathLength) {
+  const Grid g(10, 10);
+  const Cell a = g.index(1, 2), b = g.index(7, 4);  // dx = 6, dy = 2
+  EXPECT_EQ(octile_distance(g, a, b, DiagonalRule::always), 4 + 2 * sqrt2);
+  EXPECT_EQ(octile_distance(g, b, a, DiagonalRule::only_when_no_obstacle), 4 + 2 * sqrt2);
+  EXPECT_EQ(octile_distance(g, a, b, DiagonalRule::never), 8.0);
+  EXPECT_EQ(octile_distance(g, a, a, DiagonalRule::always), 0.0);
+  // On an open map it is the optimum itself: no path is shorter, one is as short.
+  for (DiagonalRule rule : all_diagonal_rules)
+    for (Cell c = 0; c < g.size(); ++c)
+      EXPECT_NEAR(octile_distance(g, 0, c, rule), shortest_path(g, 0, c, rule).length, 1e-12) << c;
 }
 
 TEST(Path, CheckAcceptsAValidPathAndNamesEachDefect) {

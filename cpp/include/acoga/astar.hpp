@@ -4,8 +4,6 @@
 #pragma once
 
 #include <algorithm>
-#include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <queue>
 #include <vector>
@@ -21,17 +19,6 @@ struct ShortestPath {
   Path path;                                                // empty when unreachable
   bool reachable() const noexcept { return !path.empty(); }
 };
-
-namespace detail {
-
-inline double octile(const Grid& grid, Cell a, Cell b, DiagonalRule rule) noexcept {
-  const int dx = std::abs(grid.x_of(a) - grid.x_of(b));
-  const int dy = std::abs(grid.y_of(a) - grid.y_of(b));
-  if (rule == DiagonalRule::never) return double(dx + dy);
-  return double(std::max(dx, dy) - std::min(dx, dy)) + sqrt2 * std::min(dx, dy);
-}
-
-}  // namespace detail
 
 inline ShortestPath shortest_path(const Grid& grid, const MoveTable& moves, Cell start, Cell goal) {
   grid.require_free(start, "start");
@@ -54,7 +41,7 @@ inline ShortestPath shortest_path(const Grid& grid, const MoveTable& moves, Cell
   };
   std::priority_queue<Entry> open;
   g[static_cast<std::size_t>(start)] = 0;
-  open.push({detail::octile(grid, start, goal, moves.rule()), 0, start});
+  open.push({octile_distance(grid, start, goal, moves.rule()), 0, start});
   while (!open.empty()) {
     const Entry e = open.top();
     open.pop();
@@ -74,7 +61,7 @@ inline ShortestPath shortest_path(const Grid& grid, const MoveTable& moves, Cell
       if (ng < g[static_cast<std::size_t>(nb)]) {
         g[static_cast<std::size_t>(nb)] = ng;
         parent[static_cast<std::size_t>(nb)] = e.cell;
-        open.push({ng + detail::octile(grid, nb, goal, moves.rule()), ng, nb});
+        open.push({ng + octile_distance(grid, nb, goal, moves.rule()), ng, nb});
       }
     }
   }

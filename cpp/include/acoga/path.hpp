@@ -27,6 +27,15 @@ inline double cell_distance(const Grid& grid, Cell a, Cell b) noexcept {
   return std::hypot(double(dx), double(dy));
 }
 
+// The length of a shortest path on an open map: octile (Manhattan when diagonals are never
+// allowed). A lower bound of every path's length between the two cells, and A*'s heuristic.
+inline double octile_distance(const Grid& grid, Cell a, Cell b, DiagonalRule rule) noexcept {
+  const int dx = std::abs(grid.x_of(a) - grid.x_of(b));
+  const int dy = std::abs(grid.y_of(a) - grid.y_of(b));
+  if (rule == DiagonalRule::never) return double(dx + dy);
+  return double(std::max(dx, dy) - std::min(dx, dy)) + sqrt2 * std::min(dx, dy);
+}
+
 // Sum of the distances between consecutive cells. Also defined for schematic sequences whose
 // consecutive cells are not adjacent (the thesis's worked examples measure those this way).
 // Unit steps are counted and summed as orthogonal + diagonal * sqrt 2, so that two paths with

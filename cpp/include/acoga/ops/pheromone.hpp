@@ -11,7 +11,6 @@
 #include <cmath>
 #include <limits>
 
-#include "acoga/astar.hpp"
 #include "acoga/moves.hpp"
 #include "acoga/params.hpp"
 #include "acoga/path.hpp"
@@ -27,7 +26,7 @@ struct PheromoneLevels {
 // bound of every path's length: tau0 = 0.1 / bound, tau_max = Q / (rho * bound), the MMAS
 // bound with the lower bound standing in for the best length, and tau_min = tau_max / 1000.
 inline PheromoneLevels resolve_levels(const Problem& problem, const Params& p) {
-  const double bound = std::max(1.0, detail::octile(problem.grid(), problem.start(), problem.goal(), problem.rule()));
+  const double bound = std::max(1.0, octile_distance(problem.grid(), problem.start(), problem.goal(), problem.rule()));
   PheromoneLevels l{};
   l.tau0 = p.tau0 > 0 ? p.tau0 : 0.1 / bound;
   l.tau_max = p.tau_max > 0 ? p.tau_max : p.Q / (std::max(p.rho, 1e-3) * bound);

@@ -5,11 +5,9 @@
 #pragma once
 
 #include <algorithm>
-#include <cstdlib>
 #include <optional>
 #include <vector>
 
-#include "acoga/astar.hpp"
 #include "acoga/path.hpp"
 #include "acoga/problem.hpp"
 #include "acoga/rng.hpp"
@@ -35,7 +33,7 @@ struct Insertion {
   std::optional<Path> operator()(const Problem& problem, Cell a, Cell b, Rng& rng) const {
     const Grid& grid = problem.grid();
     const MoveTable& moves = problem.moves();
-    const auto dist = [&](Cell c) { return detail::octile(grid, c, b, problem.rule()); };
+    const auto dist = [&](Cell c) { return octile_distance(grid, c, b, problem.rule()); };
     const int max_steps = static_cast<int>(4 * dist(a)) + slack;
     Path walk;
     Cell here = a;
