@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -179,14 +180,6 @@ inline std::string param_to_string(const Params& p, const ParamSpec& s) {
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
-
-namespace detail {
-inline std::string format_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-}  // namespace detail
 
 // Each value inside its range, and the few rules that tie two parameters together.
 inline void validate(const Params& p) {

@@ -1,8 +1,9 @@
-// Small strict text helpers for the file parsers.
+// Small strict text helpers for the file parsers and the messages.
 #pragma once
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -69,6 +70,13 @@ inline std::ifstream open_input(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileNotFound(path);
   return in;
+}
+
+// A number in a message: short ("0.001", "1e+06"), not every digit.
+inline std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 inline std::string quoted(std::string_view s, std::size_t max = 40) {
