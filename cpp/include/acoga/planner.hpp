@@ -17,36 +17,18 @@
 #include <thread>
 #include <vector>
 
+#include "acoga/algorithm.hpp"
 #include "acoga/algorithms/aca.hpp"
+#include "acoga/algorithms/aca_ga.hpp"
 #include "acoga/algorithms/ga.hpp"
 #include "acoga/algorithms/ga_aca.hpp"
 #include "acoga/astar.hpp"
-#include "acoga/detail/names.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
 #include "acoga/result.hpp"
 #include "acoga/rng.hpp"
 
 namespace acoga {
-
-enum class Algorithm : std::uint8_t { ga, aca, ga_aca, aca_ga };
-
-inline constexpr std::array<Algorithm, 4> all_algorithms = {Algorithm::ga, Algorithm::aca, Algorithm::ga_aca,
-                                                            Algorithm::aca_ga};
-
-inline constexpr std::string_view to_string(Algorithm a) noexcept {
-  switch (a) {
-    case Algorithm::ga: return "ga";
-    case Algorithm::aca: return "aca";
-    case Algorithm::ga_aca: return "ga-aca";
-    case Algorithm::aca_ga: return "aca-ga";
-  }
-  return "?";
-}
-
-inline Algorithm parse_algorithm(std::string_view name) {
-  return detail::parse_name<Algorithm>(name, all_algorithms, "algorithm");
-}
 
 struct PlanOptions {
   PlanOptions() = default;
@@ -65,11 +47,29 @@ inline double thread_cpu_seconds() noexcept {
 #endif
   return std::numeric_limits<double>::quiet_NaN();
 }
+
+using RunAlgorithm = void (*)(const Problem&, const Params&, Rng&, RunResult&, ops::PheromoneArray*);
+
+template <class A>
+void run_algorithm(const Problem& problem, const Params& p, Rng& rng, RunResult& r, ops::PheromoneArray* tau) {
+  A{}.run(problem, p, rng, r, tau);
+}
+
+// Which type runs which algorithm; the compiler warns of an enumerator left out (-Wswitch).
+inline constexpr RunAlgorithm algorithm_runner(Algorithm a) noexcept {
+  switch (a) {
+    case Algorithm::ga: return &run_algorithm<algorithms::GeneticAlgorithm>;
+    case Algorithm::aca: return &run_algorithm<algorithms::AntColony<>>;
+    case Algorithm::ga_aca: return &run_algorithm<algorithms::GaAca>;
+    case Algorithm::aca_ga: return &run_algorithm<algorithms::AcaGa>;
+  }
+  return nullptr;
+}
 }  // namespace detail
 
 struct PlanOutput {
   RunResult result;
-  ops::PheromoneField::Array pheromone;  // empty unless asked for (and for the GA)
+  ops::PheromoneArray pheromone;  // empty unless asked for (and for the GA)
 };
 
 // `optimum` is the A* result for the problem, when the caller has it already (plan_many).
@@ -94,17 +94,9 @@ inline PlanOutput plan_with(const Problem& problem, Algorithm algorithm, const P
     r.length = 0;
   } else {
     Rng rng(seed);
-    if (algorithm == Algorithm::ga) {
-      algorithms::GeneticAlgorithm{}.run(problem, params, rng, r);
-    } else {
-      ops::CompactPheromoneField tau(algorithm == Algorithm::ga_aca ? 0 : problem.grid().size(),
-                              ops::resolve_levels(problem, params));
-      if (algorithm == Algorithm::aca) algorithms::AntColony<>{}.run(problem, params, rng, r, tau);
-      if (algorithm == Algorithm::ga_aca) algorithms::GaAca{}.run(problem, params, rng, r, tau);
-      if (algorithm == Algorithm::aca_ga)
-        algorithms::AntColony<algorithms::CrossBestWithRandomAnt>{{{}, params.crossover_rate}}.run(problem, params, rng, r, tau);
-      if (options.keep_pheromone) out.pheromone = tau.values();
-    }
+    const detail::RunAlgorithm run = detail::algorithm_runner(algorithm);
+    if (!run) throw InvalidArgument("unknown algorithm " + std::to_string(static_cast<int>(algorithm)));
+    run(problem, params, rng, r, options.keep_pheromone ? &out.pheromone : nullptr);
     r.status = r.path.empty() ? Status::no_path : Status::solved;
     if (!r.path.empty()) {
       const PathCheck check = check_path(problem.grid(), problem.moves(), problem.start(), problem.goal(), r.path);

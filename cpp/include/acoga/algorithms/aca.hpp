@@ -1,6 +1,6 @@
 // The ant colony algorithm (thesis 3.2.2), assembled from the transition rule, the colony's
 // construction, a pheromone update model and an optional improvement step that runs after each
-// iteration's construction (ACA-GA's crossover; nothing for plain ACA).
+// iteration's construction (ACA-GA's crossover, algorithms/aca_ga.hpp; nothing for plain ACA).
 #pragma once
 
 #include <Eigen/Core>
@@ -8,7 +8,6 @@
 
 #include "acoga/algorithms/recorder.hpp"
 #include "acoga/ops/colony.hpp"
-#include "acoga/ops/crossover.hpp"
 #include "acoga/ops/heuristic.hpp"
 #include "acoga/ops/pheromone.hpp"
 #include "acoga/ops/pheromone_update.hpp"
@@ -27,6 +26,7 @@ struct NoImprovement {
   }
 };
 
+// ACA itself is AntColony<>.
 template <class Improve = NoImprovement>
 struct AntColony {
   Improve improve{};
@@ -64,38 +64,13 @@ struct AntColony {
         update);
   }
 
-  template <class Field>
-  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, Field& tau) const {
+  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result,
+           ops::PheromoneArray* final_pheromone) const {
+    ops::CompactPheromoneField tau(problem.grid().size(), ops::resolve_levels(problem, p));
     Recorder rec(result);
     iterate(problem, p, rng, tau, rec);
     result.ants = p.ants;
-  }
-};
-
-// ACA-GA's step (thesis 4.3.2): the iteration's best path is crossed with another path of the
-// iteration drawn at random, with probability Pc; a child shorter than the best replaces it as
-// the path the global update reinforces.
-struct CrossBestWithRandomAnt {
-  ops::SinglePointCrossover crossover;
-  double rate = 0.8;
-
-  bool operator()(const Problem& problem, const ops::Colony& colony, const ops::Construction& c, Path& best,
-                  double& best_length, Rng& rng) const {
-    if (c.arrived.size() < 2 || !rng.chance(rate)) return false;
-    int other = c.arrived[static_cast<std::size_t>(rng.below(c.arrived.size() - 1))];
-    if (other == c.best) other = c.arrived.back();  // draw among the arrived ants but the best
-    auto children = crossover(best, colony.ant(other).path, rng);
-    if (!children) return false;
-    bool improved = false;
-    for (Path* child : {&children->first, &children->second}) {
-      const double len = path_length(problem.grid(), *child);
-      if (len < best_length - 1e-9) {
-        best = std::move(*child);
-        best_length = len;
-        improved = true;
-      }
-    }
-    return improved;
+    if (final_pheromone) *final_pheromone = tau.values();
   }
 };
 

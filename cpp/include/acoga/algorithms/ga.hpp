@@ -12,6 +12,7 @@
 #include "acoga/ops/crossover.hpp"
 #include "acoga/ops/fitness.hpp"
 #include "acoga/ops/mutation.hpp"
+#include "acoga/ops/pheromone.hpp"
 #include "acoga/ops/population.hpp"
 #include "acoga/ops/selection.hpp"
 #include "acoga/ops/shortcut.hpp"
@@ -83,7 +84,8 @@ struct GeneticAlgorithm {
     return pop;
   }
 
-  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result) const {
+  // The GA has no pheromone: `final_pheromone` is left as it is (empty).
+  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, ops::PheromoneArray*) const {
     Recorder rec(result);
     evolve(problem, p, p.iterations, Phase::ga, rng, rec);
     result.ga_generations = p.iterations;

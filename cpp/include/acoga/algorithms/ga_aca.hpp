@@ -27,17 +27,20 @@ struct GaAca {
   GeneticAlgorithm ga;
   AntColony<> colony;
 
-  // `tau` may come empty: the field is (re)made after the GA phase, so that the GA's population
-  // and the field, both large on a large map, are never held at once.
-  template <class Field>
-  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, Field& tau) const {
+  // The field is made after the GA phase, so that the GA's population and the field, both large
+  // on a large map, are never held at once. Its levels are resolved first: bad ones are refused
+  // before the GA runs.
+  void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result,
+           ops::PheromoneArray* final_pheromone) const {
+    const ops::PheromoneLevels levels = ops::resolve_levels(problem, p);
     Recorder rec(result);
     std::vector<Path> population = ga.evolve(problem, p, p.generations, Phase::ga, rng, rec);
-    tau = Field(problem.grid().size(), tau.levels());
+    ops::CompactPheromoneField tau(problem.grid().size(), levels);
     lay_pheromone(tau, problem, std::move(population), p.Q);
     result.ga_generations = p.generations;
     colony.iterate(problem, p, rng, tau, rec);
     result.ants = p.ants;
+    if (final_pheromone) *final_pheromone = tau.values();
   }
 };
 

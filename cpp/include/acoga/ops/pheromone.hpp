@@ -38,11 +38,14 @@ inline PheromoneLevels resolve_levels(const Problem& problem, const Params& p) {
   return l;
 }
 
+// A field's effective values, cells x 8 directions: what a run hands out at its end.
+using PheromoneArray = Eigen::Array<double, Eigen::Dynamic, 8, Eigen::RowMajor>;
+
 // `Value` is the storage type; values are computed in double either way.
 template <class Value>
 class BasicPheromoneField {
  public:
-  using Array = Eigen::Array<double, Eigen::Dynamic, 8, Eigen::RowMajor>;
+  using Array = PheromoneArray;
 
   BasicPheromoneField(Cell cells, PheromoneLevels levels)
       : levels_(levels),
