@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "acoga/astar.hpp"
 #include "acoga/path.hpp"
 #include "acoga/problem.hpp"
@@ -69,6 +71,26 @@ TEST(Problem, DistanceToGoalIsEuclideanBetweenCentres) {
   EXPECT_DOUBLE_EQ(p.distance_to_goal()[90], 9.0);
   EXPECT_EQ(p.rule(), DiagonalRule::always);
   EXPECT_THROW(Problem(test::drawn({"#.", ".."}), 2, 1), InvalidArgument);  // start: index 2 = top-left
+}
+
+TEST(Problem, DistanceToGoalIsTheElementWiseDefinitionBitForBit) {
+  const Grid g(17, 11);
+  for (Cell goal : {Cell{0}, g.index(16, 10), g.index(5, 7)}) {
+    const Problem p(g, 1, goal, DiagonalRule::always);
+    ASSERT_EQ(p.distance_to_goal().size(), g.size());
+    for (Cell c = 0; c < g.size(); ++c)
+      EXPECT_EQ(p.distance_to_goal()[c], std::hypot(double(g.x_of(c)) - g.x_of(goal), double(g.y_of(c)) - g.y_of(goal)));
+  }
+}
+
+TEST(DistanceMatrix, IsCellDistanceOfEveryPairBitForBit) {
+  for (const Grid& g : {Grid(1, 1), Grid(1, 9), Grid(9, 1), Grid(31, 23)}) {
+    const Eigen::MatrixXd d = distance_matrix(g);
+    ASSERT_EQ(d.rows(), g.size());
+    ASSERT_EQ(d.cols(), g.size());
+    for (Cell i = 0; i < g.size(); ++i)
+      for (Cell j = 0; j < g.size(); ++j) ASSERT_EQ(d(i, j), cell_distance(g, i, j)) << g.width() << " " << i << " " << j;
+  }
 }
 
 TEST(DistanceMatrix, MatchesDefinitionThreeAndRefusesLargeMaps) {

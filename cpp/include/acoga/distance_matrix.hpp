@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 
 #include "acoga/error.hpp"
@@ -20,10 +21,14 @@ inline Eigen::MatrixXd distance_matrix(const Grid& grid) {
                           std::to_string(max_distance_matrix_cells) + " cells (this map has " +
                           std::to_string(n) + "; it would need " +
                           std::to_string(double(n) * n * 8 / 1e9) + " GB)");
-  Eigen::MatrixXd d(n, n);
-  for (Cell i = 0; i < n; ++i)
-    for (Cell j = 0; j < n; ++j) d(i, j) = cell_distance(grid, i, j);
-  return d;
+  // cell_distance as one expression: (i, j) from cell i's and cell j's coordinates. Its special
+  // case for neighbours (1 or sqrt 2) is what std::hypot gives there too (tested).
+  const Eigen::ArrayXi index = Eigen::ArrayXi::LinSpaced(n, 0, n - 1);
+  const Eigen::ArrayXd x = (index - index / grid.width() * grid.width()).cast<double>();
+  const Eigen::ArrayXd y = (index / grid.width()).cast<double>();
+  const auto dx = x.replicate(1, n) - x.transpose().replicate(n, 1);
+  const auto dy = y.replicate(1, n) - y.transpose().replicate(n, 1);
+  return dx.binaryExpr(dy, [](double a, double b) { return std::hypot(a, b); }).matrix();
 }
 
 }  // namespace acoga
