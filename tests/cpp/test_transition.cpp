@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "acoga/ops/heuristic.hpp"
 #include "acoga/ops/transition.hpp"
 #include "acoga/problem.hpp"
@@ -17,7 +21,7 @@ struct Fixture {
 TEST(TransitionRule, NoCandidateAndSingleCandidate) {
   Fixture f;
   Rng rng(1);
-  const Eigen::VectorXd eta = ops::heuristic_weights(f.problem, 1, 2);
+  const ops::Heuristic eta(ops::heuristic_weights(f.problem, 1, 2));
   const ops::TransitionRule rule{1, 0.5};
   EXPECT_EQ(rule(4, 0, f.tau, f.problem.moves(), eta, rng), -1);
   EXPECT_EQ(rule(4, 1u << 5, f.tau, f.problem.moves(), eta, rng), 5);
@@ -26,7 +30,7 @@ TEST(TransitionRule, NoCandidateAndSingleCandidate) {
 TEST(TransitionRule, ExploitationTakesTheLargestWeight) {
   Fixture f;
   Rng rng(1);
-  const Eigen::VectorXd eta = ops::heuristic_weights(f.problem, 1, 2);
+  const ops::Heuristic eta(ops::heuristic_weights(f.problem, 1, 2));
   const ops::TransitionRule greedy{1, 1.0};
   // Toward the goal (north-east, direction 1) the heuristic is largest.
   for (int i = 0; i < 50; ++i) EXPECT_EQ(greedy(4, 0xff, f.tau, f.problem.moves(), eta, rng), 1);
@@ -40,7 +44,7 @@ TEST(TransitionRule, ExploitationTakesTheLargestWeight) {
 TEST(TransitionRule, ExplorationDrawsInProportionToTauAlphaEtaBeta) {
   Fixture f;
   Rng rng(2);
-  const Eigen::VectorXd eta = ops::heuristic_weights(f.problem, 1, 0);  // beta = 0: eta^beta = 1
+  const ops::Heuristic eta(ops::heuristic_weights(f.problem, 1, 0));  // beta = 0: eta^beta = 1
   f.tau.set(4, 0, 1.0);  // east
   f.tau.set(4, 2, 3.0);  // north
   const ops::TransitionRule roulette{2.0, 0.0};  // weights 1 and 9
@@ -59,4 +63,35 @@ TEST(Heuristic, EtaIsCOverDistanceToGoalWithTheGoalAtHalfACell) {
   EXPECT_DOUBLE_EQ(w[0], 2.0 / (2 * std::sqrt(2.0)));  // the opposite corner
   const Eigen::VectorXd flat = ops::heuristic_weights(f.problem, 2.0, 0.0);
   EXPECT_TRUE((flat.array() == 1.0).all());
+}
+
+TEST(Heuristic, WeightsAreTheElementWiseDefinitionBitForBit) {
+  const Grid g(13, 7);
+  const Problem problem(g, 0, g.index(9, 4), DiagonalRule::always);
+  for (double beta : {0.0, 0.5, 1.0, 2.0, 2.5, 5.0, 7.3}) {
+    const Eigen::VectorXd w = ops::heuristic_weights(problem, 3.0, beta);
+    ASSERT_EQ(w.size(), g.size());
+    for (Cell c = 0; c < g.size(); ++c)
+      EXPECT_EQ(w[c], std::pow(3.0 / std::max(problem.distance_to_goal()[c], ops::goal_distance_floor), beta))
+          << "beta " << beta << " cell " << c;
+  }
+}
+
+TEST(Heuristic, BetaZeroIsUniformAndChoosesAsWeightsOfOneDo) {
+  Fixture f;
+  const ops::Heuristic uniform = ops::make_heuristic(f.problem, 1, 0);
+  EXPECT_TRUE(uniform.is_uniform());
+  EXPECT_EQ(uniform.data(), nullptr);
+  EXPECT_EQ(uniform[3], 1.0);
+  const ops::Heuristic weighted = ops::make_heuristic(f.problem, 1, 2);
+  EXPECT_FALSE(weighted.is_uniform());
+  EXPECT_EQ(weighted[5], 1.0);  // C / 1, squared
+  // The rule without the heuristic draws as it does with every weight 1.
+  const ops::Heuristic ones(Eigen::VectorXd::Ones(f.grid.size()));
+  f.tau.set(4, 0, 0.3);
+  f.tau.set(4, 2, 2.0);
+  const ops::TransitionRule rule{1.5, 0.3};
+  Rng a(9), b(9);
+  for (int i = 0; i < 2000; ++i)
+    ASSERT_EQ(rule(4, 0xff, f.tau, f.problem.moves(), uniform, a), rule(4, 0xff, f.tau, f.problem.moves(), ones, b));
 }

@@ -3,7 +3,6 @@
 // iteration's construction (ACA-GA's crossover, algorithms/aca_ga.hpp; nothing for plain ACA).
 #pragma once
 
-#include <Eigen/Core>
 #include <variant>
 
 #include "acoga/algorithms/recorder.hpp"
@@ -36,8 +35,7 @@ struct AntColony {
   template <class Field>
   void iterate(const Problem& problem, const Params& p, Rng& rng, Field& tau, Recorder& rec) const {
     const ops::TransitionRule rule{p.alpha, p.q0};
-    // beta = 0 makes every heuristic weight 1: the rule then skips the heuristic altogether.
-    const Eigen::VectorXd eta_beta = p.beta == 0 ? Eigen::VectorXd() : ops::heuristic_weights(problem, p.C, p.beta);
+    const ops::Heuristic eta_beta = ops::make_heuristic(problem, p.C, p.beta);
     ops::Colony colony(problem, p.ants, p.max_steps);
     const ops::PheromoneUpdate update = ops::make_pheromone_update(p);
     Path best;

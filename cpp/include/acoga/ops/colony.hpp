@@ -10,7 +10,6 @@
 // iteration is ever written out.
 #pragma once
 
-#include <Eigen/Core>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -108,7 +107,7 @@ class Colony {
   // `after_step(const StepMoves&)` runs after every synchronous step. Ants take their
   // turns in ant order within a step, so a seed fixes every draw.
   template <class Field, class AfterStep>
-  Construction construct(const TransitionRule& rule, const Field& tau, const Eigen::VectorXd& eta_beta,
+  Construction construct(const TransitionRule& rule, const Field& tau, const Heuristic& eta_beta,
                          DeadEnd dead_end, Rng& rng, AfterStep&& after_step) {
     const MoveTable& moves = problem_->moves();
     const Cell start = problem_->start(), goal = problem_->goal();

@@ -64,6 +64,7 @@ class BasicPheromoneField {
 
   // get() as plain data, for the transition rule's inner loop: row(c)[d] is get(c, d). Valid
   // until the next evaporate_all() (which changes the scale); other writes show through it.
+  // Raw pointers, not Eigen blocks: the rule copies this small struct and reads 8 values a step.
   struct Reader {
     const Value* raw;
     double scale, tau_min;

@@ -10,12 +10,12 @@
 // largest weight; otherwise u is uniform on (q0, 1), and (u - q0) / (1 - q0) is the roulette's.
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <cstdint>
 
 #include "acoga/moves.hpp"
+#include "acoga/ops/heuristic.hpp"
 #include "acoga/ops/pheromone.hpp"
 #include "acoga/rng.hpp"
 
@@ -27,11 +27,12 @@ struct TransitionRule {
 
   // The rule bound to one pheromone field (read through `Tau`, valid while its scale stays),
   // move table and heuristic.
-  template <bool AlphaIsOne, bool Heuristic, class Tau>
+  template <bool AlphaIsOne, bool WithHeuristic, class Tau>
   struct Bound {
+    // Plain pointers and arrays, not Eigen: a step reads a few scattered values, no expression.
     Tau tau;
     std::array<std::ptrdiff_t, 8> offset;  // neighbour = cell + offset[d]
-    const double* eta_beta;
+    const double* eta_beta;                // null without a heuristic
     double alpha, q0, explore;  // explore = 1 / (1 - q0)
 
     // `candidates` has bit d set for each direction the ant may take (legal and not tabu).
@@ -41,12 +42,12 @@ struct TransitionRule {
     int operator()(Cell c, unsigned candidates, Random& rng) const {
       if (candidates == 0) return -1;
       if ((candidates & (candidates - 1)) == 0) return lowest_direction(candidates);  // a single choice
-      const double* eta = Heuristic ? eta_beta + c : nullptr;
+      const double* eta = WithHeuristic ? eta_beta + c : nullptr;
       const auto row = tau.row(c);
       const auto weight = [&](unsigned d) {
         const double t = row[d];
         const double tau_alpha = AlphaIsOne ? t : std::pow(t, alpha);
-        return Heuristic ? tau_alpha * eta[offset[d]] : tau_alpha;
+        return WithHeuristic ? tau_alpha * eta[offset[d]] : tau_alpha;
       };
       const double u = rng.uniform();
       if (u <= q0) {  // exploitation needs the largest weight only
@@ -60,7 +61,7 @@ struct TransitionRule {
         if (best > 0) return static_cast<int>(best_d);
         return uniform_choice(candidates, rng);  // every weight underflowed
       }
-      double w[8], total = 0;
+      double w[8], total = 0;  // on the stack: at most eight candidates, a few of them set
       for (unsigned m = candidates; m; m &= m - 1) {
         const unsigned d = first(m);
         total += w[d] = weight(d);
@@ -80,7 +81,7 @@ struct TransitionRule {
     // below it (its own row is next to the cell the ant stands on, so already at hand).
     void prefetch(Cell c) const noexcept {
       tau.prefetch(c);
-      if (Heuristic) {
+      if (WithHeuristic) {
         __builtin_prefetch(eta_beta + c + offset[2]);
         __builtin_prefetch(eta_beta + c + offset[6]);
       }
@@ -91,9 +92,9 @@ struct TransitionRule {
   };
 
   // Calls f(bound rule) with the Bound that fits: whether alpha is 1, whether there is a
-  // heuristic (an empty eta_beta stands for beta = 0, every weight 1), whether the field is exact.
+  // heuristic (a uniform one weighs every move 1), whether the field is exact.
   template <class Field, class F>
-  decltype(auto) bind(const Field& tau, const MoveTable& moves, const Eigen::VectorXd& eta_beta, F&& f) const {
+  decltype(auto) bind(const Field& tau, const MoveTable& moves, const Heuristic& eta_beta, F&& f) const {
     const double explore = q0 < 1 ? 1 / (1 - q0) : 0;
     std::array<std::ptrdiff_t, 8> offset{};
     for (int d = 0; d < direction_count; ++d) offset[static_cast<std::size_t>(d)] = moves.offsets()[d];
@@ -101,10 +102,10 @@ struct TransitionRule {
       using Tau = decltype(reader);
       const double* eta = eta_beta.data();
       if (alpha == 1) {
-        if (eta_beta.size() == 0) return f(Bound<true, false, Tau>{reader, offset, eta, alpha, q0, explore});
+        if (eta_beta.is_uniform()) return f(Bound<true, false, Tau>{reader, offset, eta, alpha, q0, explore});
         return f(Bound<true, true, Tau>{reader, offset, eta, alpha, q0, explore});
       }
-      if (eta_beta.size() == 0) return f(Bound<false, false, Tau>{reader, offset, eta, alpha, q0, explore});
+      if (eta_beta.is_uniform()) return f(Bound<false, false, Tau>{reader, offset, eta, alpha, q0, explore});
       return f(Bound<false, true, Tau>{reader, offset, eta, alpha, q0, explore});
     };
     if (tau.exact()) return with(tau.exact_reader());
@@ -113,7 +114,7 @@ struct TransitionRule {
 
   template <class Field>
   int operator()(Cell c, std::uint8_t candidates, const Field& tau, const MoveTable& moves,
-                 const Eigen::VectorXd& eta_beta, Rng& rng) const {
+                 const Heuristic& eta_beta, Rng& rng) const {
     return bind(tau, moves, eta_beta, [&](const auto& rule) { return rule(c, candidates, rng); });
   }
 
