@@ -22,7 +22,7 @@ py::array_t<T> to_numpy(std::vector<T>&& v) {
 
 // Marks an array read-only: views on a result or a grid must not change what they view.
 inline py::array read_only(py::array a) {
-  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  a.attr("setflags")(py::arg("write") = false);
   return a;
 }
 

@@ -1,5 +1,6 @@
 // The planners: plan, plan_many, the parameter table and the run result. Parameters cross as a
 // preset name plus a dict of overrides, set through the one C++ name table.
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -135,11 +136,10 @@ void register_planners(py::module_& m) {
         return d;
       }, "History columns as numpy views on the result.")
       .def("pheromone", [](const py::object& self) -> py::object {
-        const auto& tau = self.cast<const PlanOutput&>().pheromone;
+        const ops::PheromoneArray& tau = self.cast<const PlanOutput&>().pheromone;
         if (tau.size() == 0) return py::none();
-        return read_only(py::array_t<double>({static_cast<py::ssize_t>(tau.rows()), py::ssize_t{8}},
-                                             {static_cast<py::ssize_t>(8 * sizeof(double)), static_cast<py::ssize_t>(sizeof(double))},
-                                             tau.data(), self));
+        // A const reference: pybind11 makes a read-only view that keeps the result alive.
+        return py::cast(tau, py::return_value_policy::reference_internal, self);
       }, "The final pheromone field, cells x 8 directions (None unless kept).");
 
   m.def(
