@@ -84,3 +84,26 @@ TEST(Params, ValidateChecksRangesNaNAndCrossRules) {
   EXPECT_EQ(error_of([] { Params p; p.elitism = 40; validate(p); }),
             "parameter 'elitism' = 40 must be smaller than 'population' = 40");
 }
+
+TEST(Params, ParseParamGivesTheTypedValueOfText) {
+  EXPECT_EQ(parse_param("ants", "12"), ParamValue(12LL));
+  EXPECT_EQ(parse_param("beta", "2"), ParamValue(2.0));  // a real, even written as a whole number
+  EXPECT_EQ(parse_param("q0", "0.25"), ParamValue(0.25));
+  EXPECT_EQ(parse_param("pheromone", "mmas"), ParamValue(std::string("mmas")));
+  // Each value is checked against its own range; rules between parameters are validate()'s.
+  EXPECT_EQ(parse_param("elitism", "100"), ParamValue(100LL));
+  EXPECT_EQ(error_of([] { parse_param("rho", "1.5"); }), "parameter 'rho' = 1.5 is out of range [0, 1]");
+  EXPECT_EQ(error_of([] { parse_param("C", "0"); }), "parameter 'C' = 0 is out of range (0, 1e+12]");
+  EXPECT_EQ(error_of([] { parse_param("ants", "0"); }), "parameter 'ants' = 0 is out of range [1, 1e+06]");
+  EXPECT_EQ(error_of([] { parse_param("ants", "1e3"); }), "parameter 'ants' must be a whole number, got '1e3'");
+  EXPECT_EQ(error_of([] { parse_param("dead_end", "die"); }),
+            "parameter 'dead_end' must be one of: drop, backtrack (got 'die')");
+  EXPECT_EQ(error_of([] { parse_param("betta", "1"); }).substr(0, 26), "unknown parameter 'betta' ");
+}
+
+TEST(Params, ParamValueHasTheKindsType) {
+  const Params p = preset("thesis");
+  EXPECT_EQ(param_value(p, param_spec("iterations")), ParamValue(100LL));
+  EXPECT_EQ(param_value(p, param_spec("beta")), ParamValue(0.0));
+  EXPECT_EQ(param_value(p, param_spec("dead_end")), ParamValue(std::string("drop")));
+}

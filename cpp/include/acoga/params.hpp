@@ -181,17 +181,31 @@ inline std::string param_to_string(const Params& p, const ParamSpec& s) {
   return buf;
 }
 
+// The value of a parameter with its kind's type: a whole number, a real, or a choice's name.
+inline ParamValue param_value(const Params& p, const ParamSpec& s) {
+  const double v = s.get(p);
+  switch (s.kind) {
+    case ParamSpec::Kind::choice: return std::string(s.choices[static_cast<std::size_t>(v)]);
+    case ParamSpec::Kind::integer: return static_cast<long long>(v);
+    case ParamSpec::Kind::real: break;
+  }
+  return v;
+}
+
+// One value inside its range.
+inline void check_range(const Params& p, const ParamSpec& s) {
+  if (s.kind == ParamSpec::Kind::choice) return;  // set only through the table
+  const double v = s.get(p);
+  const bool low_ok = s.min_exclusive ? v > s.min : v >= s.min;
+  if (std::isnan(v) || !low_ok || v > s.max)
+    throw InvalidArgument("parameter '" + std::string(s.name) + "' = " + param_to_string(p, s) +
+                          " is out of range " + (s.min_exclusive ? "(" : "[") + detail::format_number(s.min) +
+                          ", " + detail::format_number(s.max) + "]");
+}
+
 // Each value inside its range, and the few rules that tie two parameters together.
 inline void validate(const Params& p) {
-  for (const auto& s : param_specs()) {
-    if (s.kind == ParamSpec::Kind::choice) continue;  // set only through the table
-    const double v = s.get(p);
-    const bool low_ok = s.min_exclusive ? v > s.min : v >= s.min;
-    if (std::isnan(v) || !low_ok || v > s.max)
-      throw InvalidArgument("parameter '" + std::string(s.name) + "' = " + param_to_string(p, s) +
-                            " is out of range " + (s.min_exclusive ? "(" : "[") + detail::format_number(s.min) +
-                            ", " + detail::format_number(s.max) + "]");
-  }
+  for (const auto& s : param_specs()) check_range(p, s);
   if (p.tau_min > 0 && p.tau_max > 0 && p.tau_min > p.tau_max)
     throw InvalidArgument("parameter 'tau_min' = " + detail::format_number(p.tau_min) +
                           " is above 'tau_max' = " + detail::format_number(p.tau_max));
@@ -245,6 +259,16 @@ inline void set_param_from_text(Params& p, std::string_view name, std::string_vi
   const auto v = detail::parse_real(text);
   if (!v) throw InvalidArgument("parameter '" + std::string(name) + "' must be a finite number, got '" + std::string(text) + "'");
   set_param(p, name, *v);
+}
+
+// The value command-line text gives one parameter, checked against that parameter's range
+// (the rules between parameters need a whole set: validate()).
+inline ParamValue parse_param(std::string_view name, std::string_view text) {
+  Params p;
+  set_param_from_text(p, name, text);
+  const ParamSpec& s = param_spec(name);
+  check_range(p, s);
+  return param_value(p, s);
 }
 
 inline constexpr std::array<std::string_view, 2> preset_names = {"default", "thesis"};
