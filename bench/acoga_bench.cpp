@@ -13,6 +13,7 @@
 #include <map>
 #include <new>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "acoga/acoga.hpp"
@@ -82,7 +83,8 @@ class Progress {
   std::string stage_;
 };
 
-RunResult astar_run(const Problem& problem, std::uint64_t seed) {
+// The record's parameters are the invocation's, for A* as for the planners.
+RunResult astar_run(const Problem& problem, const Params& params, std::uint64_t seed) {
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = detail::thread_cpu_seconds();
   const auto sp = shortest_path(problem.grid(), problem.moves(), problem.start(), problem.goal());
@@ -92,6 +94,7 @@ RunResult astar_run(const Problem& problem, std::uint64_t seed) {
   r.status = sp.reachable() ? Status::solved : Status::unreachable;
   r.seed = seed;
   r.rule = problem.rule();
+  r.params = params;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.cpu_seconds = detail::thread_cpu_seconds() - cpu0;
   return r;
@@ -111,7 +114,7 @@ int run(const Options& o) {
   }
   std::ostream& out = o.output.empty() ? std::cout : file;
 
-  const std::string host = host_name(), cpu = cpu_model(), date = utc_now(), rule(to_string(o.rule));
+  const std::string host = host_name(), cpu = cpu_model(), date = utc_now();
   std::vector<std::uint64_t> seeds;
   for (long long r = 0; r < o.runs; ++r) seeds.push_back(o.seed + static_cast<std::uint64_t>(r));
 
@@ -129,7 +132,7 @@ int run(const Options& o) {
       std::vector<RunResult> results;
       if (name == "astar") {
         for (std::uint64_t s : seeds) {
-          results.push_back(astar_run(problem, s));
+          results.push_back(astar_run(problem, params, s));
           progress.advance();
         }
       } else {
@@ -158,20 +161,10 @@ int run(const Options& o) {
         rec.add("start", Grid::serial_of(c.start)).add("goal", Grid::serial_of(c.goal))
             .add("start_x", grid.x_of(c.start)).add("start_y", grid.y_of(c.start))
             .add("goal_x", grid.x_of(c.goal)).add("goal_y", grid.y_of(c.goal))
-            .add("diagonal", rule).add("algorithm", name).add("preset", o.preset)
-            .add("seed", static_cast<unsigned long long>(r.seed));
-        for (const auto& s : param_specs()) {
-          const std::string key = "param_" + std::string(s.name);
-          if (s.kind == ParamSpec::Kind::choice) rec.add(key, param_to_string(params, s));
-          else rec.add(key, s.get(params));
-        }
-        rec.add("status", std::string(to_string(r.status))).add("length", r.length)
-            .add("optimal_length", r.optimal_length).add("gap", gap)
-            .add("listed_optimal_length", c.listed_optimum.value_or(std::nan("")))
-            .add("found_iteration", r.found_iteration).add("iterations", static_cast<long long>(r.history.size()))
-            .add("ga_generations", r.ga_generations).add("arrival_rate", arrival).add("ant_steps", r.ant_steps)
-            .add("seconds", r.seconds).add("cpu_seconds", r.cpu_seconds).add("valid", valid)
-            .add("peak_rss_mb", peak_rss_mb());
+            .add("algorithm", name).add("preset", o.preset);
+        visit_record(r, [&](std::string_view key, const auto& value) { rec.add(std::string(key), value); });
+        rec.add("gap", gap).add("listed_optimal_length", c.listed_optimum.value_or(std::nan("")))
+            .add("arrival_rate", arrival).add("valid", valid).add("peak_rss_mb", peak_rss_mb());
         if (o.history) rec.add_array("history_best", r.history.best).add_array("history_mean", r.history.mean)
                           .add_array("history_arrived", r.history.arrived);
         if (o.path) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -15,12 +16,14 @@ class Record {
  public:
   Record& add(const std::string& key, const std::string& value) { return raw(key, quote(value), value); }
   Record& add(const std::string& key, const char* value) { return add(key, std::string(value)); }
+  Record& add(const std::string& key, std::string_view value) { return add(key, std::string(value)); }
   Record& add(const std::string& key, double value) { return raw(key, number(value), number_csv(value)); }
   Record& add(const std::string& key, long long value) { return raw(key, std::to_string(value), std::to_string(value)); }
   Record& add(const std::string& key, int value) { return add(key, static_cast<long long>(value)); }
   Record& add(const std::string& key, unsigned long long value) {
     return raw(key, std::to_string(value), std::to_string(value));
   }
+  Record& add(const std::string& key, unsigned long value) { return add(key, static_cast<unsigned long long>(value)); }
   Record& add(const std::string& key, bool value) { return raw(key, value ? "true" : "false", value ? "true" : "false"); }
   Record& null(const std::string& key) { return raw(key, "null", ""); }
   template <class T>

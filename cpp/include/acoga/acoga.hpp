@@ -14,5 +14,6 @@
 #include "acoga/version.hpp"
 #include "acoga/params.hpp"
 #include "acoga/planner.hpp"
+#include "acoga/record.hpp"
 #include "acoga/result.hpp"
 #include "acoga/rng.hpp"
