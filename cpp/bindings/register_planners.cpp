@@ -5,11 +5,16 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "acoga/planner.hpp"
+#include "acoga/record.hpp"
 #include "numpy_helpers.hpp"
 #include "register.hpp"
 
@@ -38,18 +43,32 @@ Params params_from(const std::string& preset_name, const py::dict& overrides) {
   return p;
 }
 
-py::object param_value(const Params& p, const ParamSpec& s) {
-  switch (s.kind) {
-    case ParamSpec::Kind::choice: return py::str(param_to_string(p, s));
-    case ParamSpec::Kind::integer: return py::int_(static_cast<long long>(s.get(p)));
-    case ParamSpec::Kind::real: break;
-  }
-  return py::float_(s.get(p));
+// int, float or str, as the table types the value.
+py::object to_python(const ParamValue& v) {
+  return std::visit([](const auto& x) -> py::object { return py::cast(x); }, v);
 }
+
+py::object param_object(const Params& p, const ParamSpec& s) { return to_python(param_value(p, s)); }
 
 py::dict params_dict(const Params& p) {
   py::dict d;
-  for (const auto& s : param_specs()) d[py::str(std::string(s.name))] = param_value(p, s);
+  for (const auto& s : param_specs()) d[py::str(std::string(s.name))] = param_object(p, s);
+  return d;
+}
+
+// The run's record fields (record.hpp) with JSON's view of numbers: no infinity or NaN, None.
+py::dict record_dict(const RunResult& r) {
+  py::dict d;
+  visit_record(r, [&](std::string_view name, const auto& value) {
+    using T = std::decay_t<decltype(value)>;
+    const py::str key(name.data(), name.size());
+    if constexpr (std::is_same_v<T, double>)
+      d[key] = std::isfinite(value) ? py::object(py::float_(value)) : py::object(py::none());
+    else if constexpr (std::is_same_v<T, std::string_view>)
+      d[key] = py::str(value.data(), value.size());
+    else
+      d[key] = py::int_(value);
+  });
   return d;
 }
 
@@ -96,8 +115,8 @@ void register_planners(py::module_& m) {
       py::list choices;
       for (int i = 0; i < s.choice_count(); ++i) choices.append(std::string(s.choices[static_cast<std::size_t>(i)]));
       d["choices"] = py::tuple(choices);
-      d["default"] = param_value(defaults, s);
-      d["thesis"] = param_value(thesis, s);
+      d["default"] = param_object(defaults, s);
+      d["thesis"] = param_object(thesis, s);
       d["doc"] = std::string(s.doc);
       out.append(d);
     }
@@ -106,6 +125,9 @@ void register_planners(py::module_& m) {
   m.def("resolve_params", [](const std::string& preset_name, const py::dict& overrides) {
     return params_dict(params_from(preset_name, overrides));
   }, py::arg("preset"), py::arg("params"));
+  m.def("parse_param", [](const std::string& name, const std::string& text) { return to_python(parse_param(name, text)); },
+        py::arg("name"), py::arg("text"),
+        "The value command-line text gives a parameter (int, float or str), checked against its range.");
 
   py::class_<PlanOutput>(m, "RunResult")
       .def_property_readonly("status", [](const PlanOutput& o) { return std::string(to_string(o.result.status)); })
@@ -125,6 +147,8 @@ void register_planners(py::module_& m) {
       .def_property_readonly("seed", [](const PlanOutput& o) { return o.result.seed; })
       .def_property_readonly("diagonal", [](const PlanOutput& o) { return std::string(to_string(o.result.rule)); })
       .def_property_readonly("params", [](const PlanOutput& o) { return params_dict(o.result.params); })
+      .def("record", [](const PlanOutput& o) { return record_dict(o.result); },
+           "The run's record fields, in order; infinite or NaN numbers as None.")
       .def("history", [](const py::object& self) {
         const History& h = self.cast<const PlanOutput&>().result.history;
         py::dict d;
