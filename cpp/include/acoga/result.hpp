@@ -51,6 +51,7 @@ struct History {
   }
 };
 
+// The fields a record of the run holds, and their order, are visit_record's (record.hpp).
 struct RunResult {
   Status status = Status::no_path;
   Path path;                                                 // best path found; empty if none
