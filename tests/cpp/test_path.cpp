@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "acoga/astar.hpp"
 #include "acoga/path.hpp"
 #include "acoga/problem.hpp"
 #include "acoga/distance_matrix.hpp"
@@ -17,6 +20,19 @@ TEST(Path, LengthOfThesisExamples) {
   EXPECT_NEAR(path_length(g, test::serials({1, 2, 3, 4, 14, 25, 35, 45, 55, 65, 66, 77, 88, 99, 100})), 15.6569, 1e-4);
   EXPECT_EQ(path_length(g, Path{}), 0.0);
   EXPECT_EQ(path_length(g, Path{5}), 0.0);
+}
+
+TEST(Path, OctileDistanceIsTheOpenMapShortestPathLength) {
+  const Grid g(10, 10);
+  const Cell a = g.index(1, 2), b = g.index(7, 4);  // dx = 6, dy = 2
+  EXPECT_EQ(octile_distance(g, a, b, DiagonalRule::always), 4 + 2 * sqrt2);
+  EXPECT_EQ(octile_distance(g, b, a, DiagonalRule::only_when_no_obstacle), 4 + 2 * sqrt2);
+  EXPECT_EQ(octile_distance(g, a, b, DiagonalRule::never), 8.0);
+  EXPECT_EQ(octile_distance(g, a, a, DiagonalRule::always), 0.0);
+  // On an open map it is the optimum itself: no path is shorter, one is as short.
+  for (DiagonalRule rule : all_diagonal_rules)
+    for (Cell c = 0; c < g.size(); ++c)
+      EXPECT_NEAR(octile_distance(g, 0, c, rule), shortest_path(g, 0, c, rule).length, 1e-12) << c;
 }
 
 TEST(Path, CheckAcceptsAValidPathAndNamesEachDefect) {
@@ -55,6 +71,26 @@ TEST(Problem, DistanceToGoalIsEuclideanBetweenCentres) {
   EXPECT_DOUBLE_EQ(p.distance_to_goal()[90], 9.0);
   EXPECT_EQ(p.rule(), DiagonalRule::always);
   EXPECT_THROW(Problem(test::drawn({"#.", ".."}), 2, 1), InvalidArgument);  // start: index 2 = top-left
+}
+
+TEST(Problem, DistanceToGoalIsTheElementWiseDefinitionBitForBit) {
+  const Grid g(17, 11);
+  for (Cell goal : {Cell{0}, g.index(16, 10), g.index(5, 7)}) {
+    const Problem p(g, 1, goal, DiagonalRule::always);
+    ASSERT_EQ(p.distance_to_goal().size(), g.size());
+    for (Cell c = 0; c < g.size(); ++c)
+      EXPECT_EQ(p.distance_to_goal()[c], std::hypot(double(g.x_of(c)) - g.x_of(goal), double(g.y_of(c)) - g.y_of(goal)));
+  }
+}
+
+TEST(DistanceMatrix, IsCellDistanceOfEveryPairBitForBit) {
+  for (const Grid& g : {Grid(1, 1), Grid(1, 9), Grid(9, 1), Grid(31, 23)}) {
+    const Eigen::MatrixXd d = distance_matrix(g);
+    ASSERT_EQ(d.rows(), g.size());
+    ASSERT_EQ(d.cols(), g.size());
+    for (Cell i = 0; i < g.size(); ++i)
+      for (Cell j = 0; j < g.size(); ++j) ASSERT_EQ(d(i, j), cell_distance(g, i, j)) << g.width() << " " << i << " " << j;
+  }
 }
 
 TEST(DistanceMatrix, MatchesDefinitionThreeAndRefusesLargeMaps) {

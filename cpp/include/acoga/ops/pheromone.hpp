@@ -11,7 +11,6 @@
 #include <cmath>
 #include <limits>
 
-#include "acoga/astar.hpp"
 #include "acoga/moves.hpp"
 #include "acoga/params.hpp"
 #include "acoga/path.hpp"
@@ -27,7 +26,7 @@ struct PheromoneLevels {
 // bound of every path's length: tau0 = 0.1 / bound, tau_max = Q / (rho * bound), the MMAS
 // bound with the lower bound standing in for the best length, and tau_min = tau_max / 1000.
 inline PheromoneLevels resolve_levels(const Problem& problem, const Params& p) {
-  const double bound = std::max(1.0, detail::octile(problem.grid(), problem.start(), problem.goal(), problem.rule()));
+  const double bound = std::max(1.0, octile_distance(problem.grid(), problem.start(), problem.goal(), problem.rule()));
   PheromoneLevels l{};
   l.tau0 = p.tau0 > 0 ? p.tau0 : 0.1 / bound;
   l.tau_max = p.tau_max > 0 ? p.tau_max : p.Q / (std::max(p.rho, 1e-3) * bound);
@@ -39,11 +38,14 @@ inline PheromoneLevels resolve_levels(const Problem& problem, const Params& p) {
   return l;
 }
 
+// A field's effective values, cells x 8 directions: what a run hands out at its end.
+using PheromoneArray = Eigen::Array<double, Eigen::Dynamic, 8, Eigen::RowMajor>;
+
 // `Value` is the storage type; values are computed in double either way.
 template <class Value>
 class BasicPheromoneField {
  public:
-  using Array = Eigen::Array<double, Eigen::Dynamic, 8, Eigen::RowMajor>;
+  using Array = PheromoneArray;
 
   BasicPheromoneField(Cell cells, PheromoneLevels levels)
       : levels_(levels),
@@ -62,6 +64,7 @@ class BasicPheromoneField {
 
   // get() as plain data, for the transition rule's inner loop: row(c)[d] is get(c, d). Valid
   // until the next evaporate_all() (which changes the scale); other writes show through it.
+  // Raw pointers, not Eigen blocks: the rule copies this small struct and reads 8 values a step.
   struct Reader {
     const Value* raw;
     double scale, tau_min;
