@@ -58,26 +58,7 @@ def resolve_params(preset: str = "default", **params: ParamValue) -> Dict[str, P
 def parse_param(name: str, text: str) -> ParamValue:
     """A parameter's value from text (``"7"``, ``"0.25"``, ``"backtrack"``), as the C++ table
     reads it for ``acoga-bench --param``; an unknown name or a bad value is a ValueError."""
-    return _parse_param(name, text)
-
-
-def _record_of(core):  # TEMP until _core.RunResult.record() lands
-    if hasattr(core, "record"):
-        return core.record()
-    f = lambda v: v if math.isfinite(v) else None
-    return {"seed": core.seed, "diagonal": core.diagonal, **{f"param_{k}": v for k, v in core.params.items()},
-            "status": core.status, "length": core.length if core.path else None, "optimal_length": f(core.optimal_length),
-            "found_iteration": core.found_iteration, "iterations": len(core.history()["best"]), "ga_generations": core.ga_generations,
-            "ants": core.ants, "ant_steps": core.ant_steps, "seconds": core.seconds, "cpu_seconds": f(core.cpu_seconds)}
-
-
-def _parse_param(name, text):  # TEMP until _core.parse_param lands
-    if hasattr(_core, "parse_param"):
-        return _core.parse_param(name, text)
-    kinds = {p.name: p.kind for p in parameters()}
-    if name not in kinds:
-        raise ValueError(f"unknown parameter {name!r}")
-    return int(text) if kinds[name] == "int" else float(text) if kinds[name] == "float" else text
+    return _core.parse_param(name, text)
 
 
 class History(Mapping[str, np.ndarray]):
@@ -173,7 +154,7 @@ class Result:
         ``history=False``, the ``history`` columns as lists. Experiments, campaigns and the
         command line write this record, each with its own fields added."""
         record: Dict[str, Any] = {"algorithm": self.algorithm, "start": self.start, "goal": self.goal,
-                                  **_record_of(self._core), "path": self.path}
+                                  **self._core.record(), "path": self.path}
         if history:
             h = self.history
             record["history"] = {
