@@ -41,6 +41,39 @@ TEST(TransitionRule, ExploitationTakesTheLargestWeight) {
   EXPECT_EQ(greedy(4, 0xff & ~(1u << 4), f.tau, f.problem.moves(), eta, rng), 1);
 }
 
+// Each direction's share of n exploiting steps among k tied candidates is binomial(n, 1/k); the
+// bound is 5 standard deviations, which noise passes (p < 1e-6 per count) and a tie broken by
+// direction order (every step the same way) fails by about sqrt(n) standard deviations.
+void expect_uniform_over(const std::vector<int>& counts, const std::vector<int>& tied, int n) {
+  const double k = double(tied.size()), sd = std::sqrt(n * (1 / k) * (1 - 1 / k));
+  int total = 0;
+  for (int d = 0; d < 8; ++d) {
+    total += counts[d];
+    const bool is_tied = std::find(tied.begin(), tied.end(), d) != tied.end();
+    if (!is_tied) EXPECT_EQ(counts[d], 0) << "direction " << d;
+    else EXPECT_NEAR(counts[d], n / k, 5 * sd) << "direction " << d;
+  }
+  EXPECT_EQ(total, n);
+}
+
+TEST(TransitionRule, ExploitationBreaksTiesUniformlyAtRandom) {
+  Fixture f;
+  Rng rng(3);
+  const ops::TransitionRule greedy{1, 1.0};
+  const int n = 16000;
+  // beta = 0 on an untouched field: all eight moves weigh tau0.
+  const ops::Heuristic flat = ops::make_heuristic(f.problem, 1, 0);
+  std::vector<int> counts(8, 0);
+  for (int i = 0; i < n; ++i) ++counts[static_cast<std::size_t>(greedy(4, 0xff, f.tau, f.problem.moves(), flat, rng))];
+  expect_uniform_over(counts, {0, 1, 2, 3, 4, 5, 6, 7}, n);
+  // With the heuristic and the goal (north-east) tabu, east and north are equally near it.
+  const ops::Heuristic eta = ops::make_heuristic(f.problem, 1, 2);
+  std::fill(counts.begin(), counts.end(), 0);
+  for (int i = 0; i < n; ++i)
+    ++counts[static_cast<std::size_t>(greedy(4, 0xff & ~(1u << 1), f.tau, f.problem.moves(), eta, rng))];
+  expect_uniform_over(counts, {0, 2}, n);
+}
+
 TEST(TransitionRule, ExplorationDrawsInProportionToTauAlphaEtaBeta) {
   Fixture f;
   Rng rng(2);

@@ -6,8 +6,9 @@
 // pheromone, moves and heuristic once per construction as plain data, and decides at compile
 // time what a step need not do: pow when alpha = 1, the heuristic when beta = 0, scaling and
 // bounding the pheromone while the field is exact (ACS). A step visits only the candidate
-// directions, not all eight, and draws one uniform number: u <= q0 exploits and needs only the
-// largest weight; otherwise u is uniform on (q0, 1), and (u - q0) / (1 - q0) is the roulette's.
+// directions, not all eight, and draws one uniform number (and one more to break a tie): u <= q0
+// exploits and needs only the largest weight; otherwise u is uniform on (q0, 1), and
+// (u - q0) / (1 - q0) is the roulette's.
 #pragma once
 
 #include <array>
@@ -36,7 +37,8 @@ struct TransitionRule {
     double alpha, q0, explore;  // explore = 1 / (1 - q0)
 
     // `candidates` has bit d set for each direction the ant may take (legal and not tabu).
-    // Returns the chosen direction, or -1 when there is none. Ties go to the lower direction.
+    // Returns the chosen direction, or -1 when there is none; exploitation breaks ties between
+    // equal largest weights uniformly at random.
     // `Random` has uniform() and below(n) (Rng, PairedUniform).
     template <class Random>
     int operator()(Cell c, unsigned candidates, Random& rng) const {
@@ -51,15 +53,20 @@ struct TransitionRule {
       };
       const double u = rng.uniform();
       if (u <= q0) {  // exploitation needs the largest weight only
-        unsigned best_d = first(candidates);
-        double best = weight(best_d);
+        unsigned best_set = candidates & (0u - candidates);  // the lowest candidate, as a set
+        double best = weight(first(best_set));
         for (unsigned m = candidates & (candidates - 1); m; m &= m - 1) {
           const unsigned d = first(m);
           const double w = weight(d);
-          if (w > best) best = w, best_d = d;
+          if (w > best) best = w, best_set = 1u << d;
+          else if (w == best) best_set |= 1u << d;
         }
-        if (best > 0) return static_cast<int>(best_d);
-        return uniform_choice(candidates, rng);  // every weight underflowed
+        // Equal weights are common (untouched moves under beta = 0, moves mirrored about the
+        // line to the goal): a tie taken by direction order would send every exploiting ant the
+        // same way, east first, and make the answer depend on how the map faces.
+        if (!(best > 0)) return uniform_choice(candidates, rng);  // every weight underflowed
+        if (best_set & (best_set - 1)) return uniform_choice(best_set, rng);
+        return static_cast<int>(first(best_set));
       }
       double w[8], total = 0;  // on the stack: at most eight candidates, a few of them set
       for (unsigned m = candidates; m; m &= m - 1) {
