@@ -28,7 +28,7 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
-from typing import Iterable, Iterator
+from typing import Iterable, Iterator, Optional, Set
 
 REPO = Path(__file__).resolve().parent.parent
 MAPS = REPO / "maps"
@@ -75,10 +75,16 @@ def read_records(paths: Iterable[Path]) -> Iterator[dict]:
                         raise SystemExit(f"{path}:{n}: not a JSON record ({e})") from None
 
 
-def key_of(rec: dict) -> str:
+def key_of(rec: dict, params: Optional[Set[str]] = None) -> str:
+    """What defines the run, as text; ``params`` limits the parameters named (to those a baseline
+    knows: a parameter added since keeps its old behaviour at its default)."""
     parts = [f"{k}={Path(rec[k]).name if k in ('map', 'scen') and rec.get(k) else rec.get(k)}" for k in KEY_FIELDS]
-    parts += [f"{k}={rec[k]}" for k in sorted(rec) if k.startswith("param_")]
+    parts += [f"{k}={rec[k]}" for k in sorted(rec) if k.startswith("param_") and (params is None or k in params)]
     return " ".join(parts)
+
+
+def params_of(keys: Iterable[str]) -> Set[str]:
+    return {part.split("=")[0] for key in keys for part in key.split() if part.startswith("param_")}
 
 
 def hash_of(rec: dict) -> str:
@@ -89,17 +95,17 @@ def hash_of(rec: dict) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()[:20]
 
 
-def hashes(records: Iterable[dict]) -> dict[str, str]:
+def hashes(records: Iterable[dict], params: Optional[Set[str]] = None) -> dict[str, str]:
     out: dict[str, str] = {}
     for rec in records:
-        key = key_of(rec)
+        key = key_of(rec, params)
         if key in out:
             raise SystemExit(f"two records share the key {key!r}")
         out[key] = hash_of(rec)
     return dict(sorted(out.items()))
 
 
-def run_suite(bench: Path) -> dict[str, str]:
+def run_suite(bench: Path, params: Optional[Set[str]] = None) -> dict[str, str]:
     if not bench.is_file():
         raise SystemExit(f"no acoga-bench at {bench} (build it: cmake -S . -B build/cpp && cmake --build build/cpp)")
     commands = list(suite())
@@ -114,7 +120,7 @@ def run_suite(bench: Path) -> dict[str, str]:
             files.append(out)
             if sys.stderr.isatty():
                 print(f"\r{i + 1}/{len(commands)} acoga-bench commands", end="", file=sys.stderr, flush=True)
-        return hashes(read_records(files))
+        return hashes(read_records(files), params)
 
 
 def compare(expected: dict[str, str], actual: dict[str, str]) -> int:
@@ -151,8 +157,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{len(h)} results hashed into {a.out}")
         return 0
     if a.command == "compare":
-        actual = hashes(read_records(a.records)) if a.records else run_suite(a.bench)
-        return compare(json.loads(a.expected.read_text()), actual)
+        expected = json.loads(a.expected.read_text())
+        known = params_of(expected)
+        actual = hashes(read_records(a.records), known) if a.records else run_suite(a.bench, known)
+        return compare(expected, actual)
     json.dump(hashes(read_records(a.records)), sys.stdout, indent=0)
     print()
     return 0

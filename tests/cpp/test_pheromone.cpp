@@ -65,3 +65,33 @@ TEST(PheromoneField, AutomaticLevelsFollowTheLowerBound) {
   p.tau_min = 100;
   EXPECT_THROW(ops::resolve_levels(problem, p), InvalidArgument);
 }
+
+TEST(AcsUpdate, LocalUpdatePerIterationTouchesEachMoveOnceAtTheEnd) {
+  const Grid g(3, 1);
+  const Problem problem(g, 0, 2, DiagonalRule::always);
+  const ops::Colony colony(problem, 2);
+  const ops::Construction none;
+  const ops::IterationPaths paths{colony, none, nullptr, 0, nullptr, 0};
+  const ops::Move east{0 * 8 + 0}, again{0 * 8 + 0}, next{1 * 8 + 0};
+  const ops::Move step1[] = {east, again}, step2[] = {next};
+  for (LocalUpdate when : {LocalUpdate::step, LocalUpdate::iteration}) {
+    ops::PheromoneField tau(3, {0.1, 1e-6, 10});
+    tau.set(0, 0, 0.9);
+    tau.set(1, 0, 0.5);
+    const ops::AcsUpdate update{0.5, 1.0, 1.0, Reinforce::iteration_best, when};
+    update.after_step(tau, ops::StepMoves{step1, 2});
+    update.after_step(tau, ops::StepMoves{step2, 1});
+    if (when == LocalUpdate::step) {  // east twice (two ants took it), then the next move
+      EXPECT_DOUBLE_EQ(tau.get(0, 0), 0.5 * (0.5 * 0.9 + 0.05) + 0.05);
+      EXPECT_DOUBLE_EQ(tau.get(1, 0), 0.5 * 0.5 + 0.05);
+      continue;
+    }
+    EXPECT_DOUBLE_EQ(tau.get(0, 0), 0.9);  // nothing until the iteration ends
+    update.after_iteration(tau, problem.moves(), paths);
+    EXPECT_DOUBLE_EQ(tau.get(0, 0), 0.5 * 0.9 + 0.05);  // once, however many ants took it
+    EXPECT_DOUBLE_EQ(tau.get(1, 0), 0.5 * 0.5 + 0.05);
+    EXPECT_DOUBLE_EQ(tau.get(2, 4), 0.1);
+    update.after_iteration(tau, problem.moves(), paths);  // the next iteration starts afresh
+    EXPECT_DOUBLE_EQ(tau.get(0, 0), 0.5 * 0.9 + 0.05);
+  }
+}

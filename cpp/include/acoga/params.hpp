@@ -22,6 +22,8 @@ enum class DeadEnd : std::uint8_t { drop, backtrack };
 enum class PheromoneModel : std::uint8_t { acs, as, mmas };
 enum class Reinforce : std::uint8_t { iteration_best, best_so_far };
 enum class Switch : std::uint8_t { off, on };
+enum class LocalUpdate : std::uint8_t { step, iteration };
+enum class GaSeeding : std::uint8_t { split, each };
 
 // Defaults are the library's documented choices (README, "Parameters"); the thesis preset
 // overrides the values the thesis prints.
@@ -48,6 +50,8 @@ struct Params {
   PheromoneModel pheromone = PheromoneModel::acs;
   Reinforce reinforce = Reinforce::iteration_best;
   Switch shortcut = Switch::on;
+  LocalUpdate local_update = LocalUpdate::step;
+  GaSeeding ga_seeding = GaSeeding::split;
 
   bool operator==(const Params& o) const;
 };
@@ -146,6 +150,12 @@ inline const std::vector<ParamSpec>& param_specs() {
       choice<&Params::shortcut>("shortcut", {"off", "on", ""},
                                 "cut out the cells between two cells of a path that are one legal move apart, on "
                                 "every ant's path and GA individual (beyond the thesis)"),
+      choice<&Params::local_update>("local_update", {"step", "iteration", ""},
+                                    "when ACS's local update (eq. 6) applies: after every synchronous step to the "
+                                    "moves just made (thesis step 4), or once an iteration to each move made in it"),
+      choice<&Params::ga_seeding>("ga_seeding", {"split", "each", ""},
+                                  "GA-ACA's initial pheromone from the GA's k distinct final paths: split Q/L among "
+                                  "them (Q/(kL) each) or lay Q/L on each"),
   };
   return specs;
 }

@@ -2,9 +2,10 @@
 // down the initial pheromone, then the ACA phase of `iterations` iterations.
 //
 // The initial pheromone is tau0 on every move plus, for each distinct path of the final GA
-// population, Q / (k L) on its moves (k distinct paths of lengths L): a move on every GA path
-// starts near the level the global update would give the best path (Q / L), a move on few of them
-// proportionally lower.
+// population, Q / (k L) on its moves (k distinct paths of lengths L; ga_seeding = split): a move
+// on every GA path starts near the level the global update would give the best path (Q / L), a
+// move on few of them proportionally lower. The thesis does not say how strongly the GA seeds the
+// colony; ga_seeding = each lays Q / L on every distinct path, k times as much.
 #pragma once
 
 #include <algorithm>
@@ -16,10 +17,10 @@
 namespace acoga::algorithms {
 
 template <class Field>
-void lay_pheromone(Field& tau, const Problem& problem, std::vector<Path> paths, double Q) {
+void lay_pheromone(Field& tau, const Problem& problem, std::vector<Path> paths, double Q, GaSeeding seeding) {
   std::sort(paths.begin(), paths.end());
   paths.erase(std::unique(paths.begin(), paths.end()), paths.end());
-  const double k = double(paths.size());
+  const double k = seeding == GaSeeding::split ? double(paths.size()) : 1.0;
   for (const Path& path : paths) tau.deposit(problem.moves(), path, Q / (k * path_length(problem.grid(), path)));
 }
 
@@ -36,7 +37,7 @@ struct GaAca {
     Recorder rec(result);
     std::vector<Path> population = ga.evolve(problem, p, p.generations, Phase::ga, rng, rec);
     ops::CompactPheromoneField tau(problem.grid().size(), levels);
-    lay_pheromone(tau, problem, std::move(population), p.Q);
+    lay_pheromone(tau, problem, std::move(population), p.Q, p.ga_seeding);
     result.ga_generations = p.generations;
     colony.iterate(problem, p, rng, tau, rec);
     result.ants = p.ants;

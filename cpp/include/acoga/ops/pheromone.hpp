@@ -56,6 +56,7 @@ class BasicPheromoneField {
   }
 
   const PheromoneLevels& levels() const noexcept { return levels_; }
+  Cell cells() const noexcept { return static_cast<Cell>(raw_.rows()); }
 
   // Writes clamp to [tau_min, tau_max] and the scale only ever shrinks, so a stored value never
   // reads above tau_max (to Value's precision): only the lower bound needs applying on a read.

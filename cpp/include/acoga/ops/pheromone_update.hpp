@@ -1,7 +1,7 @@
 // The pheromone update models, as operator roles an ant colony is assembled with. Each has
 // after_step (the moves of one synchronous step) and after_iteration (the iteration's paths).
-//   AcsUpdate (the thesis, Ant Colony System): local update on every move made (eq. 6), global
-//     update on one best path (eq. 7, 8).
+//   AcsUpdate (the thesis, Ant Colony System): local update on every move made (eq. 6; after each
+//     step, or once an iteration), global update on one best path (eq. 7, 8).
 //   AntSystemUpdate: every move evaporates; every ant that arrived deposits Q / L_k.
 //   MaxMinUpdate: every move evaporates; one best path deposits Q / L; the bounds hold.
 #pragma once
@@ -36,19 +36,48 @@ struct IterationPaths {
   }
 };
 
+// The distinct moves of one iteration, for local_update = iteration: a bit per move marks
+// those already listed (a byte a cell), so a move many ants took is updated once.
+struct TouchedMoves {
+  std::vector<Move> moves;
+  std::vector<std::uint8_t> seen;
+  void add(const StepMoves& step, Cell cells) {
+    if (seen.empty()) seen.assign(static_cast<std::size_t>(cells), 0);
+    for (const Move& m : step) {
+      std::uint8_t& bits = seen[m.index >> 3];
+      const auto bit = static_cast<std::uint8_t>(1u << (m.index & 7));
+      if (!(bits & bit)) bits |= bit, moves.push_back(m);
+    }
+  }
+  void clear() {
+    for (const Move& m : moves) seen[m.index >> 3] = 0;
+    moves.clear();
+  }
+};
+
 struct AcsUpdate {
   double rho, rate, Q;
   Reinforce which;
+  LocalUpdate when = LocalUpdate::step;
 
   template <class Field>
   void after_step(Field& tau, const StepMoves& moves) const {
-    tau.local_update(moves, rho);
+    if (when == LocalUpdate::step) return tau.local_update(moves, rho);
+    touched.add(moves, tau.cells());
   }
   template <class Field>
   void after_iteration(Field& tau, const MoveTable& moves, const IterationPaths& it) const {
+    if (when == LocalUpdate::iteration) {
+      tau.local_update(touched.moves, rho);
+      touched.clear();
+    }
     double length = 0;
     if (const Path* p = it.reinforced(which, length)) tau.reinforce(moves, *p, length, rate, Q);
   }
+
+  // Scratch, kept public so that the update stays an aggregate; an update belongs to one run, so
+  // it is never shared between threads.
+  mutable TouchedMoves touched{};
 };
 
 struct AntSystemUpdate {
@@ -90,7 +119,7 @@ inline PheromoneUpdate make_pheromone_update(const Params& p) {
     case PheromoneModel::mmas: return MaxMinUpdate{p.rho, p.Q, p.reinforce};
     case PheromoneModel::acs: break;
   }
-  return AcsUpdate{p.rho, p.global_rate, p.Q, p.reinforce};
+  return AcsUpdate{p.rho, p.global_rate, p.Q, p.reinforce, p.local_update};
 }
 
 }  // namespace acoga::ops
