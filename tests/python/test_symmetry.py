@@ -32,8 +32,7 @@ RUNGS = [(40, 30), (40, 10), (20, 5), (10, 3), (5, 2), (3, 1), (2, 1), (1, 1)]
 
 
 def cases():
-    out = [(c.id if c.id != "map05" or c.start == 6 else "map05b", c.grid(), c.start, c.goal, c.diagonal)
-           for c in acoga.load_cases()]
+    out = [(c.id, c.grid(), c.start, c.goal, c.diagonal) for c in acoga.load_cases()]
     g = acoga.Grid.from_array(np.loadtxt(BENCHMARKS / "small" / "aco20_classic_112obst.txt"))
     out.append(("aco20_classic", g, g.serial(0, 19), g.serial(19, 0), "always"))
     return out

@@ -169,7 +169,10 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
             raise ValueError(f"unknown preset {p!r} (expected one of: {', '.join(PRESETS)})")
     if args.runs < 1:
         raise ValueError("--runs must be at least 1")
+    if args.robustness_runs < 0:
+        raise ValueError("--robustness-runs must be 0 or more")
     path = reproduce(Path(args.out), presets=presets, runs=args.runs, workers=args.workers,
+                     robustness_runs=args.robustness_runs,
                      progress=not args.no_progress)
     print(f"wrote {path}")
     return 0
@@ -260,6 +263,9 @@ def _parser() -> argparse.ArgumentParser:
     rep.add_argument("--out", required=True, metavar="DIR", help="output directory")
     rep.add_argument("--runs", type=int, default=100, help="runs per case, algorithm and preset (default 100)")
     rep.add_argument("--presets", default="thesis,default", help="comma-separated presets (default thesis,default)")
+    rep.add_argument("--robustness-runs", type=int, default=100, metavar="N",
+                     help="seeds a case and algorithm for the table of which conclusions survive the map's "
+                          "orientations and the thesis's open readings (default 100; 0 skips it)")
     rep.add_argument("--workers", type=int, default=None, help="threads (default: every core)")
     rep.add_argument("--no-progress", action="store_true", help="no progress bar")
     rep.set_defaults(run=_cmd_reproduce)

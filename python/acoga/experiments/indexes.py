@@ -1,26 +1,33 @@
 """The thesis's performance indexes (its section 4.4) and what it leaves out, computed from run
 records: the flat dicts that ``acoga experiment`` writes one per line (see
-``acoga.experiment.run_record``). Everything here reads only those records, so a table can be
-recomputed from a JSON Lines file alone.
+``acoga.experiments.experiment.run_record``). Everything here reads only those records, so a
+table can be recomputed from a JSON Lines file alone.
 
 Definitions, with c* the exact optimum (A*) and lengths the runs' best lengths:
 
 - best ``E_O = (c_b - c*) / c*`` with c_b the shortest of the runs' lengths;
 - robustness ``E_R = (c_a - c*) / c*`` with c_a their mean;
-- time ``E_T = I_a * T0 / I_max``: I_a the median convergence iteration, T0 the mean seconds per
-  iteration, I_max the iterations run (all three as the thesis names them; E_T is in seconds);
+- time ``E_T = I_a * T0 / I_max``: I_a the median iteration at which the runs stabilised, T0 the
+  mean CPU seconds per iteration (wall seconds for records without CPU time), I_max the
+  iterations run (all three as the thesis names them; E_T is in seconds);
 - the iteration at which the optimum was found (runs that never found it are left out and
-  counted in the success rate) and the convergence iteration, each as median and quartiles.
+  counted in the success rate), the iteration at which the run stabilised, and the iteration at
+  which it converged to c*, each as median and quartiles.
+
+Iterations are counted over the colony, as the thesis's figures count them (1 to 100 for every
+planner): GA-ACA's GA generations come before its colony and are left out, with the whole run's
+counts given beside (``*_run``). For the GA, ACA and ACA-GA the two are the same.
 
 The thesis defines convergence only as "the iteration when the mean path length tends to be
 stable". Here the iteration means are first smoothed by a trailing moving average over ``window``
 iterations (default 10; fewer at the start), since a colony's mean keeps a few per cent of noise
-from its exploring ants; a run has converged at iteration I_a when, from I_a to the last
+from its exploring ants; a run has *stabilised* at iteration I_a when, from I_a to the last
 iteration, the smoothed mean stays within ``tol`` (relative; default 5 %) of its final value.
-An average over iterations in which no path arrived (mean NaN) is never within the band, and a
-run whose last ``window`` iterations hold such an iteration has not converged (``None``); E_T
-then takes I_a = I_max.
-"""
+That says the mean stopped moving, not where it stopped: a run has *converged to c** at the first
+iteration from which the smoothed mean stays within ``tol`` of c* itself, or never. An average
+over iterations in which no path arrived (mean NaN) is never within a band, and a run whose last
+``window`` iterations hold such an iteration has not stabilised (``None``); E_T then takes
+I_a = I_max."""
 
 from __future__ import annotations
 
@@ -73,6 +80,64 @@ def optimum_found_iteration(best: Sequence[float], optimum: float) -> Optional[i
     return int(hit[0]) + 1 if hit.size else None
 
 
+def optimum_convergence_iteration(mean: Sequence[float], optimum: float, tol: float = CONVERGENCE_TOL,
+                                  window: int = CONVERGENCE_WINDOW) -> Optional[int]:
+    """The 1-based iteration from which the smoothed mean length stays within ``tol`` of c*
+    itself (not of its own final value), or None when it never does: the colony converged to the
+    optimum, not merely stopped moving."""
+    s = smoothed(mean, window)
+    inside = np.abs(s - optimum) <= tol * optimum  # NaN compares False
+    if s.size == 0 or not inside[-1]:
+        return None
+    outside = np.flatnonzero(~inside)
+    return int(outside[-1]) + 2 if outside.size else 1
+
+
+def colony_start(record: Mapping[str, Any]) -> int:
+    """The first history row of the colony: GA-ACA's GA generations come first (phase 0, as many
+    as ``ga_generations``); the GA's own run is all GA, and counts whole."""
+    phases = record["history"].get("phase")
+    if phases and 1 in phases:
+        return int(record.get("ga_generations") or 0)
+    return 0
+
+
+def run_measures(record: Mapping[str, Any], optimum: float, tol: float = CONVERGENCE_TOL,
+                 window: int = CONVERGENCE_WINDOW) -> Dict[str, Any]:
+    """What the indexes take from one run. Iteration counts come twice: over the colony phase
+    (``*_colony``: GA-ACA's ACA iterations, numbered from 1 as in the thesis's figures; the whole
+    run for the others) and over the whole run (``*_run``). The colony found c* at the first of
+    its iterations whose best path so far, counting the colony's own paths only, reached it."""
+    h = record["history"]
+    start = colony_start(record)
+    best, mean = floats(h["best"]), floats(h["mean"])
+    colony_best = np.fmin.accumulate(np.asarray(floats(h["iteration_best"])[start:], dtype=float)) \
+        if len(best) > start else np.array([])
+    cpu = record.get("cpu_seconds")
+    seconds = float(cpu) if cpu is not None and math.isfinite(float(cpu)) else float(record["seconds"])
+    return {
+        "length": float(record["length"]) if record.get("length") is not None else math.inf,
+        "found_colony": optimum_found_iteration(colony_best, optimum),
+        "found_run": optimum_found_iteration(best, optimum),
+        "stable_colony": convergence_iteration(mean[start:], tol, window),
+        "stable_run": convergence_iteration(mean, tol, window),
+        "at_optimum_colony": optimum_convergence_iteration(mean[start:], optimum, tol, window),
+        "iterations_colony": len(best) - start,
+        "iterations_run": len(best),
+        "seconds_per_iteration": seconds / len(best) if best else math.nan,
+    }
+
+
+def timing_index(stable: Sequence[Optional[int]], iterations: Sequence[int], seconds_per_iteration: Sequence[float]) -> float:
+    """E_T = I_a T0 / I_max: I_a the median iteration at which the runs stabilised (a run that
+    did not counts I_max), T0 the mean CPU seconds per iteration, I_max the mean iterations."""
+    i_max = float(np.mean(iterations)) if len(iterations) else 0.0
+    if not i_max:
+        return math.nan
+    i_a = float(np.median([s if s is not None else n for s, n in zip(stable, iterations)]))
+    return i_a * float(np.nanmean(seconds_per_iteration)) / i_max
+
+
 def _quartiles(values: List[float]) -> Dict[str, Optional[float]]:
     if not values:
         return {"median": None, "q1": None, "q3": None}
@@ -89,24 +154,24 @@ def summarize(records: Iterable[Mapping[str, Any]], tol: float = CONVERGENCE_TOL
     """The indexes of one case and algorithm from its runs' records (all from the same case).
 
     Percentages are in percent. Runs with no path count in ``runs`` and against
-    ``success_rate``; the length statistics are over the runs that found a path."""
+    ``success_rate``; the length statistics are over the runs that found a path. Iteration
+    counts are over the colony phase (see ``run_measures``), with the whole run's beside them
+    (``*_run``); E_T takes CPU time where the records have it."""
     recs = list(records)
     if not recs:
         raise ValueError("no runs to summarize")
     optimum = float(recs[0]["optimal_length"])
-    lengths = [float(r["length"]) for r in recs if r.get("length") is not None]
-    found = [optimum_found_iteration(floats(r["history"]["best"]), optimum) for r in recs]
-    conv = [convergence_iteration(floats(r["history"]["mean"]), tol, window) for r in recs]
-    i_max = statistics.mean(len(r["history"]["best"]) for r in recs)
-    per_iteration = [r["seconds"] / len(r["history"]["best"]) for r in recs if r["history"]["best"]]
-    t0 = statistics.mean(per_iteration) if per_iteration else math.nan
-    conv_or_max = [c if c is not None else len(r["history"]["best"]) for c, r in zip(conv, recs)]
-    i_a = float(np.median(conv_or_max))
+    m = [run_measures(r, optimum, tol, window) for r in recs]
+    lengths = [x["length"] for x in m if math.isfinite(x["length"])]
     arrival = [statistics.mean(r["history"]["arrived"]) / r["ants"] for r in recs if r["history"]["arrived"] and r["ants"]]
     c_b = min(lengths) if lengths else math.inf
     c_a = statistics.mean(lengths) if lengths else math.inf
-    found_hits = [f for f in found if f is not None]
-    conv_hits = [c for c in conv if c is not None]
+
+    def hits(key: str) -> List[float]:
+        return [float(x[key]) for x in m if x[key] is not None]
+
+    t = timing_index([x["stable_colony"] for x in m], [x["iterations_colony"] for x in m],
+                     [x["seconds_per_iteration"] for x in m])
     return {
         "runs": len(recs),
         "optimal_length": optimum,
@@ -116,13 +181,18 @@ def summarize(records: Iterable[Mapping[str, Any]], tol: float = CONVERGENCE_TOL
         "std_length": statistics.pstdev(lengths) if len(lengths) > 1 else 0.0,
         "best_pct": _pct((c_b - optimum) / optimum) if lengths else math.inf,
         "robustness_pct": _pct((c_a - optimum) / optimum) if lengths else math.inf,
-        "timing_pct": _pct(i_a * t0 / i_max) if i_max else math.nan,
-        "seconds_per_iteration": t0,
-        "success_rate": _pct(len(found_hits) / len(recs)),
+        "timing_pct": _pct(t),
+        "seconds_per_iteration": float(np.nanmean([x["seconds_per_iteration"] for x in m])),
+        "success_rate": _pct(len(hits("found_run")) / len(recs)),
         "solved_rate": _pct(len(lengths) / len(recs)),
         "arrival_rate": _pct(statistics.mean(arrival)) if arrival else math.nan,
-        "optimum_found_iteration": _quartiles([float(f) for f in found_hits]),
-        "convergence_iteration": _quartiles([float(c) for c in conv_hits]),
-        "converged_rate": _pct(len(conv_hits) / len(recs)),
-        "iterations": i_max,
+        "optimum_found_iteration": _quartiles(hits("found_colony")),
+        "optimum_found_iteration_run": _quartiles(hits("found_run")),
+        "convergence_iteration": _quartiles(hits("stable_colony")),
+        "convergence_iteration_run": _quartiles(hits("stable_run")),
+        "converged_rate": _pct(len(hits("stable_colony")) / len(recs)),
+        "optimum_convergence_iteration": _quartiles(hits("at_optimum_colony")),
+        "converged_to_optimum_rate": _pct(len(hits("at_optimum_colony")) / len(recs)),
+        "iterations": float(np.mean([x["iterations_colony"] for x in m])),
+        "iterations_run": float(np.mean([x["iterations_run"] for x in m])),
     }

@@ -12,10 +12,12 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 from .. import plots
 from ..planning import ALGORITHMS, resolve_params
+from .claims import LEVEL, RESAMPLES, Verdict, judge_all
 from .experiment import THESIS_CASES, Case, load_cases, run_experiment
 from .indexes import CONVERGENCE_TOL, CONVERGENCE_WINDOW
 from .machine import machine_info
 from .records import read_jsonl, write_jsonl
+from .robustness import READINGS, survival, survival_table
 from .tables import fmt, index_markdown, index_rows, markdown_table, write_table_csv
 
 THESIS_TABLES = THESIS_CASES.with_name("thesis_tables.csv")
@@ -29,19 +31,31 @@ def _thesis_key(case: Case, algorithm: str) -> Tuple[str, int, int, str]:
     return (case.map.stem, case.start, case.goal, algorithm)
 
 
+def _count(r: Mapping[str, Any], key: str, run_key: str) -> str:
+    """A colony-phase median, with the whole run's beside it where the two differ (GA-ACA)."""
+    colony, run = r[key], r[run_key]
+    if colony is None:
+        return "never"
+    return f"{colony:.0f}" if run == colony or run is None else f"{colony:.0f} ({run:.0f} in the run)"
+
+
 def comparison_table(case: Case, rows: Sequence[Mapping[str, Any]], thesis: Mapping[Tuple[str, int, int, str], Mapping[str, str]]) -> str:
     """Ours beside the thesis's for one case: thesis / ours in each cell."""
     header = ["algorithm", "in thesis", "optimal length", "best E_O %", "timing E_T %", "robustness E_R %",
-              "optimal found at", "converged at", "success % (ours)"]
+              "optimal found at", "stabilised at", "converged to c* at (share)", "success % (ours)"]
     body = []
     for r in rows:
         t = thesis.get(_thesis_key(case, r["algorithm"]))
-        pair = (lambda key, ours, d=2: f"{t[key]} / {fmt(ours, d)}") if t else (lambda key, ours, d=2: f"– / {fmt(ours, d)}")
+        def pair(key: str, ours: Any, d: int = 2) -> str:
+            return f"{t[key] if t else '–'} / {ours if isinstance(ours, str) else fmt(ours, d)}"
         body.append([r["algorithm"].upper(), "yes" if t else "no (ours only)",
                      pair("optimal_length", r["best_length"], 4), pair("best_pct", r["best_pct"]),
                      pair("timing_pct", r["timing_pct"], 4), pair("robustness_pct", r["robustness_pct"]),
-                     pair("optimal_found_iteration", r["found_median"], 0),
-                     pair("optimal_convergence_iteration", r["convergence_median"], 0), fmt(r["success_rate"], 0)])
+                     pair("optimal_found_iteration", _count(r, "found_median", "found_run_median")),
+                     pair("optimal_convergence_iteration", _count(r, "convergence_median", "convergence_run_median")),
+                     f"{_count(r, 'optimum_convergence_median', 'optimum_convergence_median')} "
+                     f"({fmt(r['converged_to_optimum_rate'], 0)} %)",
+                     fmt(r["success_rate"], 0)])
     return markdown_table(header, body)
 
 
@@ -76,54 +90,17 @@ def _figures(case: Case, records: Sequence[Mapping[str, Any]], results: Sequence
     return figs
 
 
-def _claims(rows_by_case: Mapping[str, Mapping[str, Mapping[str, Any]]]) -> List[str]:
-    """The thesis's conclusions, each checked against our numbers."""
-    def verdict(ok: bool) -> str:
-        return "**confirmed**" if ok else "**not confirmed**"
-
-    def lower(a: float, b: float) -> str:
-        """Is a lower than b? Equal values (both 0 when every run is optimal, say) are a tie."""
-        if abs(a - b) <= 1e-9 * max(1.0, abs(a), abs(b)):
-            return "**a tie, not confirmed**"
-        return verdict(a < b)
-
-    out = []
-    g1 = rows_by_case.get("map01")
-    if g1:
-        eo = {a: g1[a]["best_pct"] for a in g1}
-        ok = eo["ga-aca"] == 0 and eo["aca-ga"] == 0 and eo["aca"] == 0 and eo["ga"] > 0
-        out.append(f"Group 1 (map01): ACA, GA-ACA and ACA-GA find the optimum (E_O = 0) and the GA does not: "
-                   f"{verdict(ok)} (E_O: " + ", ".join(f"{a.upper()} {fmt(v)}" for a, v in eo.items()) + ").")
-        et = {a: g1[a]["timing_pct"] for a in g1}
-        fastest = min(et, key=lambda a: et[a])
-        out.append(f"Group 1: ACA-GA has the lowest timing index: {verdict(fastest == 'aca-ga')} (lowest: {fastest.upper()}; "
-                   + ", ".join(f"{a.upper()} {fmt(v, 4)}" for a, v in et.items()) + ").")
-        er = {a: g1[a]["robustness_pct"] for a in g1}
-        out.append(f"Group 1: the hybrids are more robust (lower E_R) than GA and ACA: "
-                   f"{lower(max(er['ga-aca'], er['aca-ga']), min(er['ga'], er['aca']))} (E_R: "
-                   + ", ".join(f"{a.upper()} {fmt(v)}" for a, v in er.items()) + ").")
-    for case_id, group in (("map02", "Group 2 (map02, one trap)"), ("map03", "Group 3 (map03, one deep trap)"),
-                           ("map04", "Group 3 (map04, two deep traps)"), ("map05_6_96", "Group 4 (map05, 6 -> 96)"),
-                           ("map05_41_70", "Group 4 (map05, 41 -> 70)")):
-        g = rows_by_case.get(case_id)
-        if not g:
-            continue
-        a, b = g["aca-ga"], g["ga-aca"]
-        both = a["best_pct"] == 0 and b["best_pct"] == 0
-        out.append(f"{group}: GA-ACA and ACA-GA both find the optimum: {verdict(both)} "
-                   f"(E_O {fmt(b['best_pct'])} and {fmt(a['best_pct'])}).")
-        out.append(f"{group}: ACA-GA is more robust than GA-ACA (lower E_R): {lower(a['robustness_pct'], b['robustness_pct'])} "
-                   f"(ACA-GA {fmt(a['robustness_pct'])} %, GA-ACA {fmt(b['robustness_pct'])} %).")
-        if case_id in ("map02", "map03", "map04"):
-            out.append(f"{group}: ACA-GA converges faster than GA-ACA (lower E_T): {lower(a['timing_pct'], b['timing_pct'])} "
-                       f"(ACA-GA {fmt(a['timing_pct'], 4)}, GA-ACA {fmt(b['timing_pct'], 4)}).")
-    return out
+def _verdict_lines(verdicts: Sequence[Verdict]) -> List[str]:
+    return [f"- {v.claim.text}: **{v.verdict}** ({v.detail})." for v in verdicts]
 
 
 def reproduce(out: Path, presets: Sequence[str] = ("thesis", "default"), runs: int = 100,
-              workers: Optional[int] = None, progress: bool = True, cases_file: Path = THESIS_CASES) -> Path:
+              workers: Optional[int] = None, progress: bool = True, cases_file: Path = THESIS_CASES,
+              robustness_runs: int = 100) -> Path:
     """Run every case of ``cases_file`` with all four algorithms under each preset and write the
-    report. Returns the path of ``report.md``."""
+    report; with the thesis preset among them, judge its conclusions again on the other
+    orientations of the maps and under each reading, with ``robustness_runs`` seeds (0: not).
+    Returns the path of ``report.md``."""
     out.mkdir(parents=True, exist_ok=True)
     cases = load_cases(cases_file)
     thesis = read_thesis_tables()
@@ -142,19 +119,29 @@ def reproduce(out: Path, presets: Sequence[str] = ("thesis", "default"), runs: i
     # Every table below is computed from the JSON Lines just written, not from memory.
     sections = []
     for preset in presets:
-        rows = index_rows(read_jsonl(out / f"runs_{preset}.jsonl"))
+        records = read_jsonl(out / f"runs_{preset}.jsonl")
+        rows = index_rows(records)
         write_table_csv(rows, out / f"indexes_{preset}.csv")
         (out / f"indexes_{preset}.md").write_text(index_markdown(rows) + "\n")
-        sections.append((preset, rows))
-    report = _report_text(cases, sections, figures, thesis, runs, elapsed)
+        sections.append((preset, rows, judge_all(records)))
+    columns: List[Tuple[str, List[Verdict]]] = []
+    if "thesis" in presets and robustness_runs > 0:
+        t1 = time.perf_counter()
+        columns = survival(cases, read_jsonl(out / "runs_thesis.jsonl"), robustness_runs, workers, progress)
+        elapsed += time.perf_counter() - t1
+        header, body = survival_table(columns)
+        with open(out / "robustness.csv", "w", newline="") as f:
+            csv.writer(f).writerows([header, *body])
+    report = _report_text(cases, sections, figures, thesis, runs, elapsed, columns, robustness_runs)
     path = out / "report.md"
     path.write_text(report)
     return path
 
 
-def _report_text(cases: Sequence[Case], sections: Sequence[Tuple[str, List[Dict[str, Any]]]],
+def _report_text(cases: Sequence[Case], sections: Sequence[Tuple[str, List[Dict[str, Any]], List[Verdict]]],
                  figures: Mapping[Tuple[str, str], List[Tuple[str, str]]],
-                 thesis: Mapping[Tuple[str, int, int, str], Mapping[str, str]], runs: int, elapsed: float) -> str:
+                 thesis: Mapping[Tuple[str, int, int, str], Mapping[str, str]], runs: int, elapsed: float,
+                 columns: Sequence[Tuple[str, Sequence[Verdict]]], robustness_runs: int) -> str:
     m = machine_info()
     lines = [
         "# acoga: the thesis's experiments reproduced",
@@ -169,18 +156,32 @@ def _report_text(cases: Sequence[Case], sections: Sequence[Tuple[str, List[Dict[
         "(the thesis's corner-cutting moves).",
         f"- Machine: {m['cpu']}, {m['cores']} cores, {m['system']}; Python {m['python']}; acoga {m['acoga']} "
         f"(commit {m['git_commit']}). All runs took {elapsed:.1f} s.",
-        f"- Convergence iteration: the first iteration from which the iteration-mean length stays within "
-        f"{100 * CONVERGENCE_TOL:g} % of its final value to the end, after smoothing by a moving average over the last {CONVERGENCE_WINDOW} iterations "
-        "(the thesis: \"when the mean path length tends to be stable\"). Timing index E_T = I_a T0 / I_max as "
-        "the thesis defines it, with T0 in seconds: our iterations take microseconds where the thesis's "
-        "MATLAB took milliseconds, so E_T compares algorithms within a table, not with the thesis.",
+        f"- Iterations are counted over the colony, as the thesis's figures count them (1 to 100): GA-ACA's "
+        "GA generations come first and are left out, and its whole-run count stands beside in brackets. "
+        "I_max is the colony's iterations.",
+        f"- *Stabilised at*: the first iteration from which the iteration-mean length stays within "
+        f"{100 * CONVERGENCE_TOL:g} % of its final value to the end, after smoothing by a moving average over the last "
+        f"{CONVERGENCE_WINDOW} iterations (the thesis's \"converged\": \"when the mean path length tends to be "
+        "stable\"). It says the mean stopped moving, not where: *converged to c\\* at* is the first iteration "
+        f"from which the smoothed mean stays within {100 * CONVERGENCE_TOL:g} % of c\\* itself (median over the "
+        "runs that did; their share beside), or never.",
+        "- Timing index E_T = I_a T0 / I_max as the thesis defines it, I_a the median iteration at which the "
+        "runs stabilised, T0 the mean CPU seconds per iteration (CPU time, unlike wall time, does not move "
+        "with the machine's other work): our iterations take microseconds where the thesis's MATLAB took "
+        "milliseconds, so E_T compares algorithms within a table, not with the thesis.",
         "- Success rate: share of runs whose best length is the exact optimum c* (A*). Arrival rate: share of "
         "ants (GA: individuals) that reached the goal, averaged over iterations.",
-        "- Cells of the comparison tables read *thesis / ours*; \"optimal found at\" and \"converged at\" "
+        "- Cells of the comparison tables read *thesis / ours*; \"optimal found at\" and \"stabilised at\" "
         "are our medians over the runs (found: over the runs that found c*).",
+        f"- Verdicts: each conclusion is judged with a {100 * LEVEL:g} % percentile bootstrap interval over the "
+        f"seeds ({RESAMPLES} resamples, each algorithm's runs resampled on their own): a difference of E_R or "
+        "E_T is *confirmed* when its interval lies wholly on the claimed side, *contradicted* when wholly on "
+        "the other, *inconclusive* when it holds 0; \"finds the optimum\" is confirmed when the interval "
+        "of the share of runs at c* lies above 0, contradicted when no run reached it (\"does not\": the "
+        "reverse).",
         "",
     ]
-    for preset, rows in sections:
+    for preset, rows, verdicts in sections:
         params = resolve_params(preset)
         lines += [f"## Preset `{preset}`", "",
                   "Parameters: " + ", ".join(f"`{k}={v}`" for k, v in params.items()) + ".", ""]
@@ -196,6 +197,27 @@ def _report_text(cases: Sequence[Case], sections: Sequence[Tuple[str, List[Dict[
         lines += ["### All indexes", "", index_markdown(rows), "",
                   f"Data: `runs_{preset}.jsonl` (one run a line), `indexes_{preset}.csv`.", "",
                   "### The thesis's conclusions against these runs", ""]
-        lines += [f"- {c}" for c in _claims(rows_by_case)]
-        lines.append("")
+        lines += _verdict_lines(verdicts)
+        n = {v: sum(x.verdict == v for x in verdicts) for v in ("confirmed", "contradicted", "inconclusive")}
+        lines += ["", f"Of {len(verdicts)} conclusions, {n['confirmed']} are confirmed, {n['contradicted']} "
+                      f"contradicted and {n['inconclusive']} inconclusive under this preset.", ""]
+    if columns:
+        lines += _survival_text(columns, robustness_runs)
     return "\n".join(lines)
+
+
+def _survival_text(columns: Sequence[Tuple[str, Sequence[Verdict]]], runs: int) -> List[str]:
+    header, body = survival_table(columns)
+    survivors = [row[0] for row in body if row[-1].startswith(f"{len(columns)} of")]
+    lines = ["## Which conclusions survive", "",
+             f"Each conclusion judged again under the `thesis` preset ({runs} seeds a case and algorithm) on "
+             "the seven other orientations of its map (rotations and mirrors, start and goal carried along) "
+             "and under each reading of what the thesis leaves open or likely misprints, one at a time. "
+             "✓ confirmed, ✗ contradicted, ? inconclusive (the same 95 % rule as above). A planner that "
+             "does not depend on the map's orientation gives the same verdicts on all eight up to noise.", "",
+             markdown_table(header, body), "", "The readings:", ""]
+    lines += [f"- `{name}`: {text}." for name, text, _ in READINGS]
+    lines += ["", f"{len(survivors)} of {len(body)} conclusions are confirmed in every column"
+              + (": " + "; ".join(survivors) + "." if survivors else "."), "",
+              "Data: `robustness.csv`.", ""]
+    return lines

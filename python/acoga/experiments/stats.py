@@ -64,14 +64,17 @@ def holm(p_values: Sequence[float], alpha: float) -> List[bool]:
     return reject
 
 
-def bootstrap_interval(samples: Sequence[Sequence[float]], statistic: Callable[..., float],
+def bootstrap_interval(samples: Sequence[Sequence[float]], statistic: Callable[..., np.ndarray],
                        level: float = 0.95, resamples: int = 2000, seed: int = 0) -> Tuple[float, float]:
-    """A percentile bootstrap interval for ``statistic(*samples)``: each sample (runs over
-    seeds) is resampled with replacement on its own, ``resamples`` times, from a fixed seed."""
+    """A percentile bootstrap interval: each sample (one value per run, over seeds) is resampled
+    with replacement on its own, ``resamples`` times from a fixed seed, and
+    ``statistic(*resampled)`` gets one (resamples x n) array per sample and returns one value per
+    resample (NaN values are left out of the interval)."""
     rng = np.random.default_rng(seed)
     arrays = [np.asarray(s, dtype=float) for s in samples]
-    values = np.empty(resamples)
-    for r in range(resamples):
-        values[r] = statistic(*(a[rng.integers(0, len(a), len(a))] for a in arrays))
+    values = np.asarray(statistic(*(a[rng.integers(0, len(a), (resamples, len(a)))] for a in arrays)), dtype=float)
+    values = values[~np.isnan(values)]
+    if values.size == 0:
+        return math.nan, math.nan
     lo, hi = np.quantile(values, [(1 - level) / 2, (1 + level) / 2])
     return float(lo), float(hi)

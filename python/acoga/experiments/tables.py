@@ -10,10 +10,13 @@ from typing import Any, Dict, Iterable, List, Mapping, Sequence, Tuple
 
 from . import indexes
 
+# Iteration counts are over the colony phase (indexes.run_measures); *_run over the whole run.
 TABLE_COLUMNS = ["preset", "case", "algorithm", "runs", "optimal_length", "best_length", "mean_length",
                  "worst_length", "std_length", "best_pct", "timing_pct", "robustness_pct", "success_rate",
                  "arrival_rate", "found_median", "found_q1", "found_q3", "convergence_median", "convergence_q1",
-                 "convergence_q3", "converged_rate", "seconds_per_iteration"]
+                 "convergence_q3", "converged_rate", "optimum_convergence_median", "optimum_convergence_q1",
+                 "optimum_convergence_q3", "converged_to_optimum_rate", "found_run_median",
+                 "convergence_run_median", "iterations", "iterations_run", "seconds_per_iteration"]
 
 GROUP_KEYS: Tuple[str, ...] = ("preset", "case", "algorithm")
 
@@ -34,18 +37,17 @@ def index_rows(records: Iterable[Mapping[str, Any]], by: Sequence[str] = GROUP_K
     rows = []
     for key, recs in group_records(records, by).items():
         s = indexes.summarize(recs)
-        rows.append({
-            **dict(zip(by, key)), "runs": s["runs"],
-            "optimal_length": s["optimal_length"], "best_length": s["best_length"],
-            "mean_length": s["mean_length"], "worst_length": s["worst_length"], "std_length": s["std_length"],
-            "best_pct": s["best_pct"], "timing_pct": s["timing_pct"], "robustness_pct": s["robustness_pct"],
-            "success_rate": s["success_rate"], "arrival_rate": s["arrival_rate"],
-            "found_median": s["optimum_found_iteration"]["median"],
-            "found_q1": s["optimum_found_iteration"]["q1"], "found_q3": s["optimum_found_iteration"]["q3"],
-            "convergence_median": s["convergence_iteration"]["median"],
-            "convergence_q1": s["convergence_iteration"]["q1"], "convergence_q3": s["convergence_iteration"]["q3"],
-            "converged_rate": s["converged_rate"], "seconds_per_iteration": s["seconds_per_iteration"],
-        })
+        row: Dict[str, Any] = {**dict(zip(by, key))}
+        row.update({k: s[k] for k in ("runs", "optimal_length", "best_length", "mean_length", "worst_length",
+                                      "std_length", "best_pct", "timing_pct", "robustness_pct", "success_rate",
+                                      "arrival_rate", "converged_rate", "converged_to_optimum_rate", "iterations",
+                                      "iterations_run", "seconds_per_iteration")})
+        for name, key in (("found", "optimum_found_iteration"), ("convergence", "convergence_iteration"),
+                          ("optimum_convergence", "optimum_convergence_iteration")):
+            row.update({f"{name}_{q}": s[key][q] for q in ("median", "q1", "q3")})
+        row["found_run_median"] = s["optimum_found_iteration_run"]["median"]
+        row["convergence_run_median"] = s["convergence_iteration_run"]["median"]
+        rows.append(row)
     return rows
 
 
@@ -79,7 +81,8 @@ def markdown_table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
 
 def index_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
     header = ["case", "algorithm", "runs", "c*", "best", "mean ± std", "worst", "E_O %", "E_T %", "E_R %",
-              "success %", "arrival %", "found (median [IQR])", "converged (median [IQR])"]
+              "success %", "arrival %", "found (median [IQR])", "stabilised (median [IQR])",
+              "converged to c* (median [IQR]; share)"]
     setting = has_setting(rows)
     if setting:
         header.insert(1, "setting")
@@ -89,11 +92,12 @@ def index_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
                      fmt(r["optimal_length"], 4),
                      fmt(r["best_length"], 4), f"{fmt(r['mean_length'], 4)} ± {fmt(r['std_length'], 4)}",
                      fmt(r["worst_length"], 4), r["best_pct"], fmt(r["timing_pct"], 4), r["robustness_pct"],
-                     fmt(r["success_rate"], 0), fmt(r["arrival_rate"], 1), _iqr(r, "found"), _iqr(r, "convergence")])
+                     fmt(r["success_rate"], 0), fmt(r["arrival_rate"], 1), _iqr(r, "found"), _iqr(r, "convergence"),
+                     f"{_iqr(r, 'optimum_convergence')}; {fmt(r['converged_to_optimum_rate'], 0)} %"])
     return markdown_table(header, body)
 
 
 def _iqr(r: Mapping[str, Any], key: str) -> str:
     if r[f"{key}_median"] is None:
-        return "–"
+        return "never"
     return f"{r[f'{key}_median']:.0f} [{r[f'{key}_q1']:.0f}, {r[f'{key}_q3']:.0f}]"
