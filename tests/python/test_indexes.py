@@ -89,3 +89,29 @@ def test_summarize_when_no_run_finds_a_path():
     assert s["timing_pct"] == pytest.approx(100 * 2 * 1.0 / 2 / 2)  # I_a = I_max when not converged
     with pytest.raises(ValueError):
         summarize([])
+
+
+def test_ga_aca_counts_over_its_colony_with_the_whole_run_beside():
+    # 3 GA generations, then 4 colony iterations: the colony itself reaches c* = 10 at its 2nd.
+    rec = {"optimal_length": 10.0, "length": 10.0, "seconds": 1.0, "cpu_seconds": 0.7, "ants": 10,
+           "ga_generations": 3,
+           "history": {"best": [12.0, 11.0, 11.0, 11.0, 10.0, 10.0, 10.0],
+                       "iteration_best": [12.0, 11.0, 11.0, 12.0, 10.0, 11.0, 10.0],
+                       "mean": [14.0, 13.0, 12.0, 12.0, 10.0, 10.0, 10.0],
+                       "arrived": [10] * 7, "phase": [0, 0, 0, 1, 1, 1, 1]}}
+    s = summarize([rec], window=1)
+    assert s["optimum_found_iteration"]["median"] == 2 and s["optimum_found_iteration_run"]["median"] == 5
+    assert s["convergence_iteration"]["median"] == 2 and s["convergence_iteration_run"]["median"] == 5
+    assert s["iterations"] == 4 and s["iterations_run"] == 7
+    assert s["optimum_convergence_iteration"]["median"] == 2 and s["converged_to_optimum_rate"] == 100
+    # E_T = I_a T0 / I_max over the colony, T0 from CPU time: 2 * (0.7 / 7) / 4.
+    assert s["timing_pct"] == pytest.approx(100 * 2 * 0.1 / 4)
+
+
+def test_a_run_that_stabilises_away_from_the_optimum_never_converges_to_it():
+    rec = {"optimal_length": 10.0, "length": 10.0, "seconds": 1.0, "ants": 10, "ga_generations": 0,
+           "history": {"best": [10.0] * 6, "iteration_best": [10.0] * 6, "mean": [20.0, 13.0, 13.0, 13.0, 13.0, 13.0],
+                       "arrived": [10] * 6, "phase": [1] * 6}}
+    s = summarize([rec], window=1)
+    assert s["convergence_iteration"]["median"] == 2  # the mean stopped moving at 13 ...
+    assert s["optimum_convergence_iteration"]["median"] is None and s["converged_to_optimum_rate"] == 0  # ... not at 10

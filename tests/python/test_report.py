@@ -42,7 +42,7 @@ def report(tmp_path_factory):
     blocks = text.split("[[case]]")
     small = out / "cases.toml"
     small.write_text("[[case]]".join([blocks[0], blocks[1], blocks[5]]).replace('map = "', f'map = "{THESIS_CASES.parent}/'))
-    return reproduce(out, presets=("thesis", "default"), runs=3, progress=False, cases_file=small)
+    return reproduce(out, presets=("thesis", "default"), runs=3, progress=False, cases_file=small, robustness_runs=3)
 
 
 def test_report_has_every_table_and_figure(report):
@@ -50,7 +50,13 @@ def test_report_has_every_table_and_figure(report):
     assert "### Table 2: map01" in text and "### Table 6: map05_6_96" in text
     assert "## Preset `thesis`" in text and "## Preset `default`" in text
     assert "The thesis's conclusions against these runs" in text
-    assert "confirmed" in text
+    assert "**confirmed**" in text or "**inconclusive**" in text or "**contradicted**" in text
+    assert "95 % interval" in text and "converged to c* at" in text
+    # Which conclusions survive: the original, 7 more orientations and 6 readings, a row per claim
+    # of the two cases (map01: 3, map05 6 -> 96: 2).
+    table = [line for line in text.split("## Which conclusions survive")[1].splitlines() if line.startswith("| Group")]
+    assert len(table) == 5 and all(line.count("|") == 1 + 1 + 14 + 1 for line in table)
+    assert (report.parent / "robustness.csv").read_text().count("\n") == 1 + 5
     figures = [line.split("](")[1].rstrip(")") for line in text.splitlines() if line.startswith("![")]
     assert len(figures) == 2 * 2 * 4
     for name in figures:

@@ -111,8 +111,9 @@ def run_measures(record: Mapping[str, Any], optimum: float, tol: float = CONVERG
     h = record["history"]
     start = colony_start(record)
     best, mean = floats(h["best"]), floats(h["mean"])
-    colony_best = np.fmin.accumulate(np.asarray(floats(h["iteration_best"])[start:], dtype=float)) \
-        if len(best) > start else np.array([])
+    # Records without the iteration-best column (older ones) count the best so far.
+    own = floats(h["iteration_best"])[start:] if "iteration_best" in h else best[start:]
+    colony_best = list(np.fmin.accumulate(np.asarray(own, dtype=float))) if own else []
     cpu = record.get("cpu_seconds")
     seconds = float(cpu) if cpu is not None and math.isfinite(float(cpu)) else float(record["seconds"])
     return {

@@ -181,6 +181,19 @@ def _report_text(cases: Sequence[Case], sections: Sequence[Tuple[str, List[Dict[
         "reverse).",
         "",
     ]
+    lines += ["## In short", ""]
+    for preset, _, verdicts in sections:
+        n = {v: sum(x.verdict == v for x in verdicts) for v in ("confirmed", "contradicted", "inconclusive")}
+        lines.append(f"- Preset `{preset}`: of the thesis's {len(verdicts)} conclusions, {n['confirmed']} are "
+                     f"confirmed, {n['contradicted']} contradicted and {n['inconclusive']} inconclusive.")
+    if columns:
+        _, body = survival_table(columns)
+        kept = sum(row[-1].startswith(f"{len(columns)} of") for row in body)
+        lost = sum(row[-1].startswith("0 of") for row in body)
+        lines.append(f"- Across the eight orientations of the maps and six readings of the thesis's gaps "
+                     f"(`thesis` preset): {kept} conclusions are confirmed in every one, {lost} in none "
+                     "(\"Which conclusions survive\", at the end).")
+    lines.append("")
     for preset, rows, verdicts in sections:
         params = resolve_params(preset)
         lines += [f"## Preset `{preset}`", "",

@@ -33,7 +33,7 @@ def _records(cases: Sequence[Case], runs: int, workers: Optional[int], bar: Any,
         grid, start, goal = transformed_problem(case.grid(), case.start, case.goal, symmetry)
         for algorithm in ALGORITHMS:
             for r in plan_many(grid, start, goal, algorithm, runs, workers=workers, diagonal=case.diagonal,
-                               preset="thesis", **params):
+                               preset="thesis", **params):  # type: ignore[arg-type]
                 out.append(run_record(case, r, "thesis"))
             bar.update(runs)
     return out

@@ -5,9 +5,11 @@ many comparisons, and bootstrap intervals over seeds. Fixed seeds make every res
 from __future__ import annotations
 
 import math
-from typing import Callable, List, Sequence, Tuple
+from typing import Callable, List, Sequence, Tuple, Union
 
 import numpy as np
+
+Values = Union[Sequence[float], np.ndarray]
 
 
 def normal_two_sided_p(z: float) -> float:
@@ -25,7 +27,7 @@ def two_proportion_z(successes_a: int, n_a: int, successes_b: int, n_b: int) -> 
     return z, normal_two_sided_p(z)
 
 
-def mann_whitney(a: Sequence[float], b: Sequence[float]) -> Tuple[float, float]:
+def mann_whitney(a: Values, b: Values) -> Tuple[float, float]:
     """(z, two-sided p) of the Mann-Whitney U test that ``a`` and ``b`` come from one
     distribution; infinite values (no path) rank last, ties take their mean rank."""
     x, y = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
@@ -64,7 +66,7 @@ def holm(p_values: Sequence[float], alpha: float) -> List[bool]:
     return reject
 
 
-def bootstrap_interval(samples: Sequence[Sequence[float]], statistic: Callable[..., np.ndarray],
+def bootstrap_interval(samples: Sequence[Values], statistic: Callable[..., np.ndarray],
                        level: float = 0.95, resamples: int = 2000, seed: int = 0) -> Tuple[float, float]:
     """A percentile bootstrap interval: each sample (one value per run, over seeds) is resampled
     with replacement on its own, ``resamples`` times from a fixed seed, and

@@ -42,9 +42,9 @@ def index_rows(records: Iterable[Mapping[str, Any]], by: Sequence[str] = GROUP_K
                                       "std_length", "best_pct", "timing_pct", "robustness_pct", "success_rate",
                                       "arrival_rate", "converged_rate", "converged_to_optimum_rate", "iterations",
                                       "iterations_run", "seconds_per_iteration")})
-        for name, key in (("found", "optimum_found_iteration"), ("convergence", "convergence_iteration"),
-                          ("optimum_convergence", "optimum_convergence_iteration")):
-            row.update({f"{name}_{q}": s[key][q] for q in ("median", "q1", "q3")})
+        for name, field in (("found", "optimum_found_iteration"), ("convergence", "convergence_iteration"),
+                            ("optimum_convergence", "optimum_convergence_iteration")):
+            row.update({f"{name}_{q}": s[field][q] for q in ("median", "q1", "q3")})
         row["found_run_median"] = s["optimum_found_iteration_run"]["median"]
         row["convergence_run_median"] = s["convergence_iteration_run"]["median"]
         rows.append(row)
