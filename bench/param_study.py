@@ -155,17 +155,35 @@ def final(out: Path, runs: int) -> None:
     write_rows(rows, out / "final.csv")
 
 
+def tables(out: Path) -> None:
+    """The Markdown tables of bench/param_study.md's "Tuning set" and "Held-out set" from final.csv."""
+    with open(out / "final.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    cells = {(r["set"], r["map"], r["rule"], r["preset"], r["algorithm"]):
+             f"{float(r['success_rate']):.0f}% / {float(r['mean_gap_pct']):.2f}%" for r in rows}
+    for label, title in (("tuning", "Tuning set"), ("held_out", "Held-out set")):
+        print(f"### {title}\n\n| map | rule | preset | GA success / gap | ACA | GA-ACA | ACA-GA |\n"
+              "|---|---|---|---|---|---|---|")
+        keys = dict.fromkeys((r["preset"], r["map"], r["rule"]) for r in rows if r["set"] == label)
+        for preset, name, rule in sorted(keys, key=lambda k: (k[0] != "default",)):
+            print(f"| {name} | {rule} | {preset} | "
+                  + " | ".join(cells[(label, name, rule, preset, a)] for a in acoga.ALGORITHMS) + " |")
+        print()
+
+
 def main(argv: List[str]) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["sweep", "final"])
+    p.add_argument("what", choices=["sweep", "final", "tables"])
     p.add_argument("--out", type=Path, default=REPO / "bench" / "study")
     p.add_argument("--runs", type=int, default=None, help="seeds per setting (sweep 20, final 100)")
     a = p.parse_args(argv)
     a.out.mkdir(parents=True, exist_ok=True)
     if a.what == "sweep":
         sweep(a.out, a.runs or 20)
-    else:
+    elif a.what == "final":
         final(a.out, a.runs or 100)
+    else:
+        tables(a.out)
     return 0
 
 
