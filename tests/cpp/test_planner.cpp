@@ -168,3 +168,48 @@ TEST(ThesisCases, BestOfTheColoniesReachesTheOptimum) {
     }
   }
 }
+
+TEST(Planner, AStallLimitEndsEachPhaseAfterThatManyIterationsWithoutABetterPath) {
+  const Grid g = io::read_map(test::repo_path("maps/map04.map"));
+  const Problem problem(g, 0, 99, DiagonalRule::always);
+  Params p = quick();
+  p.iterations = 400;
+  p.generations = 300;
+  p.stall = 7;
+  for (Algorithm a : all_algorithms) {
+    const RunResult r = plan(problem, a, p, 3);
+    EXPECT_EQ(r.stopped_by, StopReason::stall) << to_string(a);
+    const int rows = static_cast<int>(r.history.size());
+    // The last phase ended 7 iterations after its last improvement (or its start).
+    std::vector<int> improved;
+    for (int i = 0; i < rows; ++i)
+      if (i == 0 || r.history.best[static_cast<std::size_t>(i)] < r.history.best[static_cast<std::size_t>(i - 1)] - 1e-9)
+        improved.push_back(i);
+    const int phase_start = a == Algorithm::ga_aca ? r.ga_generations : 0;
+    int last = phase_start - 1;
+    for (int i : improved) last = std::max(last, i);
+    EXPECT_EQ(rows - 1 - last, 7) << to_string(a);
+    if (a == Algorithm::ga_aca) EXPECT_LT(r.ga_generations, 300);
+    EXPECT_LT(rows, 400 + 300);
+    // Bounded by iterations and a stall alone, the run is still a function of its seed.
+    EXPECT_EQ(plan(problem, a, p, 3).history, r.history);
+  }
+}
+
+TEST(Planner, ATimeLimitStopsARunBetweenIterations) {
+  const Grid g(64, 64);
+  const Problem problem(g, 0, g.size() - 1, DiagonalRule::always);
+  Params p = quick();
+  p.iterations = 10000000;
+  p.time_limit = 0.05;
+  for (Algorithm a : {Algorithm::aca, Algorithm::ga}) {
+    const RunResult r = plan(problem, a, p, 1);
+    EXPECT_EQ(r.stopped_by, StopReason::time_limit);
+    EXPECT_LT(r.history.size(), std::size_t(10000000));
+    EXPECT_EQ(r.status, Status::solved);
+    EXPECT_LT(r.seconds, 30.0);  // a bound, not a timing: the loop did stop
+  }
+  p.time_limit = 0;
+  p.iterations = 5;
+  EXPECT_EQ(plan(problem, Algorithm::aca, p, 1).stopped_by, StopReason::iterations);
+}

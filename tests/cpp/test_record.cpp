@@ -50,9 +50,9 @@ TEST(Record, FieldsInTheirOrderWithTheirTypes) {
     types += s.kind == ParamSpec::Kind::choice ? 's' : s.kind == ParamSpec::Kind::integer ? 'i' : 'd';
   }
   for (const char* name : {"status", "length", "optimal_length", "found_iteration", "iterations", "ga_generations",
-                           "ants", "ant_steps", "seconds", "cpu_seconds"})
+                           "ants", "ant_steps", "seconds", "cpu_seconds", "stopped_by"})
     expected.push_back(name);
-  types += "sddiiiiidd";
+  types += "sddiiiiidds";
   std::vector<std::string> names;
   std::string got_types;
   for (const Field& f : fields_of(RunResult{})) names.push_back(f.name), got_types += f.type;

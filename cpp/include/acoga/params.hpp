@@ -52,6 +52,8 @@ struct Params {
   Switch shortcut = Switch::on;
   LocalUpdate local_update = LocalUpdate::step;
   GaSeeding ga_seeding = GaSeeding::split;
+  double time_limit = 0;  // seconds; 0: none
+  int stall = 0;          // iterations without a better path; 0: none
 
   bool operator==(const Params& o) const;
 };
@@ -156,6 +158,11 @@ inline const std::vector<ParamSpec>& param_specs() {
       choice<&Params::ga_seeding>("ga_seeding", {"split", "each", ""},
                                   "GA-ACA's initial pheromone from the GA's k distinct final paths: split Q/L among "
                                   "them (Q/(kL) each) or lay Q/L on each"),
+      real<&Params::time_limit>("time_limit", 0, 1e9, false,
+                                "stop after this many seconds of wall time, at the end of an iteration; 0 = no "
+                                "limit (a run so bounded depends on the machine, not on its seed alone)"),
+      integer<&Params::stall>("stall", 0, 1e7,
+                              "stop after this many iterations of a phase without a shorter path; 0 = never"),
   };
   return specs;
 }

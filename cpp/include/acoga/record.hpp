@@ -16,7 +16,7 @@ namespace acoga {
 // Calls visit(name, value) for each field, in this order: seed, diagonal (the rule's name),
 // param_<name> for every parameter of the table, status, length, optimal_length,
 // found_iteration, iterations (history rows), ga_generations, ants, ant_steps, seconds,
-// cpu_seconds. `name` is a std::string_view valid for the call; `value` is a std::uint64_t (the
+// cpu_seconds, stopped_by. `name` is a std::string_view valid for the call; `value` is a std::uint64_t (the
 // seed), long long, double or std::string_view. Doubles may be infinite (length without a path,
 // optimal_length when unreachable) or NaN (cpu_seconds where not measured): the visitor decides
 // how to write those.
@@ -45,6 +45,7 @@ void visit_record(const RunResult& r, Visitor&& visit) {
   visit(string_view("ant_steps"), r.ant_steps);
   visit(string_view("seconds"), r.seconds);
   visit(string_view("cpu_seconds"), r.cpu_seconds);
+  visit(string_view("stopped_by"), to_string(r.stopped_by));
 }
 
 }  // namespace acoga

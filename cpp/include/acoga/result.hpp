@@ -31,6 +31,18 @@ inline constexpr std::string_view to_string(Status s) noexcept {
 // Which phase of a hybrid an iteration belongs to.
 enum class Phase : std::uint8_t { ga = 0, aca = 1 };
 
+// What ended a run's last phase: its iterations ran out, its time budget, or a stall.
+enum class StopReason : std::uint8_t { iterations, time_limit, stall };
+
+inline constexpr std::string_view to_string(StopReason s) noexcept {
+  switch (s) {
+    case StopReason::iterations: return "iterations";
+    case StopReason::time_limit: return "time_limit";
+    case StopReason::stall: return "stall";
+  }
+  return "?";
+}
+
 struct History {
   std::vector<double> best;            // best-so-far length (inf before anything arrived)
   std::vector<double> iteration_best;  // best length of this iteration (inf when none arrived)
@@ -63,6 +75,7 @@ struct RunResult {
   long long ant_steps = 0;  // steps the ants took over the run (moves, backtracks, drops); 0 for the GA
   double seconds = 0;       // wall time of the run
   double cpu_seconds = 0;   // CPU time of the thread that ran it (NaN where not available)
+  StopReason stopped_by = StopReason::iterations;
   std::uint64_t seed = 0;
   DiagonalRule rule = default_diagonal_rule;
   Params params;

@@ -39,9 +39,10 @@ struct AntColony {
     ops::Colony colony(problem, p.ants, p.max_steps);
     const ops::PheromoneUpdate update = ops::make_pheromone_update(p);
     Path best;
+    rec.begin_phase();
     std::visit(
         [&](const auto& u) {
-          for (int it = 0; it < p.iterations; ++it) {
+          for (int it = 0; it < p.iterations && !rec.budget_spent(); ++it) {
             ops::Construction c = colony.construct(
                 rule, tau, eta_beta, p.dead_end, rng, [&](const ops::StepMoves& step) { u.after_step(tau, step); });
             rec.count_steps(c.steps);
@@ -65,7 +66,7 @@ struct AntColony {
   void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result,
            ops::PheromoneArray* final_pheromone) const {
     ops::CompactPheromoneField tau(problem.grid().size(), ops::resolve_levels(problem, p));
-    Recorder rec(result);
+    Recorder rec(result, p);
     iterate(problem, p, rng, tau, rec);
     result.ants = p.ants;
     if (final_pheromone) *final_pheromone = tau.values();

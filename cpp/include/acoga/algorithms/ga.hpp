@@ -40,7 +40,8 @@ struct GeneticAlgorithm {
     std::vector<double> lengths, fit;
     std::vector<std::size_t> picks, uses;
     std::vector<Path> next;
-    for (int g = 0; g < generations; ++g) {
+    rec.begin_phase();
+    for (int g = 0; g < generations && !rec.budget_spent(); ++g) {
       lengths.resize(pop.size());
       fit.resize(pop.size());
       for (std::size_t i = 0; i < pop.size(); ++i) {
@@ -86,9 +87,9 @@ struct GeneticAlgorithm {
 
   // The GA has no pheromone: `final_pheromone` is left as it is (empty).
   void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, ops::PheromoneArray*) const {
-    Recorder rec(result);
+    Recorder rec(result, p);
     evolve(problem, p, p.iterations, Phase::ga, rng, rec);
-    result.ga_generations = p.iterations;
+    result.ga_generations = static_cast<int>(result.history.size());
     result.ants = p.population;
   }
 };

@@ -34,11 +34,11 @@ struct GaAca {
   void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result,
            ops::PheromoneArray* final_pheromone) const {
     const ops::PheromoneLevels levels = ops::resolve_levels(problem, p);
-    Recorder rec(result);
+    Recorder rec(result, p);
     std::vector<Path> population = ga.evolve(problem, p, p.generations, Phase::ga, rng, rec);
     ops::CompactPheromoneField tau(problem.grid().size(), levels);
     lay_pheromone(tau, problem, std::move(population), p.Q, p.ga_seeding);
-    result.ga_generations = p.generations;
+    result.ga_generations = static_cast<int>(result.history.size());  // fewer than asked when stopped early
     colony.iterate(problem, p, rng, tau, rec);
     result.ants = p.ants;
     if (final_pheromone) *final_pheromone = tau.values();
