@@ -24,6 +24,7 @@ enum class Reinforce : std::uint8_t { iteration_best, best_so_far };
 enum class Switch : std::uint8_t { off, on };
 enum class LocalUpdate : std::uint8_t { step, iteration };
 enum class GaSeeding : std::uint8_t { split, each };
+enum class TautOn : std::uint8_t { off, best, all };
 
 // Defaults are the library's documented choices (README, "Parameters"); the thesis preset
 // overrides the values the thesis prints.
@@ -52,6 +53,7 @@ struct Params {
   Switch shortcut = Switch::on;
   LocalUpdate local_update = LocalUpdate::step;
   GaSeeding ga_seeding = GaSeeding::split;
+  TautOn taut = TautOn::off;
   double time_limit = 0;  // seconds; 0: none
   int stall = 0;          // iterations without a better path; 0: none
 
@@ -158,6 +160,10 @@ inline const std::vector<ParamSpec>& param_specs() {
       choice<&Params::ga_seeding>("ga_seeding", {"split", "each", ""},
                                   "GA-ACA's initial pheromone from the GA's k distinct final paths: split Q/L among "
                                   "them (Q/(kL) each) or lay Q/L on each"),
+      choice<&Params::taut>("taut", {"off", "best", "all"},
+                            "string pulling (beyond the thesis): straight octile segments replace stretches of a "
+                            "path where every move is legal and the path gets shorter; on each iteration's best "
+                            "path, or on every ant's path and GA individual"),
       real<&Params::time_limit>("time_limit", 0, 1e9, false,
                                 "stop after this many seconds of wall time, at the end of an iteration; 0 = no "
                                 "limit (a run so bounded depends on the machine, not on its seed alone)"),

@@ -11,6 +11,7 @@
 #include "acoga/ops/pheromone.hpp"
 #include "acoga/ops/pheromone_update.hpp"
 #include "acoga/ops/shortcut.hpp"
+#include "acoga/ops/taut.hpp"
 #include "acoga/ops/transition.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
@@ -30,6 +31,7 @@ template <class Improve = NoImprovement>
 struct AntColony {
   Improve improve{};
   ops::Shortcut shortcut{};
+  ops::Taut taut{};
 
   // Runs p.iterations iterations on `tau`, recording each as a history row of the ACA phase.
   template <class Field>
@@ -46,10 +48,15 @@ struct AntColony {
             ops::Construction c = colony.construct(
                 rule, tau, eta_beta, p.dead_end, rng, [&](const ops::StepMoves& step) { u.after_step(tau, step); });
             rec.count_steps(c.steps);
-            if (p.shortcut == Switch::on) c = colony.refine(c, [&](Path& path) { return shortcut(problem, path); });
+            if (p.shortcut == Switch::on || p.taut == TautOn::all)
+              c = colony.refine(c, [&](Path& path) {
+                const bool cut = p.shortcut == Switch::on && shortcut(problem, path);
+                return (p.taut == TautOn::all && taut(problem, path)) || cut;
+              });
             double best_length = c.best_length;
             if (c.best >= 0) best = colony.ant(c.best).path;
             improve(problem, colony, c, best, best_length, rng);
+            if (p.taut == TautOn::best && c.best >= 0 && taut(problem, best)) best_length = path_length(problem.grid(), best);
             if (c.best >= 0) rec.offer(best, best_length);
             const bool any = !rec.best_path().empty();
             const ops::IterationPaths paths{colony,          c,

@@ -16,6 +16,7 @@
 #include "acoga/ops/population.hpp"
 #include "acoga/ops/selection.hpp"
 #include "acoga/ops/shortcut.hpp"
+#include "acoga/ops/taut.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
 #include "acoga/rng.hpp"
@@ -26,6 +27,7 @@ struct GeneticAlgorithm {
   ops::SinglePointCrossover crossover;
   ops::Mutation mutation;
   ops::Shortcut shortcut;
+  ops::Taut taut;
 
   // Evolves `population` for `generations` generations, recording each as one history row of
   // phase `phase`. Returns the final population.
@@ -70,6 +72,7 @@ struct GeneticAlgorithm {
         if (rng.chance(p.mutation_rate))
           if (auto mutant = mutation(problem, next[i], rng)) next[i] = std::move(*mutant);
         if (cut) shortcut(problem, next[i]);
+        if (p.taut == TautOn::all) taut(problem, next[i]);
       }
       pop.swap(next);
       double best = std::numeric_limits<double>::infinity(), total = 0;
@@ -78,6 +81,11 @@ struct GeneticAlgorithm {
         const double len = path_length(grid, pop[i]);
         total += len;
         if (len < best) best = len, best_i = i;
+      }
+      if (p.taut == TautOn::best && taut(problem, pop[best_i])) {
+        const double pulled = path_length(grid, pop[best_i]);
+        total -= best - pulled;
+        best = pulled;
       }
       rec.offer(pop[best_i], best);
       rec.end_iteration(best, total / double(pop.size()), static_cast<int>(pop.size()), phase);
