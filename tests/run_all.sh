@@ -2,7 +2,9 @@
 # Sets up and runs every test: installs what they need (GoogleTest, clang and its runtime from
 # Debian when missing, Eigen and the package with its test and dask extras from PyPI), builds and runs
 # the C++ suite under ctest, again built with AddressSanitizer and UndefinedBehaviorSanitizer,
-# runs the parser fuzz target for a short while, then runs the Python suite under pytest. The
+# again built with ThreadSanitizer (with the extension, under Python threads), runs the parser fuzz
+# target for a short while, then runs the Python suite under pytest (the Python loaders' fuzz targets
+# and a short soak of a failing Dask cluster among it). The
 # README's test command; CI runs it too. FUZZ_SECONDS (default 45) sets the fuzz run's length.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,7 +26,7 @@ if [ ${#apt_packages[@]} -gt 0 ]; then
 fi
 
 echo "== installing acoga and its test dependencies"
-"$PY" -m pip install -q cmeel-eigen
+"$PY" -m pip install -q cmeel-eigen pybind11
 "$PY" -m pip install -q ".[test,dask]"
 
 echo "== building the C++ tests and acoga-bench"
@@ -44,6 +46,33 @@ cmake --build build/asan -j 2 --target acoga_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j 2
+
+echo "== C++ tests and the extension built with ThreadSanitizer (build/tsan)"
+cmake -S . -B build/tsan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACOGA_TSAN=ON -DACOGA_PYTHON_MODULE=ON \
+  -Dpybind11_DIR="$("$PY" -m pybind11 --cmakedir)" -DPython3_EXECUTABLE="$(command -v "$PY")" >/dev/null
+cmake --build build/tsan -j 2 --target acoga_tests _core tsan_canary
+export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1  # any report fails the test or script
+# Three single-threaded tests that take minutes under TSan are left out; the threaded path of the
+# one of them that uses plan_many is what the Concurrency tests exercise.
+ctest --test-dir build/tsan --output-on-failure -j 2 \
+  -E '^(ThesisCases\.|DistanceMatrix\.MatchesDefinition|AStarMovingAI\.Maze512$)'
+# The same package with the TSan-built extension, in a normal CPython with libtsan preloaded.
+rm -rf build/tsan/python && mkdir -p build/tsan/python && cp -r python/acoga build/tsan/python/
+cp build/tsan/tests/tsan/_core.*.so build/tsan/python/acoga/ && cp build/tsan/tests/tsan/tsan_canary.*.so build/tsan/python/
+tsan_python() {
+  LD_PRELOAD="$(g++ -print-file-name=libtsan.so)" PYTHONPATH="$PWD/build/tsan/python" "$PY" tests/tsan/plan_many_threads.py "$@"
+}
+tsan_python
+# Silence proves something only if a race would be seen: a deliberate one must be reported.
+must_report_race() {
+  if "$@" >build/tsan/canary.log 2>&1 || ! grep -q "ThreadSanitizer: data race" build/tsan/canary.log; then
+    cat build/tsan/canary.log; echo "ThreadSanitizer did not report the canary's race: $*" >&2; exit 1
+  fi
+}
+must_report_race build/tsan/tests/cpp/acoga_tests --gtest_also_run_disabled_tests --gtest_filter='*TsanCanary*'
+must_report_race tsan_python --canary
+unset TSAN_OPTIONS
+echo "TSan: no report from the C++ tests or the extension; both canaries reported"
 
 echo "== fuzzing the .map / .scen parsers for ${FUZZ_SECONDS:-45} s (build/fuzz, clang + libFuzzer)"
 cmake -S . -B build/fuzz "${generator[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
