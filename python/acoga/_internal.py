@@ -3,9 +3,12 @@ numbers, TOML files and progress bars. Nothing here is public API."""
 
 from __future__ import annotations
 
+import errno
 import math
 import operator
 import os
+import reprlib
+import stat
 import tomllib
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Union
@@ -54,13 +57,48 @@ def floats(values: Sequence[Optional[float]]) -> List[float]:
     return [math.nan if v is None else float(v) for v in values]
 
 
+def path_kind(path: Path) -> str:
+    """``"file"``, ``"dir"``, ``"other"`` (a device, a pipe ...) or ``"missing"``. A name the
+    system refuses outright (longer than NAME_MAX, say: fuzzing found it) is a ValueError
+    naming it, not an OSError from deep inside a loader; a NUL byte reads as missing."""
+    try:
+        mode = path.stat().st_mode
+    except ValueError:  # an embedded NUL byte: no file can have that name
+        return "missing"
+    except OSError as e:
+        if e.errno in (errno.ENOENT, errno.ENOTDIR):
+            return "missing"
+        raise ValueError(f"{path}: cannot open: {e.strerror or e}") from None
+    return "file" if stat.S_ISREG(mode) else "dir" if stat.S_ISDIR(mode) else "other"
+
+
+_SHOWN = reprlib.Repr()
+_SHOWN.maxstring = _SHOWN.maxother = 80
+_SHOWN.maxlevel = 2
+_SHOWN.maxlist = _SHOWN.maxtuple = _SHOWN.maxdict = _SHOWN.maxset = 4
+
+
+def shown(value: Any) -> str:
+    """A value's repr for an error message, bounded: a yaml of aliases (a billion laughs) can
+    hold a list whose full repr is gigabytes, which fuzzing found ``{value!r}`` spelling out."""
+    return _SHOWN.repr(value)
+
+
 def read_toml(path: PathLike) -> Dict[str, Any]:
     """A TOML file as a dict; a missing file or a syntax error is an error naming the file."""
     p = Path(path)
     try:
-        return tomllib.loads(p.read_text())
+        data = p.read_bytes()
     except FileNotFoundError:
         raise FileNotFoundError(f"no such file: {p}") from None
+    try:
+        # TOML is UTF-8 whatever the locale says.
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = data[: e.start].count(b"\n") + 1
+        raise ValueError(f"{p}:{line}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+    try:
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise ValueError(f"{p}: {e}") from None
 

@@ -10,6 +10,7 @@ what the key names (``plan_many`` guarantees it), the key is all that resume nee
 from __future__ import annotations
 
 import itertools
+import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,6 +24,12 @@ from ..planning import ALGORITHMS, PRESETS, ParamValue, resolve_params
 from .experiment import Case
 
 RunKey = Tuple[str, str, str, int]  # case id, algorithm, setting name, seed
+
+# The most runs (cases x algorithms x settings x seeds) one campaign may hold. Every run's key is
+# held in memory, and a resumed campaign reads every finished record back; past this a hostile or
+# mistyped file (seeds = 3000000000) would exhaust memory before anything runs, which fuzzing
+# found. Split a larger study into campaigns of their own --out.
+MAX_CAMPAIGN_RUNS = 1_000_000
 
 TOP_KEYS = {"name", "description", "algorithms", "preset", "seeds", "chunk", "params", "setting", "grid",
             "case", "scen"}
@@ -118,9 +125,14 @@ def load_campaign(path: PathLike) -> Campaign:
     chunk = doc.get("chunk", 10)
     if isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1:
         raise w.error("chunk", f"expected a whole number of seeds per task, at least 1, got {chunk!r}")
+    seeds = _seeds(w, doc.get("seeds", 100))
+    runs = len(cases) * len(algorithms) * len(settings) * len(seeds)
+    if runs > MAX_CAMPAIGN_RUNS:
+        raise w.error("", f"{len(cases)} cases x {len(algorithms)} algorithms x {len(settings)} settings x "
+                          f"{len(seeds)} seeds = {runs} runs, more than the limit of {MAX_CAMPAIGN_RUNS} a campaign")
     return Campaign(path=p, name=str(doc.get("name", p.stem)), description=str(doc.get("description", "")),
                     cases=tuple(cases), algorithms=tuple(algorithms), settings=tuple(settings),
-                    seeds=_seeds(w, doc.get("seeds", 100)), chunk=chunk, grids=grids)
+                    seeds=seeds, chunk=chunk, grids=grids)
 
 
 def _no_unknown(w: _Where, where: str, table: Mapping[str, Any], known: Set[str]) -> None:
@@ -157,9 +169,9 @@ def _seeds(w: _Where, value: Any) -> Tuple[int, ...]:
         first, count = value.get("first", 0), value.get("count")
         if not all(isinstance(v, int) and not isinstance(v, bool) for v in (first, count)):
             raise w.error("seeds", "expected {first = N, count = M} with whole numbers")
-        seeds = list(range(first, first + count))
+        seeds = list(range(first, first + _seed_count(w, count)))
     elif isinstance(value, int) and not isinstance(value, bool):
-        seeds = list(range(value))
+        seeds = list(range(_seed_count(w, value)))
     elif isinstance(value, list) and all(isinstance(v, int) and not isinstance(v, bool) for v in value):
         seeds = list(value)
     else:
@@ -171,6 +183,12 @@ def _seeds(w: _Where, value: Any) -> Tuple[int, ...]:
     if not all(0 <= s < 2**64 for s in seeds):
         raise w.error("seeds", "seeds must lie in [0, 2**64)")
     return tuple(seeds)
+
+
+def _seed_count(w: _Where, count: Any) -> int:
+    if count > MAX_CAMPAIGN_RUNS:  # before the list of them is made
+        raise w.error("seeds", f"{count} seeds is more than the limit of {MAX_CAMPAIGN_RUNS} runs a campaign")
+    return count
 
 
 def _checked_setting(w: _Where, where: str, name: str, preset: str, params: Dict[str, Any]) -> Setting:
@@ -202,6 +220,9 @@ def _settings(w: _Where, doc: Mapping[str, Any], preset: str) -> List[Setting]:
         for n, v in zip(names, values):
             if not v:
                 raise w.error(f"grid.{n}", "no values")
+        if math.prod(len(v) for v in values) > MAX_CAMPAIGN_RUNS:  # before they are expanded
+            raise w.error("grid", f"{' x '.join(str(len(v)) for v in values)} settings is more than the limit "
+                                  f"of {MAX_CAMPAIGN_RUNS} runs a campaign")
         for combo in itertools.product(*values):
             name = ",".join(f"{n}={v}" for n, v in zip(names, combo))
             settings.append(_checked_setting(w, f"grid ({name})", name, preset, {**common, **dict(zip(names, combo))}))
@@ -228,20 +249,23 @@ def _rule(w: _Where, where: str, table: Mapping[str, Any], default: str) -> str:
     return str(rule)
 
 
-def _near(base: Path, name: str) -> Path:
+def _near(w: _Where, where: str, base: Path, name: Any) -> Path:
     """A path named relative to the campaign file, without the ``..`` (records show it)."""
+    if not isinstance(name, str) or not name:
+        raise w.error(where, f"expected a file name, got {name!r}")
     return Path(os.path.normpath(base / name))
 
 
 def _grid(w: _Where, where: str, path: Path, cache: Dict[Path, Grid]) -> Grid:
-    key = path.resolve()
-    if key not in cache:
-        try:
+    try:
+        key = path.resolve()
+        if key not in cache:
             cache[key] = Grid.from_file(path)
-        except FileNotFoundError:
-            raise w.error(f"{where}.map", f"no such file: {path}") from None
-        except ValueError as e:
-            raise w.error(f"{where}.map", str(e)) from None
+    except FileNotFoundError:
+        raise w.error(f"{where}.map", f"no such file: {path}") from None
+    except (ValueError, OSError) as e:  # OSError: resolve() meeting a name the system refuses
+        message = str(e) if str(e).startswith(str(path)) else f"{path}: {e}"
+        raise w.error(f"{where}.map", message) from None
     return cache[key]
 
 
@@ -272,7 +296,7 @@ def _cases(w: _Where, doc: Mapping[str, Any]) -> Tuple[List[Case], Dict[str, Gri
         for k in ("id", "map", "start", "goal"):
             if k not in t:
                 raise w.error(where, f"has no {k!r}")
-        map_path = _near(base, t["map"])
+        map_path = _near(w, f"{where}.map", base, t["map"])
         grid = _grid(w, where, map_path, cache)
         case = Case(id=str(t["id"]), map=map_path, start=_cell(w, f"{where}.start", grid, t["start"]),
                     goal=_cell(w, f"{where}.goal", grid, t["goal"]),
@@ -299,7 +323,7 @@ def _scen_cases(w: _Where, where: str, t: Mapping[str, Any], base: Path,
     _no_unknown(w, where, t, SCEN_KEYS)
     if "scen" not in t:
         raise w.error(where, "has no 'scen'")
-    scen_path = _near(base, t["scen"])
+    scen_path = _near(w, f"{where}.scen", base, t["scen"])
     try:
         scenarios = read_scenarios(scen_path)
     except FileNotFoundError:
@@ -319,7 +343,7 @@ def _scen_cases(w: _Where, where: str, t: Mapping[str, Any], base: Path,
     prefix = str(t.get("id", scen_path.name.split(".")[0]))
     rule = _rule(w, where, t, "only_when_no_obstacle")  # Moving AI's optima forbid corner cutting
     for n, s in numbered:
-        map_path = _near(base, t["map"]) if "map" in t else scen_path.parent / Path(s.map).name
+        map_path = _near(w, f"{where}.map", base, t["map"]) if "map" in t else scen_path.parent / Path(s.map).name
         grid = _grid(w, where, map_path, cache)
         if (grid.width, grid.height) != (s.map_width, s.map_height):
             raise w.error(where, f"scenario {n} is for a {s.map_width} x {s.map_height} map, "

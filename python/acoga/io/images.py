@@ -39,12 +39,17 @@ class Raster(NamedTuple):
         return int(self.samples.shape[1])
 
 
+class _OurError(ValueError):
+    """A message of ours, naming the file: read_with_pillow passes it on as it is, while it
+    wraps every other error from inside Pillow."""
+
+
 def check_image_size(path: Path, width: int, height: int) -> None:
     """Refuse an image whose pixels could not become a grid, before reading them."""
     if width <= 0 or height <= 0:
-        raise ValueError(f"{path}: image size must be positive, got {width} x {height}")
+        raise _OurError(f"{path}: image size must be positive, got {width} x {height}")
     if width * height > _core.MAX_GRID_CELLS:
-        raise ValueError(
+        raise _OurError(
             f"{path}: image of {width} x {height} pixels is larger than the limit of "
             f"{_core.MAX_GRID_CELLS} cells"
         )
@@ -146,13 +151,17 @@ def read_with_pillow(path: Path) -> Raster:
                 check_image_size(path, im.width, im.height)
                 im.load()
                 return _raster_of(im, path)
-    except ValueError:
+    except _OurError:
         raise
-    except (OSError, SyntaxError, EOFError, Image.DecompressionBombError,
-            Image.DecompressionBombWarning) as e:
+    except MemoryError:
+        raise
+    except Exception as e:
         # Pillow reports a truncated or corrupt file as OSError ("image file is truncated",
-        # "broken data stream", ...), a bad header as SyntaxError or UnidentifiedImageError.
-        raise ValueError(f"{path}: cannot read image: {e}") from None
+        # "broken data stream", ...), a bad header as SyntaxError or UnidentifiedImageError,
+        # and its plugins let ValueError, TypeError, struct.error ... out of their parsers
+        # (fuzzing found a netpbm header's "invalid literal for int()").
+        raise ValueError(f"{path}: cannot read image: {type(e).__name__}: {e}") from None
+
 
 
 def _check_png_header(path: Path) -> None:
@@ -186,9 +195,9 @@ def _raster_of(im: "PILImage", path: Path) -> Raster:
         # 16-bit grey (Pillow opens 16-bit PNGs as "I;16" or "I").
         a = np.asarray(im).astype(np.int64)
         if a.size and (a.min() < 0 or a.max() > 65535):
-            raise ValueError(f"{path}: grey values outside 0..65535 in a {mode} image")
+            raise _OurError(f"{path}: grey values outside 0..65535 in a {mode} image")
         return Raster(a.astype(np.uint16)[:, :, None], 65535, False)
-    raise ValueError(f"{path}: image mode {mode!r} is not supported (grey, RGB, with or without alpha)")
+    raise _OurError(f"{path}: image mode {mode!r} is not supported (grey, RGB, with or without alpha)")
 
 
 def read_image(path: Path) -> Raster:

@@ -40,6 +40,7 @@ from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
 
+from .._internal import path_kind, shown
 from .images import Raster
 
 MODES = ("trinary", "scale", "raw")
@@ -95,9 +96,11 @@ def _yaml_lines(text: str, path: Path) -> Dict[str, int]:
         raise ValueError(f"{path}:{node.start_mark.line + 1}: expected a mapping of map_server fields")
     lines: Dict[str, int] = {}
     for key, _value in node.value:
+        if not isinstance(key, yaml.ScalarNode):  # "? [a, b] : 1": no field is named by a list
+            raise ValueError(f"{path}:{key.start_mark.line + 1}: a field name must be plain text")
         k = str(key.value)
         if k in lines:
-            raise ValueError(f"{path}:{key.start_mark.line + 1}: {k!r} given twice")
+            raise ValueError(f"{path}:{key.start_mark.line + 1}: {shown(k)} given twice")
         lines[k] = key.start_mark.line + 1
     return lines
 
@@ -136,28 +139,28 @@ def read_yaml(path: Path) -> MapServerParams:
 
     def number(key: str, value: Any) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ValueError(f"{where(key)}{key} {value!r} is not a number")
+            raise ValueError(f"{where(key)}{key} {shown(value)} is not a number")
         v = float(value)
         if not math.isfinite(v):
-            raise ValueError(f"{where(key)}{key} {value!r} is not a finite number")
+            raise ValueError(f"{where(key)}{key} {shown(value)} is not a finite number")
         return v
 
     image = need("image")
     if not isinstance(image, str) or not image.strip():
-        raise ValueError(f"{where('image')}image {image!r} is not a file name")
+        raise ValueError(f"{where('image')}image {shown(image)} is not a file name")
     resolution = number("resolution", need("resolution"))
     if resolution <= 0:
         raise ValueError(f"{where('resolution')}resolution {resolution:g} must be positive (metres per pixel)")
     origin_value = need("origin")
     if not isinstance(origin_value, list) or len(origin_value) != 3:
-        raise ValueError(f"{where('origin')}origin {origin_value!r} is not [x, y, yaw]")
+        raise ValueError(f"{where('origin')}origin {shown(origin_value)} is not [x, y, yaw]")
     ox, oy, yaw = (number("origin", v) for v in origin_value)
     negate_value = need("negate")
     if negate_value not in (0, 1) or isinstance(negate_value, float):
-        raise ValueError(f"{where('negate')}negate {negate_value!r} is not 0 or 1")
+        raise ValueError(f"{where('negate')}negate {shown(negate_value)} is not 0 or 1")
     mode = doc.get("mode", "trinary")
     if not isinstance(mode, str) or mode not in MODES:
-        raise ValueError(f"{where('mode')}mode {mode!r} is not one of {', '.join(MODES)}")
+        raise ValueError(f"{where('mode')}mode {shown(mode)} is not one of {', '.join(MODES)}")
     thresholds = {}
     for key in ("occupied_thresh", "free_thresh"):
         v = number(key, need(key))
@@ -180,8 +183,12 @@ def _image_path(yaml_path: Path, image: str, where: str) -> Path:
     p = Path(image)
     if not p.is_absolute():
         p = yaml_path.parent / p
-    if not p.is_file():
-        raise FileNotFoundError(f"{where}image {image!r} not found (looked for {p})")
+    try:
+        kind = path_kind(p)
+    except ValueError as e:
+        raise ValueError(f"{where}image {e}") from None
+    if kind != "file":
+        raise FileNotFoundError(f"{where}image {shown(image)} not found (looked for {p})")
     return p
 
 
