@@ -5,6 +5,7 @@ campaign stopped in any way resumes with the same call. Dask is imported only wh
 
 from __future__ import annotations
 
+import asyncio
 import concurrent.futures
 import os
 import sys
@@ -153,16 +154,30 @@ def _run_dask(campaign: Campaign, tasks: Sequence[Task], address: str, consume: 
         pending = as_completed(futures, with_results=True, loop=client.loop)
         del futures  # as_completed holds each future until it is done; then its result can go
         try:
-            for future, records in pending:
-                if future.status != "finished":  # cancelled: the scheduler is gone (records is its error)
-                    why = " ".join(str(records).split())  # one line: Dask's message has several
-                    raise RuntimeError(f"lost the Dask cluster {address} ({type(records).__name__}: {why}); "
-                                       "the runs written so far are kept: the same command resumes")
-                consume(records)
-        except KilledWorker as e:
-            raise RuntimeError(f"a task killed a Dask worker each time it ran and was given up ({e})") from None
+            for _future, outcome in pending:
+                consume(task_records(outcome, address, KilledWorker))
         finally:
             client.cancel(list(pending.futures) + list(grids.values()))
+
+
+def task_records(outcome: Any, address: str, killed_worker: type) -> List[Dict[str, Any]]:
+    """The records of a finished task, from what ``as_completed(with_results=True)`` gave. Judged
+    by the outcome, not by ``future.status``: a worker lost after its result was gathered sends
+    the future back to pending, though the result in hand is good (the soak test,
+    bench/soak_campaign.py, found campaigns stopped that way as "lost the cluster")."""
+    if isinstance(outcome, list):
+        return outcome
+    # An erred task comes as (type, exception, traceback); a cancelled one (the scheduler is
+    # gone) as its CancelledError.
+    error = outcome[1] if isinstance(outcome, tuple) and len(outcome) == 3 else outcome
+    if isinstance(error, killed_worker):
+        raise RuntimeError(f"a task killed a Dask worker each time it ran and was given up ({error})")
+    if isinstance(error, BaseException) and not isinstance(error, (asyncio.CancelledError,
+                                                                   concurrent.futures.CancelledError)):
+        raise error
+    why = " ".join(str(error).split())  # one line: Dask's message has several
+    raise RuntimeError(f"lost the Dask cluster {address} ({type(error).__name__}: {why}); "
+                       "the runs written so far are kept: the same command resumes")
 
 
 def _check_workers(client: Any, address: str) -> None:
