@@ -36,19 +36,13 @@ double peak_rss_mb() {
   return double(u.ru_maxrss) / 1024.0;  // kilobytes on Linux
 }
 
-// Refuses a run that could not fit in memory, rather than have the system kill it: the
-// pheromone field (floats), the heuristic, the ants' tabu bits and their walks per run in flight.
+// Refuses a run that could not fit in memory (acoga/memory.hpp), rather than have the system kill it.
 void check_memory(const Grid& grid, const Params& p, long long runs_in_flight) {
-  const double cells = grid.size();
-  const double per_run = cells * (8 * 4 + 8) + double(std::max(p.ants, p.population)) * (cells / 8 + 4 * cells / 16);
-  const double need = per_run * double(runs_in_flight);
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-  if (pages <= 0 || page <= 0) return;
-  const double have = double(pages) * double(page);
-  if (need > 0.8 * have)
-    fail("this would need about " + detail::format_number(need / 1e9) + " GB for " + std::to_string(runs_in_flight) +
-         " runs at once on a " + std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
-         " map; the machine has " + detail::format_number(have / 1e9) + " GB (use fewer ants or --threads)");
+  try {
+    require_memory(grid, p, runs_in_flight);
+  } catch (const InvalidArgument& e) {
+    fail(e.what());
+  }
 }
 
 struct Summary {

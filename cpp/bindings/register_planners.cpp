@@ -6,13 +6,16 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <algorithm>
 #include <string>
+#include <thread>
 #include <string_view>
 #include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
 
+#include "acoga/memory.hpp"
 #include "acoga/planner.hpp"
 #include "acoga/record.hpp"
 #include "numpy_helpers.hpp"
@@ -173,6 +176,7 @@ void register_planners(py::module_& m) {
         const Query q = query(g, start, goal, diagonal);
         const Algorithm a = parse_algorithm(algorithm);
         const Params p = params_from(preset_name, overrides);
+        require_memory(q.grid, p, 1);
         py::gil_scoped_release release;
         const Problem problem(q.grid, q.start, q.goal, q.rule);
         return plan_with(problem, a, p, seed, PlanOptions{keep_pheromone});
@@ -188,6 +192,8 @@ void register_planners(py::module_& m) {
         const Query q = query(g, start, goal, diagonal);
         const Algorithm a = parse_algorithm(algorithm);
         const Params p = params_from(preset_name, overrides);
+        const long long threads = workers > 0 ? workers : std::max(1u, std::thread::hardware_concurrency());
+        require_memory(q.grid, p, std::min<long long>(threads, std::max<long long>(1, static_cast<long long>(seeds.size()))));
         py::gil_scoped_release release;
         const Problem problem(q.grid, q.start, q.goal, q.rule);
         return plan_many(problem, a, p, seeds, workers, PlanOptions{keep_pheromone});

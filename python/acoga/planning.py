@@ -207,6 +207,11 @@ def plan(
     return Result(core, algorithm, start, goal)
 
 
+# Every result of a plan_many call is held at once (its path and history): more runs than this
+# are a loop over calls, or a campaign.
+MAX_PLAN_MANY_RUNS = 1_000_000
+
+
 def plan_many(
     grid: Grid,
     start: int,
@@ -224,9 +229,14 @@ def plan_many(
     threads (default: every core) with the GIL released. Results come in seed order and each is
     the same as ``plan`` with that seed gives, whatever the number of workers."""
     if isinstance(seeds, numbers.Integral):
-        seed_list = list(range(int(seeds)))
+        n = int(seeds)
+        if not 0 <= n <= MAX_PLAN_MANY_RUNS:  # before the list of them is made
+            raise ValueError(f"seeds={n}: a count of runs from 0 to {MAX_PLAN_MANY_RUNS}")
+        seed_list = list(range(n))
     else:
         seed_list = [_check_seed(s) for s in seeds]  # type: ignore[union-attr]
+        if len(seed_list) > MAX_PLAN_MANY_RUNS:
+            raise ValueError(f"{len(seed_list)} seeds: plan_many runs at most {MAX_PLAN_MANY_RUNS} at once")
     if workers is None:
         workers = os.cpu_count() or 1
     workers = as_int(workers, "workers")

@@ -8,6 +8,7 @@
 #include "acoga/error.hpp"
 #include "acoga/grid.hpp"
 #include "acoga/io/movingai.hpp"
+#include "acoga/memory.hpp"
 #include "acoga/moves.hpp"
 #include "acoga/path.hpp"
 #include "acoga/problem.hpp"

@@ -1,0 +1,44 @@
+// What a run needs in memory, known before it starts, so that a run too large for the machine
+// is refused with a message naming the map and the parameters, instead of ending in
+// std::bad_alloc half-way or in the kernel's OOM killer. acoga-bench and the Python bindings
+// both check it.
+#pragma once
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <string>
+
+#include "acoga/detail/text.hpp"
+#include "acoga/error.hpp"
+#include "acoga/grid.hpp"
+#include "acoga/params.hpp"
+
+namespace acoga {
+
+// Bytes one run needs, roughly: per cell the pheromone field (8 floats), the distances to the
+// goal and the A* arrays; per ant (or GA individual) and cell its tabu bits and a share of its
+// walk. bench/memory_by_map_size.py measures 59 bytes a cell for 40 ants (this says 55).
+inline double run_bytes(const Grid& grid, const Params& p) noexcept {
+  const double cells = grid.size();
+  return cells * (8 * 4 + 8) + double(std::max(p.ants, p.population)) * (cells / 8 + 4 * cells / 16);
+}
+
+inline double physical_memory_bytes() noexcept {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? double(pages) * double(page) : 0.0;
+}
+
+// Refuses `runs_in_flight` runs at once when they would need more than 80 % of the machine's memory.
+inline void require_memory(const Grid& grid, const Params& p, long long runs_in_flight) {
+  const double need = run_bytes(grid, p) * double(std::max(1LL, runs_in_flight));
+  const double have = physical_memory_bytes();
+  if (have > 0 && need > 0.8 * have)
+    throw InvalidArgument("this would need about " + detail::format_number(need / 1e9) + " GB for " +
+                          std::to_string(runs_in_flight) + " run" + (runs_in_flight == 1 ? "" : "s") + " at once on a " +
+                          std::to_string(grid.width()) + " x " + std::to_string(grid.height()) + " map with " +
+                          std::to_string(std::max(p.ants, p.population)) + " ants (or individuals); the machine has " +
+                          detail::format_number(have / 1e9) + " GB (fewer ants, a smaller population or fewer threads may fit)");
+}
+
+}  // namespace acoga
