@@ -72,9 +72,14 @@ class Track:
     samples: List[tuple] = field(default_factory=list)
 
     def summary(self) -> Dict[str, float]:
-        mb = [m for _, m in self.samples]
+        """Start, end and max; for the client also while runs were still coming in (after the
+        last one it reads the whole file back for the summary tables)."""
+        mb = [m for _, m, _ in self.samples]
+        running = [m for _, m, more in self.samples if more]
         return {"start_mb": mb[0], "end_mb": mb[-1], "max_mb": max(mb), "samples": len(mb),
-                "seconds": self.samples[-1][0] - self.samples[0][0]} if mb else {}
+                "seconds": self.samples[-1][0] - self.samples[0][0],
+                "running_end_mb": running[-1] if running else float("nan"),
+                "running_max_mb": max(running) if running else float("nan")} if mb else {}
 
 
 class Soak:
@@ -106,12 +111,12 @@ class Soak:
             p.wait()
             self.note(f"killed {name} (pid {p.pid}) with SIGKILL")
 
-    def sample(self, **procs: subprocess.Popen) -> None:
+    def sample(self, more: bool, **procs: subprocess.Popen) -> None:
         t = time.monotonic() - self.t0
         for name, p in procs.items():
             mb = rss_mb(p.pid)
             if mb is not None:
-                self.tracks.setdefault(f"{name} pid {p.pid}", Track(name)).samples.append((t, mb))
+                self.tracks.setdefault(f"{name} pid {p.pid}", Track(name)).samples.append((t, mb, more))
 
     def worker(self, address: str, n: int) -> subprocess.Popen:
         return self.start([sys.executable, "-m", "dask", "worker", address, "--host", "127.0.0.1", "--nthreads", "1",
@@ -154,10 +159,10 @@ class Soak:
                 if now - self.t0 > a.max_seconds:
                     self.note(f"gave up after {a.max_seconds} s with {lines_in(runs_file)} of {runs} runs")
                     break
-                if now - last_sample >= a.sample_every:
-                    self.sample(client=client, scheduler=scheduler, spared_worker=spared)
-                    last_sample = now
                 done = lines_in(runs_file)
+                if now - last_sample >= a.sample_every:
+                    self.sample(done < runs, client=client, scheduler=scheduler, spared_worker=spared)
+                    last_sample = now
                 rc = client.poll()
                 if rc is not None:
                     self.note(f"client exited with status {rc} at {done} of {runs} runs")
@@ -194,7 +199,7 @@ class Soak:
         with open(self.out / "rss.csv", "w") as f:
             f.write("process,seconds,rss_mb\n")
             for k, t in self.tracks.items():
-                f.writelines(f"{k},{s:.2f},{mb:.1f}\n" for s, mb in t.samples)
+                f.writelines(f"{k},{s:.2f},{mb:.1f}\n" for s, mb, _ in t.samples)
         print(json.dumps(report, indent=1))
         return result
 

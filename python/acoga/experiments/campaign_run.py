@@ -52,6 +52,12 @@ def campaign_record(campaign: str, task: Task, result: Result) -> Dict[str, Any]
     return out
 
 
+def _without_bulk(record: Dict[str, Any]) -> Dict[str, Any]:
+    """What resuming needs of a finished run: all but its path and history, which are most of
+    its size (the soak test, bench/soak_campaign.py, saw a resumed client hold 20 kB a run)."""
+    return {k: v for k, v in record.items() if k not in ("path", "history")}
+
+
 def run_chunk(grid: Grid, task: Task, campaign: str) -> List[Dict[str, Any]]:
     """One task, wherever it runs: the records of its seeds. One C++ thread per task: the
     thread pool or the Dask worker's threads are the parallelism."""
@@ -71,11 +77,12 @@ def run_campaign(campaign: Campaign, out: Path, scheduler: Optional[str] = None,
     out.mkdir(parents=True, exist_ok=True)
     threads = workers or os.cpu_count() or 1
     where = f"Dask cluster {scheduler}" if scheduler else f"{threads} local thread{'s' * (threads > 1)}"
-    with RunLog(out / RUNS, run_key) as log:
+    with RunLog(out / RUNS, run_key, keep=_without_bulk) as log:
         if log.dropped_tail:
             print(f"acoga: {log.path}: dropped a partial last line ({log.dropped_tail} bytes) left by a "
                   "killed writer; its runs run again", file=sys.stderr)
         check_records(campaign, log.records, str(log.path))
+        log.records = []  # checked: from here on only their keys are needed
         done_before = len(log.keys)
         tasks = campaign.tasks(set(log.keys))
         todo = sum(len(t.seeds) for t in tasks)

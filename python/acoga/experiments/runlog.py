@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
-from typing import Any, Callable, Dict, Generic, Hashable, Iterable, List, Mapping, TypeVar
+from typing import Any, Callable, Dict, Generic, Hashable, Iterable, List, Mapping, Optional, TypeVar
 
 try:
     import fcntl
@@ -25,11 +25,14 @@ K = TypeVar("K", bound=Hashable)
 
 class RunLog(Generic[K]):
     """``runs.jsonl`` opened for resuming: ``records`` holds the finished runs read back;
-    ``append`` adds more. ``key`` names a run; a key found twice is an error."""
+    ``append`` adds more. ``key`` names a run; a key found twice is an error. ``keep`` says what
+    of each finished record to hold in ``records`` (default: all of it)."""
 
-    def __init__(self, path: Path, key: Callable[[Mapping[str, Any]], K]) -> None:
+    def __init__(self, path: Path, key: Callable[[Mapping[str, Any]], K],
+                 keep: Optional[Callable[[Dict[str, Any]], Dict[str, Any]]] = None) -> None:
         self.path = Path(path)
         self._key = key
+        self._keep = keep
         self._f = open(self.path, "a+b")
         try:
             if fcntl is not None:
@@ -69,7 +72,7 @@ class RunLog(Generic[K]):
             if k in seen:
                 raise ValueError(f"{self.path}:{n}: the run of line {seen[k]} again")
             seen[k] = n
-            records.append(r)
+            records.append(self._keep(r) if self._keep else r)
         return records
 
     def append(self, records: Iterable[Mapping[str, Any]]) -> List[Mapping[str, Any]]:
