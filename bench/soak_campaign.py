@@ -98,9 +98,9 @@ class Soak:
         self.events.append(line)
         print(line, file=sys.stderr, flush=True)
 
-    def start(self, command: List[str], name: str) -> subprocess.Popen:
+    def start(self, command: List[str], name: str, env: Optional[Dict[str, str]] = None) -> subprocess.Popen:
         p = subprocess.Popen(command, stdout=self.log, stderr=self.log, stdin=subprocess.DEVNULL,
-                             start_new_session=True)
+                             start_new_session=True, env=env)
         self.procs.append(p)
         self.note(f"started {name} (pid {p.pid})")
         return p
@@ -138,8 +138,12 @@ class Soak:
             runs_file.unlink()  # a soak starts from nothing
         port = free_port()
         address = f"tcp://127.0.0.1:{port}"
+        # Dask gives a task up once allowed-failures + 1 workers died while running it (3 + 1 by
+        # default), taking it for the cause. Here the deaths are ours and frequent, so the first
+        # full soak met it: the scheduler is told to allow many.
         scheduler = self.start([sys.executable, "-m", "dask", "scheduler", "--host", "127.0.0.1", "--port", str(port),
-                                "--no-dashboard"], "scheduler")
+                                "--no-dashboard"], "scheduler",
+                               env={**os.environ, "DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES": str(a.allowed_failures)})
         time.sleep(2)
         spared = self.worker(address, 0)  # never killed: its memory over the whole soak
         workers = {n: self.worker(address, n) for n in range(1, a.workers)}
@@ -239,6 +243,8 @@ def main(argv: Optional[List[str]] = None) -> int:
                     help="also kill a worker when the file holds these shares of the runs")
     ap.add_argument("--client-kills-at", type=lambda s: [float(v) for v in s.split(",") if v], default=[0.3, 0.6],
                     help="kill the client when the file holds these shares of the runs (default 0.3,0.6)")
+    ap.add_argument("--allowed-failures", type=int, default=50,
+                    help="the scheduler's distributed.scheduler.allowed-failures (Dask's default: 3)")
     ap.add_argument("--max-seconds", type=float, default=1800, help="stop everything and fail after this long")
     ap.add_argument("--sample-every", type=float, default=1.0, help="seconds between RSS samples")
     ap.add_argument("--seed", type=int, default=1, help="of the random choice of victims and intervals")

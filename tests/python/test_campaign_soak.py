@@ -35,7 +35,7 @@ def test_a_task_that_killed_its_workers_and_an_error_in_a_task():
     class Killed(Exception):  # stands for distributed's KilledWorker, which needs a scheduler's state
         pass
 
-    with pytest.raises(RuntimeError, match="killed a Dask worker each time"):
+    with pytest.raises(RuntimeError, match="the scheduler gave it up .*the same command resumes"):
         task_records((Killed, Killed("run_chunk-1"), None), "a", Killed)
     with pytest.raises(ZeroDivisionError):
         task_records((ZeroDivisionError, ZeroDivisionError("x"), None), "a", Killed)

@@ -163,8 +163,17 @@ def _run_dask(campaign: Campaign, tasks: Sequence[Task], address: str, consume: 
         try:
             for _future, outcome in pending:
                 consume(task_records(outcome, address, KilledWorker))
+        except KilledWorker as e:  # as_completed raises an erred task's error (the soak met this one)
+            raise RuntimeError(_killed_worker_message(e)) from None
         finally:
             client.cancel(list(pending.futures) + list(grids.values()))
+
+
+def _killed_worker_message(error: BaseException) -> str:
+    why = " ".join(str(error).split())
+    return (f"a task was running on each of the workers that died under it, and the scheduler gave it up ({why}); "
+            "the runs written so far are kept: the same command resumes (where workers die this often for "
+            "reasons of their own, raise the scheduler's distributed.scheduler.allowed-failures)")
 
 
 def task_records(outcome: Any, address: str, killed_worker: type) -> List[Dict[str, Any]]:
@@ -178,7 +187,7 @@ def task_records(outcome: Any, address: str, killed_worker: type) -> List[Dict[s
     # gone) as its CancelledError.
     error = outcome[1] if isinstance(outcome, tuple) and len(outcome) == 3 else outcome
     if isinstance(error, killed_worker):
-        raise RuntimeError(f"a task killed a Dask worker each time it ran and was given up ({error})")
+        raise RuntimeError(_killed_worker_message(error))
     if isinstance(error, BaseException) and not isinstance(error, (asyncio.CancelledError,
                                                                    concurrent.futures.CancelledError)):
         raise error
