@@ -12,7 +12,9 @@ Any other exception, a broken invariant of what loaded, a hang (``-timeout``) or
     python tests/fuzz/fuzz_loaders.py replay TARGET FILE ... # the check alone, no atheris needed
 
 ``bench/fuzz_loaders.sh`` runs a target for a while; ``tests/python/test_fuzz_loaders.py``
-replays the kept findings (``tests/data/fuzz/TARGET/``) and runs every target briefly.
+replays the kept findings (``tests/data/fuzz/TARGET/``) and runs every target briefly. Fuzz a
+regular install (``pip install .``): the import finder of an editable install bypasses atheris's
+instrumentation of acoga itself.
 """
 
 from __future__ import annotations

@@ -1,0 +1,44 @@
+"""The runs of bench/fuzz_loaders.sh so far, from their logs (build/fuzz-py/TARGET-DATE.log), as
+the markdown table of bench/README.md: per run the seconds, executions, atheris's coverage
+(cov: edges of the instrumented Python, ft: features) and corpus at the end, and whether it
+stopped on a finding; then the totals per target.
+
+    python3 bench/fuzz_loaders_report.py [build/fuzz-py]
+"""
+
+import re
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+
+def main() -> None:
+    folder = Path(sys.argv[1] if len(sys.argv) > 1 else "build/fuzz-py")
+    rows, totals = [], defaultdict(lambda: [0, 0, 0])
+    for log in sorted(folder.glob("*-20*.log"), key=lambda p: p.name.split("-", 1)[1]):
+        text = log.read_text(errors="replace")
+        target = log.name.split("-")[0]
+        done = re.search(r"Done (\d+) runs in (\d+) second", text)
+        status = [line for line in text.splitlines() if re.match(r"#\d+\s", line)]
+        last = status[-1] if status else ""
+        cov = re.search(r"cov: (\d+) ft: (\d+) corp: (\d+)/(\S+)", last)
+        execs = int(re.search(r"stat::number_of_executed_units: (\d+)", text).group(1)) if "stat::number_of" in text else 0
+        finding = re.search(r"Finding: ([^\n]{0,90})", text)
+        seconds = int(done.group(2)) if done else None
+        rows.append((log.name, target, seconds, execs, cov.groups() if cov else ("?",) * 4,
+                     finding.group(1) if finding else "none"))
+        t = totals[target]
+        t[0] += seconds or 0
+        t[1] += execs
+        t[2] += bool(finding)
+    print("| log | seconds | executions | cov / ft at the end | corpus | finding |\n|---|---|---|---|---|---|")
+    for name, target, seconds, execs, (cov, ft, corp, size), finding in rows:
+        shown = "stopped on it" if seconds is None else seconds
+        print(f"| `{name}` | {shown} | {execs:,} | {cov} / {ft} | {corp} inputs, {size} | {finding} |")
+    print("\n| target | seconds in all | executions | runs stopped by a finding |\n|---|---|---|---|")
+    for target, (seconds, execs, findings) in sorted(totals.items()):
+        print(f"| {target} | {seconds} | {execs:,} | {findings} |")
+
+
+if __name__ == "__main__":
+    main()
