@@ -5,6 +5,7 @@ campaign stopped in any way resumes with the same call. Dask is imported only wh
 
 from __future__ import annotations
 
+import asyncio
 import concurrent.futures
 import os
 import sys
@@ -51,6 +52,12 @@ def campaign_record(campaign: str, task: Task, result: Result) -> Dict[str, Any]
     return out
 
 
+def _without_bulk(record: Dict[str, Any]) -> Dict[str, Any]:
+    """What resuming needs of a finished run: all but its path and history, which are most of
+    its size (the soak test, bench/soak_campaign.py, saw a resumed client hold 20 kB a run)."""
+    return {k: v for k, v in record.items() if k not in ("path", "history")}
+
+
 def run_chunk(grid: Grid, task: Task, campaign: str) -> List[Dict[str, Any]]:
     """One task, wherever it runs: the records of its seeds. One C++ thread per task: the
     thread pool or the Dask worker's threads are the parallelism."""
@@ -70,11 +77,12 @@ def run_campaign(campaign: Campaign, out: Path, scheduler: Optional[str] = None,
     out.mkdir(parents=True, exist_ok=True)
     threads = workers or os.cpu_count() or 1
     where = f"Dask cluster {scheduler}" if scheduler else f"{threads} local thread{'s' * (threads > 1)}"
-    with RunLog(out / RUNS, run_key) as log:
+    with RunLog(out / RUNS, run_key, keep=_without_bulk) as log:
         if log.dropped_tail:
             print(f"acoga: {log.path}: dropped a partial last line ({log.dropped_tail} bytes) left by a "
                   "killed writer; its runs run again", file=sys.stderr)
         check_records(campaign, log.records, str(log.path))
+        log.records = []  # checked: from here on only their keys are needed
         done_before = len(log.keys)
         tasks = campaign.tasks(set(log.keys))
         todo = sum(len(t.seeds) for t in tasks)
@@ -153,16 +161,39 @@ def _run_dask(campaign: Campaign, tasks: Sequence[Task], address: str, consume: 
         pending = as_completed(futures, with_results=True, loop=client.loop)
         del futures  # as_completed holds each future until it is done; then its result can go
         try:
-            for future, records in pending:
-                if future.status != "finished":  # cancelled: the scheduler is gone (records is its error)
-                    why = " ".join(str(records).split())  # one line: Dask's message has several
-                    raise RuntimeError(f"lost the Dask cluster {address} ({type(records).__name__}: {why}); "
-                                       "the runs written so far are kept: the same command resumes")
-                consume(records)
-        except KilledWorker as e:
-            raise RuntimeError(f"a task killed a Dask worker each time it ran and was given up ({e})") from None
+            for _future, outcome in pending:
+                consume(task_records(outcome, address, KilledWorker))
+        except KilledWorker as e:  # as_completed raises an erred task's error (the soak met this one)
+            raise RuntimeError(_killed_worker_message(e)) from None
         finally:
             client.cancel(list(pending.futures) + list(grids.values()))
+
+
+def _killed_worker_message(error: BaseException) -> str:
+    why = " ".join(str(error).split())
+    return (f"a task was running on each of the workers that died under it, and the scheduler gave it up ({why}); "
+            "the runs written so far are kept: the same command resumes (where workers die this often for "
+            "reasons of their own, raise the scheduler's distributed.scheduler.allowed-failures)")
+
+
+def task_records(outcome: Any, address: str, killed_worker: type) -> List[Dict[str, Any]]:
+    """The records of a finished task, from what ``as_completed(with_results=True)`` gave. Judged
+    by the outcome, not by ``future.status``: a worker lost after its result was gathered sends
+    the future back to pending, though the result in hand is good (the soak test,
+    bench/soak_campaign.py, found campaigns stopped that way as "lost the cluster")."""
+    if isinstance(outcome, list):
+        return outcome
+    # An erred task comes as (type, exception, traceback); a cancelled one (the scheduler is
+    # gone) as its CancelledError.
+    error = outcome[1] if isinstance(outcome, tuple) and len(outcome) == 3 else outcome
+    if isinstance(error, killed_worker):
+        raise RuntimeError(_killed_worker_message(error))
+    if isinstance(error, BaseException) and not isinstance(error, (asyncio.CancelledError,
+                                                                   concurrent.futures.CancelledError)):
+        raise error
+    why = " ".join(str(error).split())  # one line: Dask's message has several
+    raise RuntimeError(f"lost the Dask cluster {address} ({type(error).__name__}: {why}); "
+                       "the runs written so far are kept: the same command resumes")
 
 
 def _check_workers(client: Any, address: str) -> None:
