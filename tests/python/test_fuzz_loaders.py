@@ -30,7 +30,7 @@ def workspace():
 
 
 def test_every_target_has_kept_inputs():
-    assert {t for t, _ in kept} >= {"ros", "campaign"}
+    assert {t for t, _ in kept} >= {"ros", "campaign", "npy"}
 
 
 @pytest.mark.parametrize("target,path", kept, ids=[f"{t}/{p.name}" for t, p in kept])
@@ -161,6 +161,7 @@ def test_a_short_fuzz_run_finds_nothing(tmp_path, target):
                f"-runs={RUNS[target]}", "-timeout=10", "-rss_limit_mb=3072", "-max_len=65536",
                f"-dict={REPO / 'tests' / 'fuzz' / 'loaders.dict'}", f"-artifact_prefix={tmp_path}/", *dirs]
     done = subprocess.run(command, capture_output=True, text=True, timeout=120)
-    tail = "\n".join(done.stderr.splitlines()[-30:])
+    findings = [line for line in done.stderr.splitlines() if line.startswith("Finding:")][:1]
+    tail = "\n".join(findings + done.stderr.splitlines()[-12:])
     assert done.returncode == 0, f"the fuzzer found an input that breaks the promise:\n{tail}"
     assert f"Done {RUNS[target]} runs" in done.stderr, tail

@@ -169,7 +169,7 @@ def _run_dask(campaign: Campaign, tasks: Sequence[Task], address: str, consume: 
             client.cancel(list(pending.futures) + list(grids.values()))
 
 
-def _killed_worker_message(error: BaseException) -> str:
+def _killed_worker_message(error: object) -> str:
     why = " ".join(str(error).split())
     return (f"a task was running on each of the workers that died under it, and the scheduler gave it up ({why}); "
             "the runs written so far are kept: the same command resumes (where workers die this often for "

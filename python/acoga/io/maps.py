@@ -231,8 +231,13 @@ def read_npy(path: Path) -> np.ndarray:
                 shape, fortran, dtype = np.lib.format.read_array_header_2_0(f)
             else:
                 raise ValueError(f"npy version {version} is not supported")
-        except ValueError as e:
-            raise ValueError(f"{path}: bad npy header: {e}") from None
+        except MemoryError:
+            raise
+        except Exception as e:
+            # numpy's header reader lets out more than ValueError: for a header that does not
+            # parse it retries through tokenize, whose TokenError escapes (fuzzing found it).
+            what = "" if type(e) is ValueError else f"{type(e).__name__}: "
+            raise ValueError(f"{path}: bad npy header: {what}{e}") from None
         offset = f.tell()
     if len(shape) != 2:
         raise ValueError(f"{path}: a map needs a 2-D array, the file holds shape {shape}")
