@@ -13,8 +13,9 @@ PY=${PYTHON:-python3}
 target=$1 seconds=$2
 shift 2
 if [ "$target" = all ]; then
-  for t in ros pgm png npy movingai text scen campaign; do bash "$0" "$t" "$seconds" "$@"; done
-  exit 0
+  worst=0  # a finding in one target does not stop the others
+  for t in ros pgm png npy movingai text scen campaign; do bash "$0" "$t" "$seconds" "$@" || worst=$?; done
+  exit $worst
 fi
 out=build/fuzz-py
 mkdir -p "$out/corpus/$target" "$out/artifacts/$target"
