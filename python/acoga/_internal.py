@@ -72,6 +72,15 @@ def path_kind(path: Path) -> str:
     return "file" if stat.S_ISREG(mode) else "dir" if stat.S_ISDIR(mode) else "other"
 
 
+def require_file(path: Path, what: str) -> None:
+    """A missing file is FileNotFoundError, a folder a ValueError naming ``what`` was expected."""
+    kind = path_kind(path)
+    if kind == "missing":
+        raise FileNotFoundError(f"no such file: {path}")
+    if kind == "dir":
+        raise ValueError(f"{path}: is a folder, not a {what}")
+
+
 _SHOWN = reprlib.Repr()
 _SHOWN.maxstring = _SHOWN.maxother = 80
 _SHOWN.maxlevel = 2

@@ -9,14 +9,7 @@
 using namespace acoga;
 
 namespace {
-Params quick() {
-  Params p;
-  p.ants = 8;
-  p.iterations = 6;
-  p.population = 8;
-  p.generations = 4;
-  return p;
-}
+Params quick() { return test::quick_params(8, 6, 4); }
 
 template <class A>
 PlanOutput run_directly(const Problem& problem, const Params& p, std::uint64_t seed, bool keep = true) {

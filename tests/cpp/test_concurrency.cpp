@@ -17,20 +17,8 @@
 using namespace acoga;
 
 namespace {
-Params small() {
-  Params p;
-  p.ants = 8;
-  p.iterations = 10;
-  p.population = 8;
-  p.generations = 3;
-  return p;
-}
-
-std::vector<std::uint64_t> seeds(int n) {
-  std::vector<std::uint64_t> s;
-  for (int i = 0; i < n; ++i) s.push_back(static_cast<std::uint64_t>(i));
-  return s;
-}
+Params small() { return test::quick_params(8, 10, 3); }
+using test::seeds;
 
 bool same(const RunResult& a, const RunResult& b) {
   return a.status == b.status && a.path == b.path && a.length == b.length && a.found_iteration == b.found_iteration &&

@@ -9,20 +9,8 @@
 using namespace acoga;
 
 namespace {
-Params quick() {
-  Params p;
-  p.ants = 10;
-  p.iterations = 15;
-  p.population = 10;
-  p.generations = 5;
-  return p;
-}
-
-std::vector<std::uint64_t> seeds(int n) {
-  std::vector<std::uint64_t> s;
-  for (int i = 0; i < n; ++i) s.push_back(static_cast<std::uint64_t>(i));
-  return s;
-}
+Params quick() { return test::quick_params(10, 15, 5); }
+using test::seeds;
 
 void expect_same(const RunResult& a, const RunResult& b) {
   EXPECT_EQ(a.path, b.path);

@@ -6,10 +6,28 @@
 
 #include "acoga/grid.hpp"
 #include "acoga/io/movingai.hpp"
+#include "acoga/params.hpp"
 
 namespace acoga::test {
 
 inline std::string repo_path(const std::string& rel) { return std::string(ACOGA_SOURCE_DIR) + "/" + rel; }
+
+// Small runs for tests: a colony of `ants` (and a GA population as large) for `iterations`,
+// GA-ACA's GA phase `generations` long; the rest the defaults.
+inline Params quick_params(int ants, int iterations, int generations) {
+  Params p;
+  p.ants = p.population = ants;
+  p.iterations = iterations;
+  p.generations = generations;
+  return p;
+}
+
+// Seeds 0 .. n-1.
+inline std::vector<std::uint64_t> seeds(int n) {
+  std::vector<std::uint64_t> s;
+  for (int i = 0; i < n; ++i) s.push_back(static_cast<std::uint64_t>(i));
+  return s;
+}
 
 // A grid from rows drawn top row first, '#' or '@' blocked, anything else free.
 inline Grid drawn(std::initializer_list<const char*> rows_top_first) {

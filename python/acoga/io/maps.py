@@ -32,7 +32,7 @@ import numpy as np
 
 from .. import _core
 from .configspace import coarsen, inflate
-from .._internal import PathLike, path_kind
+from .._internal import PathLike, require_file
 from ..grid import Grid
 from .images import PNG_MAGIC, Raster, read_image
 from .ros import MapServerParams, blocked_of, check_unknown, occupancy, read_yaml
@@ -131,11 +131,7 @@ def load_map(
       is Nav2's.
     """
     p = Path(path)
-    kind = path_kind(p)
-    if kind == "missing":
-        raise FileNotFoundError(f"no such file: {p}")
-    if kind == "dir":
-        raise ValueError(f"{p}: is a folder, not a map file")
+    require_file(p, "map file")
     check_unknown(unknown)
     fmt = detect_format(p)
     if fmt == "ros":

@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import List
 
 from .. import _core
-from .._internal import PathLike, path_kind
+from .._internal import PathLike, require_file
 from ..grid import Grid
 
 
@@ -52,9 +52,5 @@ class Scenario:
 def read_scenarios(path: PathLike) -> List[Scenario]:
     """The scenarios of a ``.scen`` file, in file order."""
     p = Path(path)
-    kind = path_kind(p)
-    if kind == "missing":
-        raise FileNotFoundError(f"no such file: {p}")
-    if kind == "dir":
-        raise ValueError(f"{p}: is a folder, not a scenario file")
+    require_file(p, "scenario file")
     return [Scenario(s) for s in _core.read_scenarios(str(p))]
