@@ -59,10 +59,16 @@ ctest --test-dir build/tsan --output-on-failure -j 2 \
 # The same package with the TSan-built extension, in a normal CPython with libtsan preloaded.
 rm -rf build/tsan/python && mkdir -p build/tsan/python && cp -r python/acoga build/tsan/python/
 cp build/tsan/tests/tsan/_core.*.so build/tsan/python/acoga/ && cp build/tsan/tests/tsan/tsan_canary.*.so build/tsan/python/
+# The interpreter itself, not a launcher: a shell-script shim (pyenv's python3) would run under
+# libtsan too, and bash crashes there.
+PY_BIN=$("$PY" -c 'import sys; print(sys.executable)')
 tsan_python() {
-  LD_PRELOAD="$(g++ -print-file-name=libtsan.so)" PYTHONPATH="$PWD/build/tsan/python" "$PY" tests/tsan/plan_many_threads.py "$@"
+  LD_PRELOAD="$(g++ -print-file-name=libtsan.so)" PYTHONPATH="$PWD/build/tsan/python" "$PY_BIN" tests/tsan/plan_many_threads.py "$@"
 }
-tsan_python
+tsan_python | tee build/tsan/python.log
+# Silence counts only if the TSan-built package was the one imported.
+grep -q "^acoga from $PWD/build/tsan/python/" build/tsan/python.log || {
+  echo "the TSan exercise did not import build/tsan/python/acoga" >&2; exit 1; }
 # Silence proves something only if a race would be seen: a deliberate one must be reported.
 must_report_race() {
   if "$@" >build/tsan/canary.log 2>&1 || ! grep -q "ThreadSanitizer: data race" build/tsan/canary.log; then
