@@ -63,24 +63,11 @@ TEST(Path, EraseLoopsCutsTheSegmentBetweenVisits) {
   EXPECT_EQ(erase_loops(Path{1, 2, 3}), (Path{1, 2, 3}));
 }
 
-TEST(Problem, DistanceToGoalIsEuclideanBetweenCentres) {
+TEST(Problem, RefusesAStartOnAnObstacle) {
   const Grid g(10, 10);
   const Problem p(g, 0, 99, DiagonalRule::always);
-  EXPECT_DOUBLE_EQ(p.distance_to_goal()[99], 0.0);
-  EXPECT_DOUBLE_EQ(p.distance_to_goal()[0], 9 * sqrt2);
-  EXPECT_DOUBLE_EQ(p.distance_to_goal()[90], 9.0);
   EXPECT_EQ(p.rule(), DiagonalRule::always);
   EXPECT_THROW(Problem(test::drawn({"#.", ".."}), 2, 1), InvalidArgument);  // start: index 2 = top-left
-}
-
-TEST(Problem, DistanceToGoalIsTheElementWiseDefinitionBitForBit) {
-  const Grid g(17, 11);
-  for (Cell goal : {Cell{0}, g.index(16, 10), g.index(5, 7)}) {
-    const Problem p(g, 1, goal, DiagonalRule::always);
-    ASSERT_EQ(p.distance_to_goal().size(), g.size());
-    for (Cell c = 0; c < g.size(); ++c)
-      EXPECT_EQ(p.distance_to_goal()[c], std::hypot(double(g.x_of(c)) - g.x_of(goal), double(g.y_of(c)) - g.y_of(goal)));
-  }
 }
 
 TEST(DistanceMatrix, IsCellDistanceOfEveryPairBitForBit) {

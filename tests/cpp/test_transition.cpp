@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "acoga/ops/heuristic.hpp"
@@ -101,12 +102,16 @@ TEST(Heuristic, EtaIsCOverDistanceToGoalWithTheGoalAtHalfACell) {
 TEST(Heuristic, WeightsAreTheElementWiseDefinitionBitForBit) {
   const Grid g(13, 7);
   const Problem problem(g, 0, g.index(9, 4), DiagonalRule::always);
-  for (double beta : {0.0, 0.5, 1.0, 2.0, 2.5, 5.0, 7.3}) {
+  for (double beta : {0.0, 0.5, 1.0, 2.0, 2.5, 5.0, 7.3, 16.0, 17.0}) {
     const Eigen::VectorXd w = ops::heuristic_weights(problem, 3.0, beta);
     ASSERT_EQ(w.size(), g.size());
-    for (Cell c = 0; c < g.size(); ++c)
-      EXPECT_EQ(w[c], std::pow(3.0 / std::max(problem.distance_to_goal()[c], ops::goal_distance_floor), beta))
-          << "beta " << beta << " cell " << c;
+    for (Cell c = 0; c < g.size(); ++c) {
+      const double dx = g.x_of(c) - 9, dy = g.y_of(c) - 4;
+      EXPECT_EQ(w[c], ops::heuristic_weight(dx * dx + dy * dy, 3.0, beta)) << "beta " << beta << " cell " << c;
+      // Products or pow, the weight is (C / d)^beta to within the products' rounding.
+      const double exact = std::pow(3.0 / std::max(std::hypot(dx, dy), ops::goal_distance_floor), beta);
+      EXPECT_NEAR(w[c], exact, 8 * beta * std::numeric_limits<double>::epsilon() * exact) << "beta " << beta << " cell " << c;
+    }
   }
 }
 

@@ -1,6 +1,13 @@
 // The heuristic of thesis eq. 5, eta_j = C / d_jn, raised to beta once per run so that the
 // transition rule only multiplies. At the goal itself d is 0; it is taken as half a cell, so
 // the goal weighs more than any other candidate (2C against at most C).
+//
+// It is computed for every cell of the map, so on a 512 x 512 map its cost is part of every
+// query's: std::pow on each cell took 5 ms there, 25 times what A* needs for a short query.
+// So d comes from the exact integer dx^2 + dy^2 by one correctly rounded square root, and an
+// integer beta (the default 5) is raised by multiplications, a loop the compiler vectorizes.
+// Neither depends on the compiler's flags: the square root and the products round the same
+// everywhere, and there is no sum to contract into a fused multiply-add.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,17 +17,52 @@
 #include "acoga/grid.hpp"
 #include "acoga/problem.hpp"
 
+namespace acoga::detail {
+// Integer exponents up to this are raised by repeated squaring, larger or fractional ones by std::pow.
+inline constexpr int max_multiplied_beta = 16;
+
+inline bool multiplied(double beta) { return beta == std::floor(beta) && beta >= 1 && beta <= max_multiplied_beta; }
+
+// x^k by squaring, k in [1, max_multiplied_beta]: the same products in the same order for every x.
+inline double integer_power(double x, int k) {
+  double result = 1, base = x;
+  for (; k; k >>= 1, base *= base)
+    if (k & 1) result *= base;
+  return result;
+}
+}  // namespace acoga::detail
+
 namespace acoga::ops {
 
 inline constexpr double goal_distance_floor = 0.5;
 
-// eta^beta for every cell. std::pow element by element rather than Eigen's .pow(beta): with
-// SSE4.1 or AVX, Eigen vectorizes pow with its own exp and log, which differ from std::pow in
-// the last bits, and a run's choices would then depend on the compiler's flags.
+// The weight of one cell at squared distance d2 (an exact integer) from the goal.
+inline double heuristic_weight(double d2, double C, double beta) {
+  const double eta = C / std::max(std::sqrt(d2), goal_distance_floor);
+  return acoga::detail::multiplied(beta) ? acoga::detail::integer_power(eta, static_cast<int>(beta)) : std::pow(eta, beta);
+}
+
+// eta^beta for every cell.
 inline Eigen::VectorXd heuristic_weights(const Problem& problem, double C, double beta) {
-  return (C / problem.distance_to_goal().array().max(goal_distance_floor))
-      .unaryExpr([beta](double eta) { return std::pow(eta, beta); })
-      .matrix();
+  const Grid& grid = problem.grid();
+  const int w = grid.width(), h = grid.height(), gx = grid.x_of(problem.goal()), gy = grid.y_of(problem.goal());
+  Eigen::VectorXd weights(grid.size());
+  double* out = weights.data();
+  const bool by_products = acoga::detail::multiplied(beta);
+  const int k = static_cast<int>(beta);
+  for (int y = 0; y < h; ++y) {
+    const double dy2 = double(y - gy) * double(y - gy);
+    double* row = out + static_cast<std::ptrdiff_t>(y) * w;
+    if (by_products) {
+      for (int x = 0; x < w; ++x) {
+        const double eta = C / std::max(std::sqrt(double(x - gx) * double(x - gx) + dy2), goal_distance_floor);
+        row[x] = acoga::detail::integer_power(eta, k);
+      }
+    } else {
+      for (int x = 0; x < w; ++x) row[x] = heuristic_weight(double(x - gx) * double(x - gx) + dy2, C, beta);
+    }
+  }
+  return weights;
 }
 
 // The weights a run uses, or none at all with beta = 0: every weight is then 1, and the
