@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "acoga/io/movingai.hpp"
 #include "acoga/ops/colony.hpp"
 #include "acoga/ops/heuristic.hpp"
 #include "acoga/ops/shortcut.hpp"
@@ -143,4 +144,40 @@ TEST(Colony, RefinedPathsAreWhatTheAntsGiveAfterwards) {
   EXPECT_DOUBLE_EQ(c.best_length, path_length(g, expected[static_cast<std::size_t>(
                                                      std::find(c.arrived.begin(), c.arrived.end(), c.best) -
                                                      c.arrived.begin())]));
+}
+
+// On a 512 x 512 map of rooms, greedy ants search room after room: with DeadEnd::share the
+// first ant to exhaust a room closes it to the others, and the colony takes a fraction of the
+// steps. Every path is still valid; closing may cut an ant off (it is then dropped), but not most.
+TEST(Colony, SharedDeadEndsSpareTheOtherAntsTheRoomsAlreadySearched) {
+  const Grid g = io::read_map(test::repo_path("maps/benchmarks/movingai/64room_005.map"));
+  const auto scen = io::read_scenarios(test::repo_path("maps/benchmarks/movingai/64room_005.map.scen"));
+  const Problem problem(g, scen[1500].start_cell(g), scen[1500].goal_cell(g), DiagonalRule::only_when_no_obstacle);
+  long long shared_steps = 0, own_steps = 0;
+  std::size_t arrived = 0;
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    ops::Colony own(problem, 10), shared(problem, 10);
+    own_steps += construct(own, problem, DeadEnd::backtrack, seed, 5).construction.steps;
+    const Outcome s = construct(shared, problem, DeadEnd::share, seed, 5);
+    shared_steps += s.construction.steps;
+    arrived += s.construction.arrived.size();
+    for (int k : s.construction.arrived)
+      EXPECT_TRUE(check_path(g, problem.moves(), problem.start(), problem.goal(), shared.ant(k).path)) << "seed " << seed;
+  }
+  EXPECT_GT(arrived, 15u) << "of 30 ants";
+  EXPECT_LT(shared_steps, own_steps / 2) << shared_steps << " against " << own_steps;
+}
+
+// A walk limit drops the ants still walking after that many synchronous steps, and lifts with 0.
+TEST(Colony, WalkLimitDropsTheAntsStillWalking) {
+  const Grid g(12, 12);
+  const Problem problem(g, 0, g.size() - 1, DiagonalRule::always);
+  ops::Colony colony(problem, 20);
+  colony.limit_walks(5);  // 11 moves at the least: nobody arrives
+  Outcome r = construct(colony, problem, DeadEnd::backtrack, 2);
+  EXPECT_TRUE(r.construction.arrived.empty());
+  EXPECT_EQ(r.steps, 5);
+  colony.limit_walks(0);
+  r = construct(colony, problem, DeadEnd::backtrack, 2);
+  EXPECT_EQ(r.construction.arrived.size(), 20u);
 }

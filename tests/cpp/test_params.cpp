@@ -66,7 +66,7 @@ TEST(Params, BadValuesNameTheParameter) {
   EXPECT_EQ(error_of([] { Params p; set_param(p, "beta", std::nan("")); }), "parameter 'beta' must be a finite number");
   EXPECT_EQ(error_of([] { Params p; set_param(p, "beta", HUGE_VAL); }), "parameter 'beta' must be a finite number");
   EXPECT_EQ(error_of([] { Params p; set_param(p, "dead_end", std::string("die")); }),
-            "parameter 'dead_end' must be one of: drop, backtrack (got 'die')");
+            "parameter 'dead_end' must be one of: drop, backtrack, share (got 'die')");
   EXPECT_EQ(error_of([] { Params p; set_param_from_text(p, "rho", "half"); }),
             "parameter 'rho' must be a finite number, got 'half'");
   EXPECT_EQ(error_of([] { Params p; set_param_from_text(p, "iterations", "-3"); }),
@@ -97,7 +97,7 @@ TEST(Params, ParseParamGivesTheTypedValueOfText) {
   EXPECT_EQ(error_of([] { parse_param("ants", "0"); }), "parameter 'ants' = 0 is out of range [1, 1e+06]");
   EXPECT_EQ(error_of([] { parse_param("ants", "1e3"); }), "parameter 'ants' must be a whole number, got '1e3'");
   EXPECT_EQ(error_of([] { parse_param("dead_end", "die"); }),
-            "parameter 'dead_end' must be one of: drop, backtrack (got 'die')");
+            "parameter 'dead_end' must be one of: drop, backtrack, share (got 'die')");
   EXPECT_EQ(error_of([] { parse_param("betta", "1"); }).substr(0, 26), "unknown parameter 'betta' ");
 }
 

@@ -60,7 +60,7 @@ def test_parse_param_types_text_as_the_table_does():
     ("rho", "1.5", "parameter 'rho' = 1.5 is out of range [0, 1]"),
     ("ants", "1e3", "parameter 'ants' must be a whole number, got '1e3'"),
     ("rho", "half", "parameter 'rho' must be a finite number, got 'half'"),
-    ("dead_end", "die", "parameter 'dead_end' must be one of: drop, backtrack (got 'die')"),
+    ("dead_end", "die", "parameter 'dead_end' must be one of: drop, backtrack, share (got 'die')"),
 ])
 def test_parse_param_errors_are_the_tables(name, text, message):
     with pytest.raises(ValueError, match=message.replace("(", r"\(").replace(")", r"\)").replace("[", r"\[")):

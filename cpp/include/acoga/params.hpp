@@ -18,7 +18,7 @@
 
 namespace acoga {
 
-enum class DeadEnd : std::uint8_t { drop, backtrack };
+enum class DeadEnd : std::uint8_t { drop, backtrack, share };
 enum class PheromoneModel : std::uint8_t { acs, as, mmas };
 enum class Reinforce : std::uint8_t { iteration_best, best_so_far };
 enum class Switch : std::uint8_t { off, on };
@@ -47,6 +47,7 @@ struct Params {
   int generations = 20;
   int elitism = 1;
   int max_steps = 0;  // 0: no limit
+  double walk_limit = 0;  // times the best path's moves; 0: no limit
   DeadEnd dead_end = DeadEnd::backtrack;
   PheromoneModel pheromone = PheromoneModel::acs;
   Reinforce reinforce = Reinforce::iteration_best;
@@ -54,6 +55,7 @@ struct Params {
   LocalUpdate local_update = LocalUpdate::step;
   GaSeeding ga_seeding = GaSeeding::split;
   TautOn taut = TautOn::off;
+  int taut_window = 0;  // cells a side; 0: string pulling only
   double time_limit = 0;  // seconds; 0: none
   int stall = 0;          // iterations without a better path; 0: none
 
@@ -144,8 +146,12 @@ inline const std::vector<ParamSpec>& param_specs() {
       integer<&Params::elitism>("elitism", 0, 1e6, "GA: best individuals copied unchanged into the next generation"),
       integer<&Params::max_steps>("max_steps", 0, 1e9,
                                   "steps an ant may take in one iteration before it is dropped; 0 = no limit"),
-      choice<&Params::dead_end>("dead_end", {"drop", "backtrack", ""},
-                                "an ant with no legal move: drop it (textbook) or step back and go on"),
+      real<&Params::walk_limit>("walk_limit", 0, 1e6, false,
+                                "an ant still walking after this many times the best path's moves so far is "
+                                "dropped (beyond the thesis); 0 = no limit"),
+      choice<&Params::dead_end>("dead_end", {"drop", "backtrack", "share"},
+                                "an ant with no legal move: drop it (textbook), step back and go on, or step back "
+                                "and close the cell it left to the colony's other ants for the iteration"),
       choice<&Params::pheromone>("pheromone", {"acs", "as", "mmas"},
                                  "update model: acs (thesis: local + global on the best path), as (Ant System), "
                                  "mmas (MAX-MIN Ant System)"),
@@ -164,6 +170,10 @@ inline const std::vector<ParamSpec>& param_specs() {
                             "string pulling (beyond the thesis): straight octile segments replace stretches of a "
                             "path where every move is legal and the path gets shorter; on each iteration's best "
                             "path, or on every ant's path and GA individual"),
+      integer<&Params::taut_window>("taut_window", 0, 16,
+                                    "with taut: after string pulling, each stretch of the path that fits in a "
+                                    "window this many cells a side is replaced by a shortest path within the "
+                                    "window (windows overlap by half); 0 or 1 = string pulling only"),
       real<&Params::time_limit>("time_limit", 0, 1e9, false,
                                 "stop after this many seconds of wall time, at the end of an iteration; 0 = no "
                                 "limit (a run so bounded depends on the machine, not on its seed alone)"),

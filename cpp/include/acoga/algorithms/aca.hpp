@@ -3,6 +3,7 @@
 // iteration's construction (ACA-GA's crossover, algorithms/aca_ga.hpp; nothing for plain ACA).
 #pragma once
 
+#include <cmath>
 #include <variant>
 
 #include "acoga/algorithms/recorder.hpp"
@@ -11,7 +12,7 @@
 #include "acoga/ops/pheromone.hpp"
 #include "acoga/ops/pheromone_update.hpp"
 #include "acoga/ops/shortcut.hpp"
-#include "acoga/ops/taut.hpp"
+#include "acoga/ops/tighten.hpp"
 #include "acoga/ops/transition.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
@@ -31,7 +32,6 @@ template <class Improve = NoImprovement>
 struct AntColony {
   Improve improve{};
   ops::Shortcut shortcut{};
-  ops::Taut taut{};
 
   // Runs p.iterations iterations on `tau`, recording each as a history row of the ACA phase.
   template <class Field>
@@ -40,6 +40,7 @@ struct AntColony {
     const ops::Heuristic eta_beta = ops::make_heuristic(problem, p.C, p.beta);
     ops::Colony colony(problem, p.ants, p.max_steps);
     const ops::PheromoneUpdate update = ops::make_pheromone_update(p);
+    const ops::Tighten tighten(p);
     Path best;
     rec.begin_phase();
     std::visit(
@@ -51,13 +52,17 @@ struct AntColony {
             if (p.shortcut == Switch::on || p.taut == TautOn::all)
               c = colony.refine(c, [&](Path& path) {
                 const bool cut = p.shortcut == Switch::on && shortcut(problem, path);
-                return (p.taut == TautOn::all && taut(problem, path)) || cut;
+                return (p.taut == TautOn::all && tighten(problem, path, rng)) || cut;
               });
             double best_length = c.best_length;
             if (c.best >= 0) best = colony.ant(c.best).path;
             improve(problem, colony, c, best, best_length, rng);
-            if (p.taut == TautOn::best && c.best >= 0 && taut(problem, best)) best_length = path_length(problem.grid(), best);
+            if (p.taut == TautOn::best && c.best >= 0 && tighten(problem, best, rng)) best_length = path_length(problem.grid(), best);
             if (c.best >= 0) rec.offer(best, best_length);
+            // A walk longer than walk_limit times the best path's moves cannot end shorter than it
+            // by much, and on a large map such walks are searches of whole regions.
+            if (p.walk_limit > 0 && !rec.best_path().empty())
+              colony.limit_walks(static_cast<long long>(std::ceil(p.walk_limit * double(rec.best_path().size() - 1))));
             const bool any = !rec.best_path().empty();
             const ops::IterationPaths paths{colony,          c,
                                             c.best >= 0 ? &best : nullptr,

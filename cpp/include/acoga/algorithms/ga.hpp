@@ -16,7 +16,7 @@
 #include "acoga/ops/population.hpp"
 #include "acoga/ops/selection.hpp"
 #include "acoga/ops/shortcut.hpp"
-#include "acoga/ops/taut.hpp"
+#include "acoga/ops/tighten.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
 #include "acoga/rng.hpp"
@@ -27,7 +27,6 @@ struct GeneticAlgorithm {
   ops::SinglePointCrossover crossover;
   ops::Mutation mutation;
   ops::Shortcut shortcut;
-  ops::Taut taut;
 
   // Evolves `population` for `generations` generations, recording each as one history row of
   // phase `phase`. Returns the final population.
@@ -37,6 +36,7 @@ struct GeneticAlgorithm {
     std::vector<Path> pop = ops::initial_population(problem, p.population, rng);
     if (pop.empty()) return pop;
     const bool cut = p.shortcut == Switch::on;
+    const ops::Tighten tighten(p);
     if (cut)
       for (Path& x : pop) shortcut(problem, x);
     std::vector<double> lengths, fit;
@@ -72,7 +72,7 @@ struct GeneticAlgorithm {
         if (rng.chance(p.mutation_rate))
           if (auto mutant = mutation(problem, next[i], rng)) next[i] = std::move(*mutant);
         if (cut) shortcut(problem, next[i]);
-        if (p.taut == TautOn::all) taut(problem, next[i]);
+        if (p.taut == TautOn::all) tighten(problem, next[i], rng);
       }
       pop.swap(next);
       double best = std::numeric_limits<double>::infinity(), total = 0;
@@ -82,7 +82,7 @@ struct GeneticAlgorithm {
         total += len;
         if (len < best) best = len, best_i = i;
       }
-      if (p.taut == TautOn::best && taut(problem, pop[best_i])) {
+      if (p.taut == TautOn::best && tighten(problem, pop[best_i], rng)) {
         const double pulled = path_length(grid, pop[best_i]);
         total -= best - pulled;
         best = pulled;

@@ -75,11 +75,15 @@ class Colony {
         prefetch_(problem.grid().size() >= prefetch_cells) {
     ants_.resize(static_cast<std::size_t>(ants));
     for (auto& a : ants_) a.tabu = VisitedSet(problem.grid().size(), problem.grid().width());
+    closed_ = VisitedSet(problem.grid().size(), problem.grid().width());
     step_moves_.resize(static_cast<std::size_t>(ants));
     active_.reserve(static_cast<std::size_t>(ants));
   }
 
   int size() const noexcept { return static_cast<int>(ants_.size()); }
+  // From the next construction on, ants still walking after `steps` synchronous steps are dropped
+  // too (the smaller of this and the constructor's limit; 0: only the constructor's).
+  void limit_walks(long long steps) noexcept { walk_limit_ = steps > 0 ? steps : -1; }
   // The ant with its path written out (once an iteration).
   const Ant& ant(int k) const {
     Ant& a = ants_[static_cast<std::size_t>(k)];
@@ -130,8 +134,11 @@ class Colony {
     }
     // The engine is copied in and out so that its state can stay in registers.
     Rng local = rng;
+    const bool share = dead_end == DeadEnd::share;
+    if (share) closed_.clear();
     const long long steps = rule.bind(tau, moves, eta_beta, [&](const auto& choose) {
-      return walk(choose, moves, goal, dead_end, local, after_step);
+      return share ? walk<true>(choose, moves, goal, dead_end, local, after_step)
+                   : walk<false>(choose, moves, goal, dead_end, local, after_step);
     });
     rng = local;
     return summarize(steps);
@@ -161,7 +168,14 @@ class Colony {
   // Only the ants still walking are visited: on large maps a few long walks outlast the rest
   // by far, and the finished ones must cost nothing. What the loop reads is copied into locals
   // (`choose` too), which the loop's stores cannot alias.
-  template <class Rule, class AfterStep>
+  // Shared: the cells the ants step back from are closed to every ant of the colony until the
+  // iteration ends (DeadEnd::share), so that one ant's exhausted pocket is not searched again by
+  // the others. A closed cell is one from which the goal cannot be reached but through the
+  // closing ant's own way or cells closed before it; yet it may have been another ant's only
+  // link to that way, and that ant then searches what is left to it and is dropped. On the
+  // 512 x 512 maps closing took the walks from 64 to 179 times c* down to 4 to 50 times
+  // (bench/README.md, "Shorter walks"); tests/cpp/test_colony.cpp measures both effects.
+  template <bool Shared, class Rule, class AfterStep>
   long long walk(const Rule rule, const MoveTable& moves, const Cell goal, const DeadEnd dead_end, Rng& engine,
                  AfterStep& after_step) {
     PairedUniform rng(engine);
@@ -169,7 +183,7 @@ class Colony {
     long long n = 0;
     // All ants step together, so the limit is on the synchronous steps: nothing per ant step.
     for (long long t = 0; !active_.empty(); ++t) {
-      if (t == max_steps_) {
+      if (t == max_steps_ || t == walk_limit_) {
         for (Ant* a : active_) a->active = false;
         break;
       }
@@ -182,9 +196,12 @@ class Colony {
       for (Ant** it = walking; it != end; ++it) {
         Ant* const a = *it;
         const Cell here = a->here;
-        const int d = rule(here, legal[here] & ~a->tabu.around(a->at), rng);
+        unsigned closed = a->tabu.around(a->at);
+        if (Shared) closed |= closed_.around(a->at);
+        const int d = rule(here, legal[here] & ~closed, rng);
         if (d < 0) {
-          if (dead_end == DeadEnd::backtrack && a->steps > 0) {
+          if (dead_end != DeadEnd::drop && a->steps > 0) {
+            if (Shared) closed_.insert_bit(a->at);
             const int back = a->way[--a->steps];  // the dead end stays tabu, so it is not entered again
             a->here = here - static_cast<Cell>(rule.offset[static_cast<std::size_t>(back)]);
             a->diagonal -= back & 1;
@@ -250,6 +267,7 @@ class Colony {
 
   const Problem* problem_;
   long long max_steps_;  // -1: no limit
+  long long walk_limit_ = -1;
   bool prefetch_;
   // From this size (128 x 128) what a step reads (pheromone 32 bytes a cell, heuristic 8, legal
   // moves 1) passes half a megabyte and no longer stays in a core's L2 cache (1 MB here).
@@ -258,6 +276,7 @@ class Colony {
   std::vector<Move> step_moves_;
   Path scratch_;  // refine's written-out path
   std::vector<Ant*> active_;  // the ants still walking, in ant order
+  VisitedSet closed_;  // DeadEnd::share: the cells closed to every ant this iteration
 };
 
 }  // namespace acoga::ops

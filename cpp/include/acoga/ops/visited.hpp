@@ -62,8 +62,9 @@ class VisitedSet {
     const Bit b = bit_of(c);
     return (words_[b >> 4] >> (b & 15)) & 1u;
   }
-  void insert(Cell c) {
-    if (!contains(c)) insert_new(bit_of(c));
+  void insert(Cell c) { insert_bit(bit_of(c)); }
+  void insert_bit(Bit b) {
+    if (!((words_[b >> 4] >> (b & 15)) & 1u)) insert_new(b);
   }
   // Marks a bit known not to be set yet. A word is listed for clear() when its first bit is set,
   // so a walk that stays within a row's word lists nothing more.
