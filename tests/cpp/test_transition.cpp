@@ -115,6 +115,28 @@ TEST(Heuristic, WeightsAreTheElementWiseDefinitionBitForBit) {
   }
 }
 
+// Lazy weights, once a cell is covered, equal the whole map's weights bit for bit on its row and
+// the rows beside it, however the band grew.
+TEST(Heuristic, LazyWeightsAreTheFullOnesWhereverTheAntsCameNear) {
+  const Grid g(23, 61);
+  const Problem problem(g, 0, g.index(17, 40), DiagonalRule::always);
+  const Eigen::VectorXd full = ops::heuristic_weights(problem, 1.5, 5.0);
+  Rng rng(4);
+  for (int trial = 0; trial < 20; ++trial) {
+    const ops::Heuristic lazy = ops::Heuristic::lazy(problem, 1.5, 5.0);
+    for (int k = 0; k < 30; ++k) {
+      const Cell c = static_cast<Cell>(rng.below(static_cast<std::uint64_t>(g.size())));
+      lazy.cover(c);
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          if (g.contains(g.x_of(c) + dx, g.y_of(c) + dy)) {
+            const Cell n = g.index(g.x_of(c) + dx, g.y_of(c) + dy);
+            ASSERT_EQ(lazy[n], full[n]) << "cell " << c << " neighbour " << n;
+          }
+    }
+  }
+}
+
 TEST(Heuristic, BetaZeroIsUniformAndChoosesAsWeightsOfOneDo) {
   Fixture f;
   const ops::Heuristic uniform = ops::make_heuristic(f.problem, 1, 0);
@@ -123,6 +145,7 @@ TEST(Heuristic, BetaZeroIsUniformAndChoosesAsWeightsOfOneDo) {
   EXPECT_EQ(uniform[3], 1.0);
   const ops::Heuristic weighted = ops::make_heuristic(f.problem, 1, 2);
   EXPECT_FALSE(weighted.is_uniform());
+  weighted.cover(5);  // a run's weights are computed where its ants go
   EXPECT_EQ(weighted[5], 1.0);  // C / 1, squared
   // The rule without the heuristic draws as it does with every weight 1.
   const ops::Heuristic ones(Eigen::VectorXd::Ones(f.grid.size()));

@@ -134,11 +134,12 @@ class Colony {
     }
     // The engine is copied in and out so that its state can stay in registers.
     Rng local = rng;
+    eta_beta.cover(start);
     const bool share = dead_end == DeadEnd::share;
     if (share) closed_.clear();
     const long long steps = rule.bind(tau, moves, eta_beta, [&](const auto& choose) {
-      return share ? walk<true>(choose, moves, goal, dead_end, local, after_step)
-                   : walk<false>(choose, moves, goal, dead_end, local, after_step);
+      return share ? walk<true>(choose, moves, goal, dead_end, eta_beta, local, after_step)
+                   : walk<false>(choose, moves, goal, dead_end, eta_beta, local, after_step);
     });
     rng = local;
     return summarize(steps);
@@ -176,8 +177,8 @@ class Colony {
   // 512 x 512 maps closing took the walks from 64 to 179 times c* down to 4 to 50 times
   // (bench/README.md, "Shorter walks"); tests/cpp/test_colony.cpp measures both effects.
   template <bool Shared, class Rule, class AfterStep>
-  long long walk(const Rule rule, const MoveTable& moves, const Cell goal, const DeadEnd dead_end, Rng& engine,
-                 AfterStep& after_step) {
+  long long walk(const Rule rule, const MoveTable& moves, const Cell goal, const DeadEnd dead_end,
+                 const Heuristic& eta_beta, Rng& engine, AfterStep& after_step) {
     PairedUniform rng(engine);
     const std::uint8_t* const legal = moves.masks();
     long long n = 0;
@@ -213,6 +214,7 @@ class Colony {
           continue;
         }
         const Cell next = here + static_cast<Cell>(rule.offset[static_cast<std::size_t>(d)]);
+        eta_beta.cover(next);
         // This ant steps from `next` again only after every other walking ant: time enough for
         // what that step reads to arrive from memory, which on large maps is most of its cost
         // (on small ones everything is in cache already, and the requests would only cost).

@@ -11,7 +11,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "acoga/grid.hpp"
@@ -42,15 +44,12 @@ inline double heuristic_weight(double d2, double C, double beta) {
   return acoga::detail::multiplied(beta) ? acoga::detail::integer_power(eta, static_cast<int>(beta)) : std::pow(eta, beta);
 }
 
-// eta^beta for every cell.
-inline Eigen::VectorXd heuristic_weights(const Problem& problem, double C, double beta) {
-  const Grid& grid = problem.grid();
-  const int w = grid.width(), h = grid.height(), gx = grid.x_of(problem.goal()), gy = grid.y_of(problem.goal());
-  Eigen::VectorXd weights(grid.size());
-  double* out = weights.data();
+// Rows [y0, y1) of the weights, into `out` (the whole map's array).
+inline void fill_heuristic_rows(double* out, const Grid& grid, Cell goal, double C, double beta, int y0, int y1) {
+  const int w = grid.width(), gx = grid.x_of(goal), gy = grid.y_of(goal);
   const bool by_products = acoga::detail::multiplied(beta);
   const int k = static_cast<int>(beta);
-  for (int y = 0; y < h; ++y) {
+  for (int y = y0; y < y1; ++y) {
     const double dy2 = double(y - gy) * double(y - gy);
     double* row = out + static_cast<std::ptrdiff_t>(y) * w;
     if (by_products) {
@@ -62,28 +61,79 @@ inline Eigen::VectorXd heuristic_weights(const Problem& problem, double C, doubl
       for (int x = 0; x < w; ++x) row[x] = heuristic_weight(double(x - gx) * double(x - gx) + dy2, C, beta);
     }
   }
+}
+
+// eta^beta for every cell.
+inline Eigen::VectorXd heuristic_weights(const Problem& problem, double C, double beta) {
+  Eigen::VectorXd weights(problem.grid().size());
+  fill_heuristic_rows(weights.data(), problem.grid(), problem.goal(), C, beta, 0, problem.grid().height());
   return weights;
 }
 
-// The weights a run uses, or none at all with beta = 0: every weight is then 1, and the
-// transition rule leaves the heuristic out of its products.
+// The weights a run uses: none at all with beta = 0 (every weight is then 1, and the transition
+// rule leaves the heuristic out of its products), all of them, or (lazy) rows computed as the
+// ants come near them. A colony calls cover(c) for each cell it moves to, and from then on the
+// weights of c's neighbours are in place: a short query on a large map computes a band of rows
+// around its start and goal, not the map.
 class Heuristic {
  public:
   static Heuristic uniform() { return Heuristic(); }
-  explicit Heuristic(Eigen::VectorXd weights) : weights_(std::move(weights)), uniform_(false) {}
+  explicit Heuristic(Eigen::VectorXd weights) : weights_(std::move(weights)), uniform_(false) {
+    lo_ = 0, hi_ = static_cast<Cell>(weights_.size());
+  }
+  static Heuristic lazy(const Problem& problem, double C, double beta) {
+    Heuristic h;
+    h.uniform_ = false;
+    h.grid_ = &problem.grid();
+    h.goal_ = problem.goal();
+    h.C_ = C, h.beta_ = beta;
+    h.weights_.resize(problem.grid().size());  // uninitialized: pages are touched as rows are filled
+    h.lo_ = h.hi_ = 0;                         // nothing covered yet
+    return h;
+  }
 
   bool is_uniform() const noexcept { return uniform_; }
   const double* data() const noexcept { return uniform_ ? nullptr : weights_.data(); }
   double operator[](Cell c) const noexcept { return uniform_ ? 1.0 : weights_[c]; }
 
+  // Makes the weights of c's row and the rows beside it available.
+  void cover(Cell c) const {
+    if (c < lo_ || c >= hi_) extend(c);
+  }
+
  private:
   Heuristic() = default;
-  Eigen::VectorXd weights_;
+
+  // Grows the band of computed rows [row_lo_, row_hi_) to c's neighbours' rows and a margin.
+  void extend(Cell c) const {
+    static constexpr int margin = 8;  // rows added beyond what is needed, so that bands grow in steps
+    const int w = grid_->width(), h = grid_->height(), y = grid_->y_of(c);
+    const int want_lo = std::max(0, y - 1 - margin), want_hi = std::min(h, y + 2 + margin);
+    if (row_hi_ <= row_lo_) {
+      fill_heuristic_rows(weights_.data(), *grid_, goal_, C_, beta_, want_lo, want_hi);
+      row_lo_ = want_lo, row_hi_ = want_hi;
+    } else {
+      if (want_lo < row_lo_) fill_heuristic_rows(weights_.data(), *grid_, goal_, C_, beta_, want_lo, row_lo_), row_lo_ = want_lo;
+      if (want_hi > row_hi_) fill_heuristic_rows(weights_.data(), *grid_, goal_, C_, beta_, row_hi_, want_hi), row_hi_ = want_hi;
+    }
+    // The cells whose rows above and below are in the band (or off the map).
+    lo_ = row_lo_ == 0 ? 0 : static_cast<Cell>(row_lo_ + 1) * w;
+    hi_ = row_hi_ == h ? static_cast<Cell>(h) * w : static_cast<Cell>(row_hi_ - 1) * w;
+  }
+
+  mutable Eigen::VectorXd weights_;
   bool uniform_ = true;
+  // Lazy weights: what they are computed from, and which are. Uniform and full weights cover
+  // every cell (lo_ 0, hi_ the map's size), so cover() never extends them.
+  const Grid* grid_ = nullptr;
+  Cell goal_ = 0;
+  double C_ = 1, beta_ = 0;
+  mutable int row_lo_ = 0, row_hi_ = 0;
+  mutable Cell lo_ = 0, hi_ = std::numeric_limits<Cell>::max();
 };
 
 inline Heuristic make_heuristic(const Problem& problem, double C, double beta) {
-  return beta == 0 ? Heuristic::uniform() : Heuristic(heuristic_weights(problem, C, beta));
+  return beta == 0 ? Heuristic::uniform() : Heuristic::lazy(problem, C, beta);
 }
 
 }  // namespace acoga::ops

@@ -9,12 +9,57 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <memory>
+#include <new>
+#include <utility>
 
 #include "acoga/moves.hpp"
 #include "acoga/params.hpp"
 #include "acoga/path.hpp"
 #include "acoga/problem.hpp"
+
+namespace acoga::detail {
+// An array of `n` zeros from calloc: for a large array the system hands out zeroed pages as
+// they are first touched, so untouched parts cost nothing. Copies copy the contents.
+template <class T>
+class ZeroedBuffer {
+ public:
+  explicit ZeroedBuffer(std::size_t n = 0) : n_(n), p_(allocate(n)) {}
+  ZeroedBuffer(const ZeroedBuffer& o) : n_(o.n_), p_(allocate(o.n_)) {
+    if (n_) std::memcpy(p_.get(), o.p_.get(), n_ * sizeof(T));
+  }
+  ZeroedBuffer(ZeroedBuffer&&) noexcept = default;
+  ZeroedBuffer& operator=(ZeroedBuffer o) noexcept {
+    std::swap(n_, o.n_);
+    p_.swap(o.p_);
+    return *this;
+  }
+  std::size_t size() const noexcept { return n_; }
+  T* data() noexcept { return p_.get(); }
+  const T* data() const noexcept { return p_.get(); }
+  T& operator[](std::size_t i) noexcept { return p_[i]; }
+  const T& operator[](std::size_t i) const noexcept { return p_[i]; }
+  void fill_zero() noexcept {
+    if (n_) std::memset(p_.get(), 0, n_ * sizeof(T));
+  }
+
+ private:
+  struct Free {
+    void operator()(T* p) const noexcept { std::free(p); }
+  };
+  static std::unique_ptr<T[], Free> allocate(std::size_t n) {
+    if (n == 0) return nullptr;
+    T* p = static_cast<T*>(std::calloc(n, sizeof(T)));
+    if (!p) throw std::bad_alloc();
+    return std::unique_ptr<T[], Free>(p);
+  }
+  std::size_t n_;
+  std::unique_ptr<T[], Free> p_;
+};
+}  // namespace acoga::detail
 
 namespace acoga::ops {
 
@@ -49,44 +94,55 @@ class BasicPheromoneField {
 
   BasicPheromoneField(Cell cells, PheromoneLevels levels)
       : levels_(levels),
-        raw_(cells, 8),
+        raw_(static_cast<std::size_t>(cells) * 8),
+        cells_(cells),
+        untouched_(static_cast<Value>(levels.tau0)),
         // Stored values reach tau_max / scale: fold before that leaves Value's range.
-        fold_below_(std::max(levels.tau_max / (double(std::numeric_limits<Value>::max()) / 16), 1e-280)) {
-    raw_.setConstant(static_cast<Value>(levels.tau0));
-  }
+        fold_below_(std::max(levels.tau_max / (double(std::numeric_limits<Value>::max()) / 16), 1e-280)) {}
 
   const PheromoneLevels& levels() const noexcept { return levels_; }
-  Cell cells() const noexcept { return static_cast<Cell>(raw_.rows()); }
+  Cell cells() const noexcept { return cells_; }
 
   // Writes clamp to [tau_min, tau_max] and the scale only ever shrinks, so a stored value never
   // reads above tau_max (to Value's precision): only the lower bound needs applying on a read.
-  double get(Cell c, int d) const noexcept { return std::max(double(raw_(c, d)) * scale_, levels_.tau_min); }
-  void set(Cell c, int d, double value) noexcept { raw_(c, d) = static_cast<Value>(clamp(value) * inverse_scale_); }
+  double get(Cell c, int d) const noexcept { return std::max(double(stored(index(c, d))) * scale_, levels_.tau_min); }
+  void set(Cell c, int d, double value) noexcept { raw_[index(c, d)] = static_cast<Value>(clamp(value) * inverse_scale_); }
 
   // get() as plain data, for the transition rule's inner loop: row(c)[d] is get(c, d). Valid
   // until the next evaporate_all() (which changes the scale); other writes show through it.
   // Raw pointers, not Eigen blocks: the rule copies this small struct and reads 8 values a step.
   struct Reader {
     const Value* raw;
+    Value untouched;
     double scale, tau_min;
     struct Row {
       const Value* values;
+      Value untouched;
       double scale, tau_min;
-      double operator[](unsigned d) const noexcept { return std::max(double(values[d]) * scale, tau_min); }
+      double operator[](unsigned d) const noexcept {
+        const Value v = values[d];
+        return std::max(double(v == 0 ? untouched : v) * scale, tau_min);
+      }
     };
-    Row row(Cell c) const noexcept { return {raw + static_cast<std::size_t>(c) * 8, scale, tau_min}; }
+    Row row(Cell c) const noexcept { return {raw + static_cast<std::size_t>(c) * 8, untouched, scale, tau_min}; }
     void prefetch(Cell c) const noexcept { __builtin_prefetch(raw + static_cast<std::size_t>(c) * 8); }
   };
-  Reader reader() const noexcept { return {raw_.data(), scale_, levels_.tau_min}; }
+  Reader reader() const noexcept { return {raw_.data(), untouched_, scale_, levels_.tau_min}; }
   // Until the first evaporate_all() (for ever, under ACS) every stored value is its effective
   // value: writes clamp, and the local update stays between two values within the bounds.
   struct ExactReader {
     const Value* raw;
-    const Value* row(Cell c) const noexcept { return raw + static_cast<std::size_t>(c) * 8; }
-    void prefetch(Cell c) const noexcept { __builtin_prefetch(row(c)); }
+    Value untouched;
+    struct Row {
+      const Value* values;
+      Value untouched;
+      Value operator[](unsigned d) const noexcept { return values[d] == 0 ? untouched : values[d]; }
+    };
+    Row row(Cell c) const noexcept { return {raw + static_cast<std::size_t>(c) * 8, untouched}; }
+    void prefetch(Cell c) const noexcept { __builtin_prefetch(raw + static_cast<std::size_t>(c) * 8); }
   };
   bool exact() const noexcept { return exact_; }
-  ExactReader exact_reader() const noexcept { return {raw_.data()}; }
+  ExactReader exact_reader() const noexcept { return {raw_.data(), untouched_}; }
 
   // Thesis Step 4, eq. 6: tau <- (1 - rho) tau + rho * tau0 on a move just made.
   void local_update(Cell c, int d, double rho) noexcept { set(c, d, (1 - rho) * get(c, d) + rho * levels_.tau0); }
@@ -99,12 +155,14 @@ class BasicPheromoneField {
   void local_update(const Moves& moves, double rho) noexcept {
     const double keep = 1 - rho, add = rho * levels_.tau0, lo = levels_.tau_min;
     const double scale = scale_, inverse = inverse_scale_;
+    const Value untouched = untouched_;
     Value* raw = raw_.data();
+    const auto stored = [&](std::size_t i) { return raw[i] == 0 ? untouched : raw[i]; };
     if (exact_) {
-      for (const auto& m : moves) raw[m.index] = static_cast<Value>(keep * raw[m.index] + add);
+      for (const auto& m : moves) raw[m.index] = static_cast<Value>(keep * stored(m.index) + add);
     } else {
       for (const auto& m : moves)
-        raw[m.index] = static_cast<Value>((keep * std::max(raw[m.index] * scale, lo) + add) * inverse);
+        raw[m.index] = static_cast<Value>((keep * std::max(stored(m.index) * scale, lo) + add) * inverse);
     }
   }
 
@@ -126,13 +184,15 @@ class BasicPheromoneField {
   void evaporate_all(double rho) {
     exact_ = false;
     if (rho >= 1) {
-      raw_.setZero();
+      raw_.fill_zero();
+      untouched_ = 0;  // every value is 0 now, the untouched ones too
       scale_ = inverse_scale_ = 1;
       return;
     }
     scale_ *= 1 - rho;
     if (scale_ < fold_below_) {
-      raw_ = (raw_.template cast<double>() * scale_).template cast<Value>();
+      for (std::size_t i = 0; i < raw_.size(); ++i) raw_[i] = static_cast<Value>(double(stored(i)) * scale_);
+      untouched_ = 0;  // every value is written out now
       scale_ = 1;
     }
     inverse_scale_ = 1 / scale_;
@@ -140,7 +200,10 @@ class BasicPheromoneField {
 
   // The effective values (bounds applied), cells x 8, for analysis and plots.
   Array values() const {
-    return (raw_.template cast<double>() * scale_).cwiseMax(levels_.tau_min).cwiseMin(levels_.tau_max);
+    Array a(cells_, 8);
+    for (std::size_t i = 0; i < raw_.size(); ++i)
+      a.data()[i] = std::min(std::max(double(stored(i)) * scale_, levels_.tau_min), levels_.tau_max);
+    return a;
   }
 
   template <class F>
@@ -154,8 +217,17 @@ class BasicPheromoneField {
  private:
   double clamp(double v) const noexcept { return std::min(std::max(v, levels_.tau_min), levels_.tau_max); }
 
+  static std::size_t index(Cell c, int d) noexcept { return static_cast<std::size_t>(c) * 8 + static_cast<std::size_t>(d); }
+  Value stored(std::size_t i) const noexcept { return raw_[i] == 0 ? untouched_ : raw_[i]; }
+
   PheromoneLevels levels_;
-  Eigen::Array<Value, Eigen::Dynamic, 8, Eigen::RowMajor> raw_;
+  // Zero-filled by the system, not by a pass: an entry still 0 holds `untouched_` (tau0 until
+  // the first fold), so a run pays for the cells its ants reach, not for the map (8 MB of
+  // writes and 2048 page faults on a 512 x 512 map, 25 times A*'s time for a short query).
+  // Every written value is at least tau_min / scale > 0, so 0 never stands for itself.
+  detail::ZeroedBuffer<Value> raw_;
+  Cell cells_;
+  Value untouched_;
   double fold_below_;
   double scale_ = 1, inverse_scale_ = 1;  // effective value = max(raw * scale, tau_min)
   bool exact_ = true;                     // effective value = raw
