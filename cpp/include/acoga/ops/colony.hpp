@@ -74,11 +74,21 @@ class Colony {
         max_steps_(max_steps > 0 ? max_steps : -1),
         prefetch_(problem.grid().size() >= prefetch_cells) {
     ants_.resize(static_cast<std::size_t>(ants));
-    for (auto& a : ants_) a.tabu = VisitedSet(problem.grid().size(), problem.grid().width());
-    closed_ = VisitedSet(problem.grid().size(), problem.grid().width());
+    // One zero-filled block for every ant's tabu set and the closed set: on a large map the
+    // pages no ant reaches are never touched.
+    const Cell n = problem.grid().size();
+    const int w = problem.grid().width();
+    const std::size_t words = VisitedSet::words_needed(n, w);
+    sets_ = acoga::detail::ZeroedBuffer<std::uint16_t>(words * (ants_.size() + 1));
+    for (std::size_t k = 0; k < ants_.size(); ++k) ants_[k].tabu = VisitedSet(n, w, sets_.data() + k * words);
+    closed_ = VisitedSet(n, w, sets_.data() + ants_.size() * words);
     step_moves_.resize(static_cast<std::size_t>(ants));
     active_.reserve(static_cast<std::size_t>(ants));
   }
+
+  // The ants' sets live in the colony's storage.
+  Colony(const Colony&) = delete;
+  Colony& operator=(const Colony&) = delete;
 
   int size() const noexcept { return static_cast<int>(ants_.size()); }
   // From the next construction on, ants still walking after `steps` synchronous steps are dropped
@@ -278,6 +288,7 @@ class Colony {
   std::vector<Move> step_moves_;
   Path scratch_;  // refine's written-out path
   std::vector<Ant*> active_;  // the ants still walking, in ant order
+  acoga::detail::ZeroedBuffer<std::uint16_t> sets_;  // the ants' tabu sets and the closed set
   VisitedSet closed_;  // DeadEnd::share: the cells closed to every ant this iteration
 };
 

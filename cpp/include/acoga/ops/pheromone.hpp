@@ -9,57 +9,14 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
 #include <limits>
-#include <memory>
-#include <new>
 #include <utility>
 
+#include "acoga/detail/zeroed_buffer.hpp"
 #include "acoga/moves.hpp"
 #include "acoga/params.hpp"
 #include "acoga/path.hpp"
 #include "acoga/problem.hpp"
-
-namespace acoga::detail {
-// An array of `n` zeros from calloc: for a large array the system hands out zeroed pages as
-// they are first touched, so untouched parts cost nothing. Copies copy the contents.
-template <class T>
-class ZeroedBuffer {
- public:
-  explicit ZeroedBuffer(std::size_t n = 0) : n_(n), p_(allocate(n)) {}
-  ZeroedBuffer(const ZeroedBuffer& o) : n_(o.n_), p_(allocate(o.n_)) {
-    if (n_) std::memcpy(p_.get(), o.p_.get(), n_ * sizeof(T));
-  }
-  ZeroedBuffer(ZeroedBuffer&&) noexcept = default;
-  ZeroedBuffer& operator=(ZeroedBuffer o) noexcept {
-    std::swap(n_, o.n_);
-    p_.swap(o.p_);
-    return *this;
-  }
-  std::size_t size() const noexcept { return n_; }
-  T* data() noexcept { return p_.get(); }
-  const T* data() const noexcept { return p_.get(); }
-  T& operator[](std::size_t i) noexcept { return p_[i]; }
-  const T& operator[](std::size_t i) const noexcept { return p_[i]; }
-  void fill_zero() noexcept {
-    if (n_) std::memset(p_.get(), 0, n_ * sizeof(T));
-  }
-
- private:
-  struct Free {
-    void operator()(T* p) const noexcept { std::free(p); }
-  };
-  static std::unique_ptr<T[], Free> allocate(std::size_t n) {
-    if (n == 0) return nullptr;
-    T* p = static_cast<T*>(std::calloc(n, sizeof(T)));
-    if (!p) throw std::bad_alloc();
-    return std::unique_ptr<T[], Free>(p);
-  }
-  std::size_t n_;
-  std::unique_ptr<T[], Free> p_;
-};
-}  // namespace acoga::detail
 
 namespace acoga::ops {
 

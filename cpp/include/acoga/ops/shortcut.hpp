@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "acoga/detail/zeroed_buffer.hpp"
 #include "acoga/path.hpp"
 #include "acoga/problem.hpp"
 
@@ -26,7 +27,7 @@ class Shortcut {
     // map: a lookup is one load, and only the path's own entries are set and reset. Place 0
     // (the start) doubles as "not on the path": no jump ever goes back to it.
     if (place_.size() != static_cast<std::size_t>(problem.grid().size()))
-      place_.assign(static_cast<std::size_t>(problem.grid().size()), 0);
+      place_ = acoga::detail::ZeroedBuffer<std::uint32_t>(static_cast<std::size_t>(problem.grid().size()));
     std::uint32_t* const place = place_.data();
     for (std::size_t i = 1; i < n; ++i) {
       std::uint32_t& at = place[path[i]];
@@ -53,7 +54,7 @@ class Shortcut {
  private:
   // Scratch kept between calls. A Shortcut belongs to one run (the planners are made per run),
   // so it is never shared between threads.
-  mutable std::vector<std::uint32_t> place_;
+  mutable acoga::detail::ZeroedBuffer<std::uint32_t> place_;  // zero-filled: pages off the paths are never touched
   mutable Path out_;
 };
 

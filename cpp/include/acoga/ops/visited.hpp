@@ -16,8 +16,10 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 #include <vector>
 
+#include "acoga/detail/zeroed_buffer.hpp"
 #include "acoga/direction.hpp"
 #include "acoga/grid.hpp"
 
@@ -43,13 +45,33 @@ class VisitedSet {
   using Bit = std::size_t;  // a cell's position in the bitset
 
   // `width` is the grid's (0: the cells form one row).
-  explicit VisitedSet(Cell cells = 0, int width = 0)
+  explicit VisitedSet(Cell cells = 0, int width = 0) : VisitedSet(cells, width, nullptr) {}
+  // The same in `storage`, words_needed(cells, width) zeros that outlive the set (a colony keeps
+  // all its ants' sets in one zero-filled block, whose untouched pages cost nothing).
+  VisitedSet(Cell cells, int width, std::uint16_t* storage)
       : width_(width > 0 ? width : std::max<Cell>(cells, 1)),
-        stride_((static_cast<std::size_t>(width_) + 2 + 15) / 16 * 16),
-        words_(stride_ / 16 * (static_cast<std::size_t>((cells + width_ - 1) / width_) + 2) + 2, 0) {
+        stride_(stride_of(width_)),
+        own_(storage ? 0 : words_needed(cells, width)),
+        words_(storage ? storage : own_.data()) {
     for (int d = 0; d < direction_count; ++d)
       step_[static_cast<std::size_t>(d)] = static_cast<std::ptrdiff_t>(direction_dx[static_cast<std::size_t>(d)]) +
                                            direction_dy[static_cast<std::size_t>(d)] * static_cast<std::ptrdiff_t>(stride_);
+  }
+  // Moves only: a copy of a set kept in shared storage would write into the original's.
+  VisitedSet(VisitedSet&& o) noexcept { *this = std::move(o); }
+  VisitedSet& operator=(VisitedSet&& o) noexcept {
+    width_ = o.width_, stride_ = o.stride_, step_ = o.step_;
+    const bool owned = o.words_ == o.own_.data();
+    own_ = std::move(o.own_);
+    words_ = owned ? own_.data() : o.words_;
+    dirty_ = std::move(o.dirty_);
+    o.words_ = nullptr;
+    return *this;
+  }
+
+  static std::size_t words_needed(Cell cells, int width) {
+    const Cell w = width > 0 ? width : std::max<Cell>(cells, 1);
+    return stride_of(w) / 16 * (static_cast<std::size_t>((cells + w - 1) / w) + 2) + 2;
   }
 
   Bit bit_of(Cell c) const noexcept {
@@ -74,15 +96,14 @@ class VisitedSet {
     if (old == 0) dirty_.push_back(static_cast<std::uint32_t>(b >> 4));
   }
   void clear() noexcept {
-    std::uint16_t* w = words_.data();
-    for (std::uint32_t i : dirty_) w[i] = 0;
+    for (std::uint32_t i : dirty_) words_[i] = 0;
     dirty_.clear();
   }
 
   // The directions d whose neighbour of b is in the set.
   unsigned around(Bit b) const noexcept {
     const Bit corner = b - stride_ - 1;  // the south-west neighbour
-    const std::uint16_t* w = words_.data() + (corner >> 4);
+    const std::uint16_t* w = words_ + (corner >> 4);
     const std::size_t row = stride_ >> 4;
     const unsigned shift = corner & 15, mask = 7u << shift;
     const unsigned below = load2(w) & mask, level = load2(w + row) & mask, above = load2(w + 2 * row) & mask;
@@ -101,10 +122,13 @@ class VisitedSet {
 #endif
   }
 
-  Cell width_;
-  std::size_t stride_;  // bits per row, margins included, a multiple of 16
+  static std::size_t stride_of(Cell width) { return (static_cast<std::size_t>(width) + 2 + 15) / 16 * 16; }
+
+  Cell width_ = 1;
+  std::size_t stride_ = 16;  // bits per row, margins included, a multiple of 16
   std::array<std::ptrdiff_t, 8> step_{};
-  std::vector<std::uint16_t> words_;
+  acoga::detail::ZeroedBuffer<std::uint16_t> own_;  // empty when the words are kept elsewhere
+  std::uint16_t* words_ = nullptr;
   std::vector<std::uint32_t> dirty_;  // the words that hold set bits
 };
 
