@@ -141,10 +141,14 @@ int run(const Options& o) {
         invalid += !valid;
         const double gap = r.path.empty() || !(r.optimal_length > 0) ? std::nan("") : (r.length - r.optimal_length) / r.optimal_length;
         double arrival = std::nan("");
-        if (!r.history.arrived.empty() && r.ants > 0) {
-          double total = 0;
-          for (auto n : r.history.arrived) total += n;
-          arrival = total / (double(r.ants) * double(r.history.arrived.size()));
+        if (!r.history.arrived.empty()) {
+          // Per walker of each row's phase: GA rows count individuals, colony rows ants.
+          double total = 0, walkers = 0;
+          for (std::size_t i = 0; i < r.history.arrived.size(); ++i) {
+            total += r.history.arrived[i];
+            walkers += r.history.phase[i] == static_cast<std::uint8_t>(Phase::ga) ? r.params.population : r.params.ants;
+          }
+          if (walkers > 0) arrival = total / walkers;
         }
         Record rec;
         rec.add("tool", "acoga-bench").add("version", version).add("git_commit", git_commit())

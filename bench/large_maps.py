@@ -1,34 +1,45 @@
 #!/usr/bin/env python3
-"""The large-map options (issue 13) against the default preset, on the quality study's own cases.
+"""The planners on every benchmark map of the repository, by issue 13's protocol, one thread.
 
-The quality study (`run_benchmarks.py quality`, default preset) left its runs in
-bench/results/quality/MAP.jsonl.gz. This reruns the same scenarios and seeds of the maps of
-256 x 256 cells and more with the options added (`--param` text below), one thread, A* beside
-them on each query, and prints per map and planner: the median and 90th-percentile gap to c*
-before and after, the median CPU time as a multiple of A*'s on the same query, and the ants'
-mean walk per iteration in multiples of c*.
+Moving AI: for each map of maps/benchmarks/movingai/ up to 20 evenly spaced buckets of its
+scenario file, 2 scenarios each, 3 seeds (0, 1, 2), the four planners and A* on each query
+(`movingai`). ROS map_server maps of maps/benchmarks/ros/ larger than 64 x 64 cells, as a
+robot plans on them: 20 long random queries a map (c* in the top quarter of 200 random pairs of
+free cells, drawn with a fixed seed; `ros-queries` writes them to bench/large_maps_ros.json,
+committed), 3 seeds a query (`ros`). Rule only_when_no_obstacle, the default preset (PARAMS
+adds to it), results in bench/results/large_maps/. `report` prints the tables of bench/README.md
+("Large maps") and draws the gap against c* per planner and map (`figure`).
 
-    python3 bench/large_maps.py run      # writes bench/results/large_maps/MAP.jsonl.gz
-    python3 bench/large_maps.py report   # the markdown table of bench/README.md
+    python3 bench/large_maps.py movingai [--maps NAME,...]
+    python3 bench/large_maps.py ros-queries
+    python3 bench/large_maps.py ros
+    python3 bench/large_maps.py report
+    python3 bench/large_maps.py figure      # bench/results/large_maps/gap_vs_cstar.png
 """
 from __future__ import annotations
 
 import argparse
 import gzip
 import json
+import math
 import os
 import statistics
 import subprocess
 import sys
 from pathlib import Path
-from typing import List
+from typing import Dict, List
 
 REPO = Path(__file__).resolve().parents[1]
 BENCH = Path(os.environ.get("ACOGA_BENCH", REPO / "build" / "cpp" / "bench" / "acoga-bench"))
-BEFORE = REPO / "bench" / "results" / "quality"
-AFTER = REPO / "bench" / "results" / "large_maps"
-MAPS = ("Berlin_0_256", "64room_005", "maze512-8-4", "random512-40-5")
-OPTIONS = ("dead_end=share", "walk_limit=6", "taut=best", "taut_window=16", "q0=0.9", "ants=20", "iterations=30")
+RESULTS = REPO / "bench" / "results" / "large_maps"
+ROS_MAPS = {"turtlebot3": "maps/benchmarks/ros/turtlebot3_navigation2/map.yaml",
+            "map_circular": "maps/benchmarks/ros/nav2_system_tests/map_circular.yaml",
+            "willow-full": "maps/benchmarks/ros/navigation_stage_willow/willow-full.pgm",
+            "lse_arena": "maps/benchmarks/ros/roomba_stage/lse_arena.yaml"}
+ROS_QUERIES = REPO / "bench" / "large_maps_ros.json"
+ROS_MOVINGAI = REPO / "build" / "large_maps"  # the ROS maps as Moving AI text, for acoga-bench
+RULE = "only_when_no_obstacle"
+PARAMS: tuple = ()  # --param NAME=VALUE over the default preset, if a study wants any
 PLANNERS = ("aca", "aca-ga", "ga-aca", "ga")
 
 
@@ -37,63 +48,164 @@ def read(path: Path) -> List[dict]:
         return [json.loads(line) for line in f]
 
 
-def task_run(_args) -> None:
-    AFTER.mkdir(parents=True, exist_ok=True)
-    for name in MAPS:
-        before = read(BEFORE / f"{name}.jsonl.gz")
-        indices = sorted({r["scenario_index"] for r in before})
-        seeds = sorted({r["seed"] for r in before})
-        mapfile = f"maps/benchmarks/movingai/{name}.map"
-        records = []
-        for index in indices:
-            cmd = [str(BENCH), "--map", mapfile, "--scen", mapfile + ".scen", "--scenarios", f"{index}:{index + 1}",
-                   "--algorithm", ",".join(PLANNERS + ("astar",)), "--runs", str(len(seeds)), "--seed", str(seeds[0]),
-                   "--threads", "1", "--no-progress"]
-            for o in OPTIONS:
-                cmd += ["--param", o]
-            print("  $", os.path.relpath(cmd[0], REPO), " ".join(cmd[1:]), flush=True)
-            r = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
-            if r.returncode != 0:
-                sys.exit(f"acoga-bench failed: {r.stderr.strip()}")
-            records += [json.loads(x) for x in r.stdout.splitlines()]
-        with gzip.open(AFTER / f"{name}.jsonl.gz", "wt") as f:
-            for rec in records:
-                f.write(json.dumps(rec, separators=(",", ":")) + "\n")
+def bench(mapfile: str, selection: List[str], runs: int) -> List[dict]:
+    cmd = [str(BENCH), "--map", mapfile, *selection, "--algorithm", ",".join(PLANNERS + ("astar",)),
+           "--runs", str(runs), "--threads", "1", "--no-progress", "--diagonal", RULE]
+    for o in PARAMS:
+        cmd += ["--param", o]
+    print("  $", os.path.relpath(cmd[0], REPO), " ".join(cmd[1:]), flush=True)
+    r = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"acoga-bench failed: {r.stderr.strip()}")
+    return [json.loads(x) for x in r.stdout.splitlines()]
+
+
+def write(path: Path, records: List[dict]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with gzip.open(path, "wt") as f:
+        for rec in records:
+            f.write(json.dumps(rec, separators=(",", ":")) + "\n")
+
+
+def buckets(scen: Path) -> List[int]:
+    """Up to 20 evenly spaced buckets of the file, both ends included."""
+    have = sorted({int(line.split()[0]) for line in scen.read_text().splitlines()[1:] if len(line.split()) == 9})
+    if len(have) <= 20:
+        return have
+    return sorted({have[round(i * (len(have) - 1) / 19)] for i in range(20)})
+
+
+def task_movingai(args) -> None:
+    for mapfile in sorted((REPO / "maps" / "benchmarks" / "movingai").glob("*.map")):
+        name = mapfile.stem
+        if args.maps and name not in args.maps.split(","):
+            continue
+        scen = next(p for p in (Path(str(mapfile) + ".scen"), *mapfile.parent.glob(name + "*.scen")) if p.exists())
+        selection = ["--scen", os.path.relpath(scen, REPO), "--bucket", ",".join(map(str, buckets(scen))), "--per-bucket", "2"]
+        records = bench(os.path.relpath(mapfile, REPO), selection, 3)
+        write(RESULTS / f"{name}.jsonl.gz", records)
         print(f"    {name}: {len(records)} runs")
 
 
-def pct(xs: List[float], q: float) -> float:
-    xs = sorted(xs)
-    return xs[min(len(xs) - 1, int(q * (len(xs) - 1) + 0.5))]
+def ros_grid(name: str):
+    import acoga  # the installed package, for the ROS loader and A*
+    return acoga, acoga.load_map(str(REPO / ROS_MAPS[name])).grid
+
+
+def task_ros_queries(_args) -> None:
+    import numpy as np
+    out = {}
+    for name in ROS_MAPS:
+        acoga, grid = ros_grid(name)
+        if grid.width * grid.height <= 64 * 64:
+            continue
+        rng = np.random.default_rng(20261215)
+        free = np.flatnonzero(grid.to_array()[::-1].ravel() == 0) + 1  # serials: row 0 is the bottom
+        pairs = []
+        while len(pairs) < 200:
+            s, g = (int(x) for x in rng.choice(free, 2, replace=False))
+            length, _ = acoga.shortest_path(grid, s, g, RULE)
+            if length != float("inf"):
+                pairs.append((length, s, g))
+        pairs.sort()
+        top = pairs[150:]  # the top quarter by c*
+        chosen = sorted(int(i) for i in rng.choice(len(top), 20, replace=False))
+        out[name] = [{"start": top[i][1], "goal": top[i][2], "optimal_length": top[i][0]} for i in chosen]
+        print(f"    {name}: c* of the 20 from {min(q['optimal_length'] for q in out[name]):.1f} "
+              f"to {max(q['optimal_length'] for q in out[name]):.1f}")
+    ROS_QUERIES.write_text(json.dumps({"rule": RULE, "seed": 20261215, "maps": ROS_MAPS, "queries": out}, indent=1) + "\n")
+
+
+def task_ros(_args) -> None:
+    spec = json.loads(ROS_QUERIES.read_text())
+    ROS_MOVINGAI.mkdir(parents=True, exist_ok=True)
+    for name, queries in spec["queries"].items():
+        _, grid = ros_grid(name)
+        mapfile = ROS_MOVINGAI / f"{name}.map"
+        mapfile.write_text(grid.to_movingai())
+        records = []
+        for q in queries:
+            records += bench(os.path.relpath(mapfile, REPO), ["--start", str(q["start"]), "--goal", str(q["goal"])], 3)
+        write(RESULTS / f"ros-{name}.jsonl.gz", records)
+        print(f"    {name}: {len(records)} runs")
+
+
+def runs_by_map() -> Dict[str, List[dict]]:
+    return {p.name[:-len(".jsonl.gz")]: read(p) for p in sorted(RESULTS.glob("*.jsonl.gz"))}
+
+
+def ratios(recs: List[dict], planner: str) -> List[float]:
+    astar = {(r["case"], r["seed"]): r["cpu_seconds"] for r in recs if r["algorithm"] == "astar"}
+    return [r["cpu_seconds"] / astar[(r["case"], r["seed"])] for r in recs
+            if r["algorithm"] == planner and astar.get((r["case"], r["seed"]), 0) > 0]
 
 
 def task_report(_args) -> None:
-    print("| map | planner | runs | median gap, default | median gap, options | 90th pct gap, default | "
-          "90th pct gap, options | median CPU / A*, default | median CPU / A*, options | walk / c*, options |")
+    print("| map | cells | planner | runs | median gap | within 3 % | worst bucket's median gap | "
+          "median CPU / A* | slowest run, s | walk / c* an iteration |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    for name in MAPS:
-        before, after = read(BEFORE / f"{name}.jsonl.gz"), read(AFTER / f"{name}.jsonl.gz")
-        a_after = {r["scenario_line"]: r["cpu_seconds"] for r in after if r["algorithm"] == "astar"}
+    for name, recs in runs_by_map().items():
         for planner in PLANNERS:
-            b = [r for r in before if r["algorithm"] == planner and r["gap"] is not None]
-            a = [r for r in after if r["algorithm"] == planner and r["gap"] is not None]
-            if not a:
+            rs = [r for r in recs if r["algorithm"] == planner]
+            if not rs:
                 continue
-            gb, ga = [100 * r["gap"] for r in b], [100 * r["gap"] for r in a]
-            rb = [r["cpu_seconds"] / a_after[r["scenario_line"]] for r in b if r["scenario_line"] in a_after]
-            ra = [r["cpu_seconds"] / a_after[r["scenario_line"]] for r in a]
-            walks = [r["ant_steps"] / (r["ants"] * r["iterations"]) / r["optimal_length"] for r in a if r["ant_steps"]]
-            cell = lambda xs, f: f.format(statistics.median(xs)) if xs else "n/a"
-            print(f"| {name} | {planner} | {len(a)} | {cell(gb, '{:.1f} %')} | {cell(ga, '{:.2f} %')} | "
-                  f"{pct(gb, 0.9):.1f} % | {pct(ga, 0.9):.2f} % | {cell(rb, '{:.0f}')} | {cell(ra, '{:.0f}')} | "
-                  f"{cell(walks, '{:.1f}')} |")
+            gaps = [100 * r["gap"] if r["gap"] is not None else math.inf for r in rs]
+            per_bucket: Dict[object, List[float]] = {}
+            for r, g in zip(rs, gaps):
+                per_bucket.setdefault(r["bucket"] if r["bucket"] is not None else r["case"], []).append(g)
+            worst = max(statistics.median(v) for v in per_bucket.values())
+            walks = [r["ant_steps"] / (r["ants"] * r["iterations"]) / r["optimal_length"]
+                     for r in rs if r["ant_steps"] and r["optimal_length"]]
+            print(f"| {name} | {size_of(recs)} | {planner} | {len(rs)} | {statistics.median(gaps):.2f} % | "
+                  f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {worst:.2f} % | "
+                  f"{statistics.median(ratios(recs, planner)):.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | "
+                  f"{statistics.median(walks) if walks else float('nan'):.1f} |")
+
+
+def size_of(recs: List[dict]) -> str:
+    path = REPO / recs[0]["map"]
+    for line in path.read_text().splitlines()[:4]:
+        if line.startswith("height"):
+            h = int(line.split()[1])
+        if line.startswith("width"):
+            w = int(line.split()[1])
+    return f"{w} x {h}"
+
+
+def task_figure(_args) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    data = runs_by_map()
+    fig, axes = plt.subplots(1, len(PLANNERS), figsize=(4.2 * len(PLANNERS), 4.2), sharey=True)
+    for ax, planner in zip(axes, PLANNERS):
+        for name, recs in data.items():
+            pts = [(r["optimal_length"], 100 * r["gap"]) for r in recs
+                   if r["algorithm"] == planner and r["gap"] is not None and r["optimal_length"]]
+            if pts:
+                ax.scatter(*zip(*pts), s=6, alpha=0.6, label=name)
+        ax.set_xscale("log")
+        ax.set_yscale("symlog", linthresh=1)
+        ax.axhline(1, color="grey", lw=0.6, ls="--")
+        ax.axhline(3, color="grey", lw=0.6, ls=":")
+        ax.set_title(planner)
+        ax.set_xlabel("c* (cells)")
+    axes[0].set_ylabel("gap to c* (%)")
+    axes[-1].legend(fontsize=6, markerscale=2, loc="upper left", bbox_to_anchor=(1.02, 1))
+    fig.tight_layout()
+    out = RESULTS / "gap_vs_cstar.png"
+    fig.savefig(out, dpi=110)
+    print(f"    wrote {os.path.relpath(out, REPO)}")
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("task", choices=("run", "report"))
+    ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "figure"))
+    ap.add_argument("--maps", default="", help="movingai: only these maps (comma-separated names)")
     args = ap.parse_args()
-    {"run": task_run, "report": task_report}[args.task](args)
+    tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": task_report,
+             "figure": task_figure}
+    tasks[args.task](args)
     return 0
 
 

@@ -78,6 +78,6 @@ TEST(Algorithms, EachFillsItsCountsAndPhases) {
     EXPECT_EQ(r.ga_generations, ga ? p.iterations : hybrid ? p.generations : 0);
     EXPECT_EQ(r.ants, ga ? p.population : p.ants);
     EXPECT_EQ(r.history.size(), std::size_t(p.iterations + (hybrid ? p.generations : 0)));
-    EXPECT_EQ(r.ant_steps == 0, ga);
+    EXPECT_EQ(r.ant_steps == 0, ga && p.ga_init == GaInit::walk);  // ga_init = colony: the population's ants
   }
 }

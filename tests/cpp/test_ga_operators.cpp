@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "acoga/astar.hpp"
+#include "acoga/io/movingai.hpp"
+#include "acoga/ops/colony_population.hpp"
 #include "acoga/ops/crossover.hpp"
 #include "acoga/ops/fitness.hpp"
 #include "acoga/ops/mutation.hpp"
@@ -141,4 +143,25 @@ TEST(Population, RandomWalksAreValidAndUnreachableGivesNone) {
   const Grid cut = test::drawn({"..#..", "..#..", "..#.."});
   const Problem none(cut, 0, 4, DiagonalRule::always);
   EXPECT_TRUE(ops::initial_population(none, 5, rng).empty());
+}
+
+// ga_init = colony: the population is the ants' walks, valid, simple and as many as asked on a
+// large map; an unreachable goal still gives none.
+TEST(Population, AColonysWalksAreValidAndUnreachableGivesNone) {
+  const Grid g = io::read_map(test::repo_path("maps/benchmarks/movingai/maze512-32-9.map"));
+  const auto scen = io::read_scenarios(test::repo_path("maps/benchmarks/movingai/maze512-32-9.map.scen"));
+  const Problem problem(g, scen[2000].start_cell(g), scen[2000].goal_cell(g), DiagonalRule::only_when_no_obstacle);
+  Rng rng(12);
+  long long steps = 0;
+  const Params p;  // the defaults: beta 5, dead_end share
+  const auto pop = ops::ColonyPopulation{}(problem, p, 20, rng, steps);
+  ASSERT_EQ(pop.size(), 20u);
+  EXPECT_GT(steps, 0);
+  for (const Path& q : pop) {
+    EXPECT_TRUE(check_path(g, problem.moves(), problem.start(), problem.goal(), q));
+    EXPECT_EQ(erase_loops(q).size(), q.size()) << "an ant never enters a cell twice";
+  }
+  const Grid cut = test::drawn({"..#..", "..#..", "..#.."});
+  const Problem none(cut, 0, 4, DiagonalRule::always);
+  EXPECT_TRUE(ops::ColonyPopulation{}(none, p, 5, rng, steps).empty());
 }

@@ -13,12 +13,14 @@ namespace acoga::test {
 inline std::string repo_path(const std::string& rel) { return std::string(ACOGA_SOURCE_DIR) + "/" + rel; }
 
 // Small runs for tests: a colony of `ants` (and a GA population as large) for `iterations`,
-// GA-ACA's GA phase `generations` long; the rest the defaults.
+// GA-ACA's GA phase `generations` long, every one of them run (no stall limit); the rest the
+// defaults.
 inline Params quick_params(int ants, int iterations, int generations) {
   Params p;
   p.ants = p.population = ants;
   p.iterations = iterations;
   p.generations = generations;
+  p.stall = 0;
   return p;
 }
 

@@ -91,7 +91,8 @@ def test_records_are_self_describing_and_the_same_as_plan(tmp_path):
     assert len(by_key(recs)) == c.runs
     r = next(r for r in recs if key(r) == ("map05", "aca-ga", "beta=5", 2))
     assert (r["campaign"], r["start"], r["goal"], r["diagonal"], r["preset"]) == ("small", 41, 70, "always", "default")
-    assert r["param_beta"] == 5.0 and r["param_iterations"] == 15 and len(r["history"]["best"]) == 15
+    # A stall limit (the default's 10) may end the run before its 15 iterations.
+    assert r["param_beta"] == 5.0 and r["param_iterations"] == 15 and len(r["history"]["best"]) == r["iterations"] <= 15
     p = acoga.plan(acoga.Grid.from_file(MAPS / "map05.map"), 41, 70, "aca-ga", seed=2, diagonal="always",
                    ants=10, iterations=15, population=10, generations=4, beta=5)
     assert (r["length"], r["path"], r["found_iteration"]) == (p.length, p.path, p.found_iteration)

@@ -8,7 +8,7 @@ from acoga.experiments.records import read_jsonl, write_jsonl
 from acoga.experiments.tables import index_rows
 from acoga.experiments.indexes import summarize
 
-QUICK = dict(ants=10, iterations=12, population=10, generations=4)
+QUICK = dict(ants=10, iterations=12, population=10, generations=4, stall=0)  # every iteration runs
 
 
 @pytest.fixture(scope="module")

@@ -6,7 +6,7 @@ import pytest
 import acoga
 from acoga import Grid, check_path, plan, plan_many, shortest_path
 
-QUICK = dict(ants=10, iterations=15, population=10, generations=5)
+QUICK = dict(ants=10, iterations=15, population=10, generations=5, stall=0)  # every iteration runs
 
 
 @pytest.fixture(scope="module")

@@ -24,18 +24,19 @@ enum class Reinforce : std::uint8_t { iteration_best, best_so_far };
 enum class Switch : std::uint8_t { off, on };
 enum class LocalUpdate : std::uint8_t { step, iteration };
 enum class GaSeeding : std::uint8_t { split, each };
+enum class GaInit : std::uint8_t { walk, colony };
 enum class TautOn : std::uint8_t { off, best, all };
 
 // Defaults are the library's documented choices (README, "Parameters"); the thesis preset
 // overrides the values the thesis prints.
 struct Params {
-  int ants = 40;
+  int ants = 20;
   int iterations = 100;
   double alpha = 1.0;
   double beta = 5.0;
   double rho = 0.5;
   double global_rate = 0.5;
-  double q0 = 0.5;
+  double q0 = 0.9;
   double C = 1.0;
   double Q = 1.0;
   double tau0 = 0.0;     // 0: automatic, 0.1 / lower bound of the path length
@@ -47,17 +48,18 @@ struct Params {
   int generations = 20;
   int elitism = 1;
   int max_steps = 0;  // 0: no limit
-  double walk_limit = 0;  // times the best path's moves; 0: no limit
-  DeadEnd dead_end = DeadEnd::backtrack;
+  double walk_limit = 6;  // times the best path's moves; 0: no limit
+  DeadEnd dead_end = DeadEnd::share;
   PheromoneModel pheromone = PheromoneModel::acs;
   Reinforce reinforce = Reinforce::iteration_best;
   Switch shortcut = Switch::on;
   LocalUpdate local_update = LocalUpdate::step;
   GaSeeding ga_seeding = GaSeeding::split;
-  TautOn taut = TautOn::off;
-  int taut_window = 0;  // cells a side; 0: string pulling only
+  GaInit ga_init = GaInit::colony;
+  TautOn taut = TautOn::best;
+  int taut_window = 16;  // cells a side; 0: string pulling only
   double time_limit = 0;  // seconds; 0: none
-  int stall = 0;          // iterations without a better path; 0: none
+  int stall = 10;         // iterations without a better path; 0: none
 
   bool operator==(const Params& o) const;
 };
@@ -166,6 +168,10 @@ inline const std::vector<ParamSpec>& param_specs() {
       choice<&Params::ga_seeding>("ga_seeding", {"split", "each", ""},
                                   "GA-ACA's initial pheromone from the GA's k distinct final paths: split Q/L among "
                                   "them (Q/(kL) each) or lay Q/L on each"),
+      choice<&Params::ga_init>("ga_init", {"walk", "colony", ""},
+                               "the GA's initial population (GA, GA-ACA): uniform random walks (thesis) or the "
+                               "walks of a colony's ants on untouched pheromone, guided by the heuristic (beyond "
+                               "the thesis)"),
       choice<&Params::taut>("taut", {"off", "best", "all"},
                             "string pulling (beyond the thesis): straight octile segments replace stretches of a "
                             "path where every move is legal and the path gets shorter; on each iteration's best "
@@ -320,6 +326,14 @@ inline Params preset(std::string_view name) {
     p.dead_end = DeadEnd::drop;
     p.elitism = 0;
     p.shortcut = Switch::off;
+    // Beyond the thesis, all off: what the defaults change for large maps.
+    p.ants = 40;
+    p.q0 = 0.5;
+    p.walk_limit = 0;
+    p.ga_init = GaInit::walk;
+    p.taut = TautOn::off;
+    p.taut_window = 0;
+    p.stall = 0;
     return p;
   }
   throw InvalidArgument("unknown preset '" + std::string(name) + "' (known: default, thesis)");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "acoga/algorithms/recorder.hpp"
+#include "acoga/ops/colony_population.hpp"
 #include "acoga/ops/crossover.hpp"
 #include "acoga/ops/fitness.hpp"
 #include "acoga/ops/mutation.hpp"
@@ -33,7 +34,10 @@ struct GeneticAlgorithm {
   std::vector<Path> evolve(const Problem& problem, const Params& p, int generations, Phase phase, Rng& rng,
                            Recorder& rec) const {
     const Grid& grid = problem.grid();
-    std::vector<Path> pop = ops::initial_population(problem, p.population, rng);
+    long long steps = 0;
+    std::vector<Path> pop = p.ga_init == GaInit::colony ? ops::ColonyPopulation{}(problem, p, p.population, rng, steps)
+                                                        : ops::initial_population(problem, p.population, rng);
+    rec.count_steps(steps);
     if (pop.empty()) return pop;
     const bool cut = p.shortcut == Switch::on;
     const ops::Tighten tighten(p);
