@@ -11,6 +11,7 @@
 #pragma once
 
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -121,7 +122,7 @@ class Colony {
   // `after_step(const StepMoves&)` runs after every synchronous step. Ants take their
   // turns in ant order within a step, so a seed fixes every draw.
   template <class Field, class AfterStep>
-  Construction construct(const TransitionRule& rule, const Field& tau, const Heuristic& eta_beta,
+  Construction construct(const TransitionRule& rule, Field& tau, const Heuristic& eta_beta,
                          DeadEnd dead_end, Rng& rng, AfterStep&& after_step) {
     const MoveTable& moves = problem_->moves();
     const Cell start = problem_->start(), goal = problem_->goal();
@@ -145,11 +146,21 @@ class Colony {
     // The engine is copied in and out so that its state can stay in registers.
     Rng local = rng;
     eta_beta.cover(start);
+    tau.cover(start);
     const bool share = dead_end == DeadEnd::share;
     if (share) closed_.clear();
     const long long steps = rule.bind(tau, moves, eta_beta, [&](const auto& choose) {
-      return share ? walk<true>(choose, moves, goal, dead_end, eta_beta, local, after_step)
-                   : walk<false>(choose, moves, goal, dead_end, eta_beta, local, after_step);
+      // Four loops, so that a small map's (heuristic and pheromone complete from the start)
+      // carries no code for covering at all.
+      const auto go = [&](auto shared, auto lazy) {
+        return walk<decltype(shared)::value, decltype(lazy)::value>(choose, moves, goal, dead_end, tau, eta_beta, local,
+                                                                    after_step);
+      };
+      const bool lazy = !(eta_beta.covers_all() && tau.covers_all());
+      using T = std::true_type;
+      using F = std::false_type;
+      if (share) return lazy ? go(T{}, T{}) : go(T{}, F{});
+      return lazy ? go(F{}, T{}) : go(F{}, F{});
     });
     rng = local;
     return summarize(steps);
@@ -186,8 +197,9 @@ class Colony {
   // link to that way, and that ant then searches what is left to it and is dropped. On the
   // 512 x 512 maps closing took the walks from 64 to 179 times c* down to 4 to 50 times
   // (bench/README.md, "Shorter walks"); tests/cpp/test_colony.cpp measures both effects.
-  template <bool Shared, class Rule, class AfterStep>
-  long long walk(const Rule rule, const MoveTable& moves, const Cell goal, const DeadEnd dead_end,
+  // Lazy: the heuristic and pheromone are made ready (cover()) where the ants move.
+  template <bool Shared, bool Lazy, class Rule, class Field, class AfterStep>
+  long long walk(const Rule rule, const MoveTable& moves, const Cell goal, const DeadEnd dead_end, Field& tau,
                  const Heuristic& eta_beta, Rng& engine, AfterStep& after_step) {
     PairedUniform rng(engine);
     const std::uint8_t* const legal = moves.masks();
@@ -224,7 +236,6 @@ class Colony {
           continue;
         }
         const Cell next = here + static_cast<Cell>(rule.offset[static_cast<std::size_t>(d)]);
-        eta_beta.cover(next);
         // This ant steps from `next` again only after every other walking ant: time enough for
         // what that step reads to arrive from memory, which on large maps is most of its cost
         // (on small ones everything is in cache already, and the requests would only cost).
@@ -249,6 +260,15 @@ class Colony {
       }
       active_.resize(static_cast<std::size_t>(still - walking));
       const StepMoves made{first, static_cast<std::size_t>(out - first)};
+      // What the ants' next steps read, made ready: the heuristic and pheromone where they now
+      // stand. Here, once a synchronous step, rather than in the loop above, where a call that may
+      // write memory would make the compiler reload what it holds in registers at every step.
+      if (Lazy)
+        for (const Move& m : made) {
+          const Cell to = m.cell() + static_cast<Cell>(rule.offset[static_cast<std::size_t>(m.direction())]);
+          eta_beta.cover(to);
+          tau.cover(to);
+        }
       if (!made.empty()) after_step(made);
     }
     return n;

@@ -24,7 +24,7 @@ struct ColonyPopulation {
   // Adds the ants' steps to `steps`.
   std::vector<Path> operator()(const Problem& problem, const Params& p, int size, Rng& rng, long long& steps) const {
     const Heuristic eta = make_heuristic(problem, p.C, p.beta);
-    const CompactPheromoneField tau(problem.grid().size(), resolve_levels(problem, p));
+    CompactPheromoneField tau(problem.grid().size(), resolve_levels(problem, p));
     const TransitionRule rule{p.alpha, p.q0};
     const DeadEnd dead_end = p.dead_end == DeadEnd::drop ? DeadEnd::backtrack : p.dead_end;
     Colony colony(problem, size, p.max_steps);

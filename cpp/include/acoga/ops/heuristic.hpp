@@ -89,6 +89,7 @@ class Heuristic {
     h.C_ = C, h.beta_ = beta;
     h.weights_.resize(problem.grid().size());  // uninitialized: pages are touched as rows are filled
     h.lo_ = h.hi_ = 0;                         // nothing covered yet
+    if (problem.grid().size() <= eager_cells) h.extend_to(0, problem.grid().height());  // small: all at once
     return h;
   }
 
@@ -96,6 +97,7 @@ class Heuristic {
   const double* data() const noexcept { return uniform_ ? nullptr : weights_.data(); }
   double operator[](Cell c) const noexcept { return uniform_ ? 1.0 : weights_[c]; }
 
+  bool covers_all() const noexcept { return lo_ == 0 && hi_ >= static_cast<Cell>(weights_.size()); }
   // Makes the weights of c's row and the rows beside it available.
   void cover(Cell c) const {
     if (c < lo_ || c >= hi_) extend(c);
@@ -104,11 +106,16 @@ class Heuristic {
  private:
   Heuristic() = default;
 
+  static constexpr Cell eager_cells = 4096;  // maps this small are computed at once
+
   // Grows the band of computed rows [row_lo_, row_hi_) to c's neighbours' rows and a margin.
   void extend(Cell c) const {
     static constexpr int margin = 8;  // rows added beyond what is needed, so that bands grow in steps
-    const int w = grid_->width(), h = grid_->height(), y = grid_->y_of(c);
-    const int want_lo = std::max(0, y - 1 - margin), want_hi = std::min(h, y + 2 + margin);
+    const int y = grid_->y_of(c);
+    extend_to(std::max(0, y - 1 - margin), std::min(grid_->height(), y + 2 + margin));
+  }
+  void extend_to(int want_lo, int want_hi) const {
+    const int w = grid_->width(), h = grid_->height();
     if (row_hi_ <= row_lo_) {
       fill_heuristic_rows(weights_.data(), *grid_, goal_, C_, beta_, want_lo, want_hi);
       row_lo_ = want_lo, row_hi_ = want_hi;

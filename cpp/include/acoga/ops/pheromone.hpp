@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <utility>
+#include <vector>
 
 #include "acoga/detail/zeroed_buffer.hpp"
 #include "acoga/moves.hpp"
@@ -52,74 +53,77 @@ class BasicPheromoneField {
   BasicPheromoneField(Cell cells, PheromoneLevels levels)
       : levels_(levels),
         raw_(static_cast<std::size_t>(cells) * 8),
+        ready_((static_cast<std::size_t>(cells) >> block_shift) + 1, 0),
         cells_(cells),
-        untouched_(static_cast<Value>(levels.tau0)),
         // Stored values reach tau_max / scale: fold before that leaves Value's range.
-        fold_below_(std::max(levels.tau_max / (double(std::numeric_limits<Value>::max()) / 16), 1e-280)) {}
+        fold_below_(std::max(levels.tau_max / (double(std::numeric_limits<Value>::max()) / 16), 1e-280)) {
+    if (raw_.size() * sizeof(Value) <= eager_bytes) cover_all();  // small: filling is cheaper than checking
+  }
 
   const PheromoneLevels& levels() const noexcept { return levels_; }
   Cell cells() const noexcept { return cells_; }
 
+  // Makes c's values readable through the readers: a colony calls it for every cell an ant
+  // stands on (the readers themselves do not check, so that a step costs no more than before).
+  void cover(Cell c) {
+    if (!ready_[static_cast<std::size_t>(c) >> block_shift]) fill_block(static_cast<std::size_t>(c) >> block_shift);
+  }
+  bool covers_all() const noexcept { return filled_ == ready_.size(); }
+
   // Writes clamp to [tau_min, tau_max] and the scale only ever shrinks, so a stored value never
   // reads above tau_max (to Value's precision): only the lower bound needs applying on a read.
-  double get(Cell c, int d) const noexcept { return std::max(double(stored(index(c, d))) * scale_, levels_.tau_min); }
-  void set(Cell c, int d, double value) noexcept { raw_[index(c, d)] = static_cast<Value>(clamp(value) * inverse_scale_); }
+  double get(Cell c, int d) const noexcept {
+    const Value v = ready_[static_cast<std::size_t>(c) >> block_shift] ? raw_[index(c, d)] : untouched();
+    return std::max(double(v) * scale_, levels_.tau_min);
+  }
+  void set(Cell c, int d, double value) {
+    cover(c);
+    raw_[index(c, d)] = static_cast<Value>(clamp(value) * inverse_scale_);
+  }
 
-  // get() as plain data, for the transition rule's inner loop: row(c)[d] is get(c, d). Valid
-  // until the next evaporate_all() (which changes the scale); other writes show through it.
-  // Raw pointers, not Eigen blocks: the rule copies this small struct and reads 8 values a step.
+  // get() as plain data, for the transition rule's inner loop: row(c)[d] is get(c, d) for a
+  // covered cell. Valid until the next evaporate_all() (which changes the scale); other writes
+  // show through it. Raw pointers, not Eigen blocks: the rule copies this small struct and reads
+  // 8 values a step.
   struct Reader {
     const Value* raw;
-    Value untouched;
     double scale, tau_min;
     struct Row {
       const Value* values;
-      Value untouched;
       double scale, tau_min;
-      double operator[](unsigned d) const noexcept {
-        const Value v = values[d];
-        return std::max(double(v == 0 ? untouched : v) * scale, tau_min);
-      }
+      double operator[](unsigned d) const noexcept { return std::max(double(values[d]) * scale, tau_min); }
     };
-    Row row(Cell c) const noexcept { return {raw + static_cast<std::size_t>(c) * 8, untouched, scale, tau_min}; }
+    Row row(Cell c) const noexcept { return {raw + static_cast<std::size_t>(c) * 8, scale, tau_min}; }
     void prefetch(Cell c) const noexcept { __builtin_prefetch(raw + static_cast<std::size_t>(c) * 8); }
   };
-  Reader reader() const noexcept { return {raw_.data(), untouched_, scale_, levels_.tau_min}; }
+  Reader reader() const noexcept { return {raw_.data(), scale_, levels_.tau_min}; }
   // Until the first evaporate_all() (for ever, under ACS) every stored value is its effective
   // value: writes clamp, and the local update stays between two values within the bounds.
   struct ExactReader {
     const Value* raw;
-    Value untouched;
-    struct Row {
-      const Value* values;
-      Value untouched;
-      Value operator[](unsigned d) const noexcept { return values[d] == 0 ? untouched : values[d]; }
-    };
-    Row row(Cell c) const noexcept { return {raw + static_cast<std::size_t>(c) * 8, untouched}; }
-    void prefetch(Cell c) const noexcept { __builtin_prefetch(raw + static_cast<std::size_t>(c) * 8); }
+    const Value* row(Cell c) const noexcept { return raw + static_cast<std::size_t>(c) * 8; }
+    void prefetch(Cell c) const noexcept { __builtin_prefetch(row(c)); }
   };
   bool exact() const noexcept { return exact_; }
-  ExactReader exact_reader() const noexcept { return {raw_.data(), untouched_}; }
+  ExactReader exact_reader() const noexcept { return {raw_.data()}; }
 
   // Thesis Step 4, eq. 6: tau <- (1 - rho) tau + rho * tau0 on a move just made.
-  void local_update(Cell c, int d, double rho) noexcept { set(c, d, (1 - rho) * get(c, d) + rho * levels_.tau0); }
+  void local_update(Cell c, int d, double rho) { set(c, d, (1 - rho) * get(c, d) + rho * levels_.tau0); }
 
-  // The same on every move of one synchronous step (`moves` holds .index = 8 cell + direction).
-  // The result lies between the value and tau0, both within the bounds, so it needs no
-  // clamping; the constants are read once, as every store would otherwise make the compiler
-  // reload them.
+  // The same on every move of one synchronous step (`moves` holds .index = 8 cell + direction,
+  // moves from cells the ants stood on, so covered). The result lies between the value and
+  // tau0, both within the bounds, so it needs no clamping; the constants are read once, as every
+  // store would otherwise make the compiler reload them.
   template <class Moves>
   void local_update(const Moves& moves, double rho) noexcept {
     const double keep = 1 - rho, add = rho * levels_.tau0, lo = levels_.tau_min;
     const double scale = scale_, inverse = inverse_scale_;
-    const Value untouched = untouched_;
     Value* raw = raw_.data();
-    const auto stored = [&](std::size_t i) { return raw[i] == 0 ? untouched : raw[i]; };
     if (exact_) {
-      for (const auto& m : moves) raw[m.index] = static_cast<Value>(keep * stored(m.index) + add);
+      for (const auto& m : moves) raw[m.index] = static_cast<Value>(keep * raw[m.index] + add);
     } else {
       for (const auto& m : moves)
-        raw[m.index] = static_cast<Value>((keep * std::max(stored(m.index) * scale, lo) + add) * inverse);
+        raw[m.index] = static_cast<Value>((keep * std::max(raw[m.index] * scale, lo) + add) * inverse);
     }
   }
 
@@ -142,14 +146,15 @@ class BasicPheromoneField {
     exact_ = false;
     if (rho >= 1) {
       raw_.fill_zero();
-      untouched_ = 0;  // every value is 0 now, the untouched ones too
+      std::fill(ready_.begin(), ready_.end(), std::uint8_t{1});
+      filled_ = ready_.size();
       scale_ = inverse_scale_ = 1;
       return;
     }
     scale_ *= 1 - rho;
     if (scale_ < fold_below_) {
-      for (std::size_t i = 0; i < raw_.size(); ++i) raw_[i] = static_cast<Value>(double(stored(i)) * scale_);
-      untouched_ = 0;  // every value is written out now
+      cover_all();
+      for (std::size_t i = 0; i < raw_.size(); ++i) raw_[i] = static_cast<Value>(double(raw_[i]) * scale_);
       scale_ = 1;
     }
     inverse_scale_ = 1 / scale_;
@@ -158,8 +163,8 @@ class BasicPheromoneField {
   // The effective values (bounds applied), cells x 8, for analysis and plots.
   Array values() const {
     Array a(cells_, 8);
-    for (std::size_t i = 0; i < raw_.size(); ++i)
-      a.data()[i] = std::min(std::max(double(stored(i)) * scale_, levels_.tau_min), levels_.tau_max);
+    for (Cell c = 0; c < cells_; ++c)
+      for (int d = 0; d < 8; ++d) a(c, d) = std::min(get(c, d), levels_.tau_max);
     return a;
   }
 
@@ -175,16 +180,30 @@ class BasicPheromoneField {
   double clamp(double v) const noexcept { return std::min(std::max(v, levels_.tau_min), levels_.tau_max); }
 
   static std::size_t index(Cell c, int d) noexcept { return static_cast<std::size_t>(c) * 8 + static_cast<std::size_t>(d); }
-  Value stored(std::size_t i) const noexcept { return raw_[i] == 0 ? untouched_ : raw_[i]; }
+  // What every value of a block not yet filled holds: tau0 as first stored (scale 1). A fold
+  // fills every block first, so it stays right after one.
+  Value untouched() const noexcept { return static_cast<Value>(levels_.tau0); }
+  void fill_block(std::size_t b) {
+    const std::size_t first = (b << block_shift) * 8, last = std::min(raw_.size(), ((b + 1) << block_shift) * 8);
+    std::fill(raw_.data() + first, raw_.data() + last, untouched());
+    ready_[b] = 1;
+    ++filled_;
+  }
+  void cover_all() {
+    for (std::size_t b = 0; b < ready_.size(); ++b)
+      if (!ready_[b]) fill_block(b);
+  }
 
+  // Cells come in blocks of 2^block_shift, filled with tau0 when a run first reaches one: a run
+  // pays for the blocks its ants reach, not for the map (8 MB of writes and 2048 page faults on
+  // a 512 x 512 map, 25 times A*'s time for a short query). 512 cells are 16 KB of floats.
+  static constexpr unsigned block_shift = 9;
+  static constexpr std::size_t eager_bytes = 64 * 1024;  // fields this small are filled at once
   PheromoneLevels levels_;
-  // Zero-filled by the system, not by a pass: an entry still 0 holds `untouched_` (tau0 until
-  // the first fold), so a run pays for the cells its ants reach, not for the map (8 MB of
-  // writes and 2048 page faults on a 512 x 512 map, 25 times A*'s time for a short query).
-  // Every written value is at least tau_min / scale > 0, so 0 never stands for itself.
-  detail::ZeroedBuffer<Value> raw_;
+  acoga::detail::ZeroedBuffer<Value> raw_;  // untouched pages cost nothing
+  std::vector<std::uint8_t> ready_;          // per block: filled
+  std::size_t filled_ = 0;                    // blocks filled
   Cell cells_;
-  Value untouched_;
   double fold_below_;
   double scale_ = 1, inverse_scale_ = 1;  // effective value = max(raw * scale, tau_min)
   bool exact_ = true;                     // effective value = raw
