@@ -373,7 +373,11 @@ def test_random_files_give_value_errors_only(tmp_path, prefix, tail, suffix):
 def test_deeply_nested_yaml_and_a_huge_text_row(tmp_path):
     p = tmp_path / "deep.yaml"
     p.write_text("image: " + "[" * 50000 + "\n")
-    assert "nested too deeply" in error_of(p)
+    assert "deep.yaml:1: yaml nested more than 32 deep" in error_of(p)
+    # Refused before PyYAML, whose scanner slows with the depth (a fuzzer's timeout, kept in
+    # tests/data/fuzz/png/); 32 deep is still parsed, and refused for what it holds.
+    p.write_text("origin: [0, 0, 0]\nimage: " + "[" * 32 + "]" * 32 + "\n")
+    assert "nested more than" not in error_of(p)
     q = tmp_path / "wide.txt"
     q.write_bytes(b"0 " * 3_000_000 + b"\n" + b"0 1\n")  # 3 million cells on one line: cheap
     assert "wide.txt:2: row has 2 values, expected 3000000" in error_of(q)

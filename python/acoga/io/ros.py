@@ -46,6 +46,10 @@ from .images import Raster
 MODES = ("trinary", "scale", "raw")
 UNKNOWN_POLICIES = ("obstacle", "free")
 MAX_YAML_BYTES = 1 << 20  # map yamls are a few hundred bytes; refuse to parse a huge file
+# Flow collections nested deeper than this are refused before PyYAML sees them: a map_server
+# yaml nests two deep (origin: [x, y, yaw]), and PyYAML's scanner slows with the depth
+# (a few thousand "[" took 0.65 s, and ten times that under a fuzzer's instrumentation).
+MAX_YAML_NESTING = 32
 
 OCCUPIED, FREE, UNKNOWN = 100, 0, -1
 
@@ -105,6 +109,21 @@ def _yaml_lines(text: str, path: Path) -> Dict[str, int]:
     return lines
 
 
+def _check_nesting(text: str, path: Path) -> None:
+    """Refuses "[" / "{" nested past MAX_YAML_NESTING, counting brackets inside quotes too (a
+    map_server yaml has none there), by one pass over the text."""
+    depth = 0
+    for i, ch in enumerate(text):
+        if ch in "[{":
+            depth += 1
+            if depth > MAX_YAML_NESTING:
+                line = text.count("\n", 0, i) + 1
+                raise ValueError(f"{path}:{line}: yaml nested more than {MAX_YAML_NESTING} deep: "
+                                 "not a map_server description")
+        elif ch in "]}" and depth > 0:
+            depth -= 1
+
+
 def read_yaml(path: Path) -> MapServerParams:
     """Parse and check a map_server yaml. Errors are ``ValueError("file:line: ...")``; a
     missing image is ``FileNotFoundError`` naming the yaml and the image."""
@@ -117,6 +136,7 @@ def read_yaml(path: Path) -> MapServerParams:
         text = path.read_bytes().decode("utf-8")
     except UnicodeDecodeError as e:
         raise ValueError(f"{path}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+    _check_nesting(text, path)
     try:
         lines = _yaml_lines(text, path)
         doc: Any = yaml.safe_load(text)
