@@ -2,10 +2,10 @@
 // transition rule only multiplies. At the goal itself d is 0; it is taken as half a cell, so
 // the goal weighs more than any other candidate (2C against at most C).
 //
-// It is computed for every cell of the map, so on a 512 x 512 map its cost is part of every
-// query's: std::pow on each cell took 5 ms there, 25 times what A* needs for a short query.
-// So d comes from the exact integer dx^2 + dy^2 by one correctly rounded square root, and an
-// integer beta (the default 5) is raised by multiplications, a loop the compiler vectorizes.
+// Its cost is part of every query's: std::pow on each cell of a 512 x 512 map took 5 ms, 25
+// times what A* needs for a short query. So a run computes it in bands of rows as its ants come
+// near them (Heuristic::lazy), d comes from the exact integer dx^2 + dy^2 by one correctly
+// rounded square root, and an integer beta (the default 5) is raised by multiplications.
 // Neither depends on the compiler's flags: the square root and the products round the same
 // everywhere, and there is no sum to contract into a fused multiply-add.
 #pragma once
@@ -38,13 +38,15 @@ namespace acoga::ops {
 
 inline constexpr double goal_distance_floor = 0.5;
 
-// The weight of one cell at squared distance d2 (an exact integer) from the goal.
+// eta of one cell at squared distance d2 (an exact integer) from the goal, and its weight.
+inline double eta_at(double d2, double C) { return C / std::max(std::sqrt(d2), goal_distance_floor); }
 inline double heuristic_weight(double d2, double C, double beta) {
-  const double eta = C / std::max(std::sqrt(d2), goal_distance_floor);
+  const double eta = eta_at(d2, C);
   return acoga::detail::multiplied(beta) ? acoga::detail::integer_power(eta, static_cast<int>(beta)) : std::pow(eta, beta);
 }
 
-// Rows [y0, y1) of the weights, into `out` (the whole map's array).
+// Rows [y0, y1) of the weights, into `out` (the whole map's array). The test on beta is taken
+// out of the loop, which the compiler can then vectorize.
 inline void fill_heuristic_rows(double* out, const Grid& grid, Cell goal, double C, double beta, int y0, int y1) {
   const int w = grid.width(), gx = grid.x_of(goal), gy = grid.y_of(goal);
   const bool by_products = acoga::detail::multiplied(beta);
@@ -53,12 +55,9 @@ inline void fill_heuristic_rows(double* out, const Grid& grid, Cell goal, double
     const double dy2 = double(y - gy) * double(y - gy);
     double* row = out + static_cast<std::ptrdiff_t>(y) * w;
     if (by_products) {
-      for (int x = 0; x < w; ++x) {
-        const double eta = C / std::max(std::sqrt(double(x - gx) * double(x - gx) + dy2), goal_distance_floor);
-        row[x] = acoga::detail::integer_power(eta, k);
-      }
+      for (int x = 0; x < w; ++x) row[x] = acoga::detail::integer_power(eta_at(double(x - gx) * double(x - gx) + dy2, C), k);
     } else {
-      for (int x = 0; x < w; ++x) row[x] = heuristic_weight(double(x - gx) * double(x - gx) + dy2, C, beta);
+      for (int x = 0; x < w; ++x) row[x] = std::pow(eta_at(double(x - gx) * double(x - gx) + dy2, C), beta);
     }
   }
 }
