@@ -95,3 +95,25 @@ TEST(AcsUpdate, LocalUpdatePerIterationTouchesEachMoveOnceAtTheEnd) {
     EXPECT_DOUBLE_EQ(tau.get(0, 0), 0.5 * 0.9 + 0.05);
   }
 }
+
+// A field too large to fill at once fills blocks of cells as they are covered or written; what
+// it reads is what a filled field reads, through get(), values(), the readers of covered cells,
+// and across evaporations and a fold of the scale.
+TEST(PheromoneField, ALargeFieldFilledOnDemandReadsAsAFilledOne) {
+  const Cell n = 100000;  // 3.2 MB of floats: filled on demand
+  const ops::PheromoneLevels levels{0.01, 1e-6, 10};
+  ops::CompactPheromoneField tau(n, levels);
+  EXPECT_FALSE(tau.covers_all());
+  EXPECT_FLOAT_EQ(float(tau.get(77777, 3)), 0.01f);  // never touched: tau0
+  tau.set(5, 2, 0.5);
+  tau.cover(60000);
+  EXPECT_FLOAT_EQ(float(tau.exact_reader().row(60000)[4]), 0.01f);
+  EXPECT_FLOAT_EQ(float(tau.exact_reader().row(5)[2]), 0.5f);
+  for (int i = 0; i < 200; ++i) tau.evaporate_all(0.5);  // folds the scale at least once
+  EXPECT_TRUE(tau.covers_all()) << "a fold fills every block first";
+  EXPECT_DOUBLE_EQ(tau.get(99999, 0), levels.tau_min);
+  const auto v = tau.values();
+  ASSERT_EQ(v.rows(), n);
+  EXPECT_DOUBLE_EQ(v(5, 2), tau.get(5, 2));
+  EXPECT_DOUBLE_EQ(v(77777, 3), levels.tau_min);
+}
