@@ -409,10 +409,14 @@ def task_report(args) -> None:
         add("")
     if (RESULTS / "scaling.jsonl.gz").exists():
         recs = read_jsonl_gz(RESULTS / "scaling.jsonl.gz")
+        old_path = RESULTS / "scaling-before-13.jsonl.gz"
+        old = read_jsonl_gz(old_path) if old_path.exists() else []
         add("### Scaling (one case a map; --threads 2; medians of the runs)\n")
+        if old:
+            add(f"The last column: the same runs with the defaults before issue 13 (`{rel(old_path)}`).\n")
         add("| case | map | c* | planner | runs | ms / iteration | ant steps / iteration | ant steps / s | peak MB | "
-            "arrived | optimal | mean gap | A* ms |")
-        add("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+            "arrived | optimal | mean gap | A* ms | ms a run | before: optimal, mean gap, ms a run |")
+        add("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         names = list(dict.fromkeys(r["case_name"] for r in recs))
         for name in names:
             rs = [r for r in recs if r["case_name"] == name]
@@ -428,7 +432,8 @@ def task_report(args) -> None:
                     f"{fmt(med(r['ant_steps'] / r['cpu_seconds'] if r['ant_steps'] else None for r in a), '.3g')} | "
                     f"{max(r['peak_rss_mb'] for r in a):.1f} | {fmt(mean(r['arrival_rate'] for r in a) * 100, '.0f')}% | "
                     f"{100 * sum(optimal(r) for r in a) / len(a):.0f}% | {fmt(mean(r['gap'] for r in a) * 100, '.1f')}% | "
-                    f"{fmt(med(r['cpu_seconds'] for r in astar) * 1e3, '.3g')} |")
+                    f"{fmt(med(r['cpu_seconds'] for r in astar) * 1e3, '.3g')} | "
+                    f"{fmt(med(r['cpu_seconds'] for r in a) * 1e3, '.3g')} | {scaling_before(old, name, alg)} |")
         add("")
     if (RESULTS / "threads.json").exists():
         t = json.loads((RESULTS / "threads.json").read_text())
@@ -455,33 +460,56 @@ def task_report(args) -> None:
             add(f"### Quality by bucket, {title}\n")
             add("Each cell: share of runs that reached c*, mean gap to c* of the runs that found a path, "
                 "and (when some found none) the share that found one.\n")
+            before = RESULTS / f"{folder}-before-13"  # the default preset's runs before issue 13's defaults
+            if before.exists():
+                add(f"In brackets: the same scenarios and seeds with the defaults before issue 13 (`{rel(before)}`).\n")
             for name, _ in MOVINGAI:
                 if (RESULTS / folder / f"{name}.jsonl.gz").exists():
-                    lines.extend(quality_table(name, read_jsonl_gz(RESULTS / folder / f"{name}.jsonl.gz")))
+                    old = before / f"{name}.jsonl.gz"
+                    lines.extend(quality_table(name, read_jsonl_gz(RESULTS / folder / f"{name}.jsonl.gz"),
+                                               read_jsonl_gz(old) if old.exists() else None))
     (RESULTS / "tables.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
 
-def quality_table(name: str, recs: List[dict]) -> List[str]:
+def scaling_before(old: List[dict], name: str, alg: str) -> str:
+    a = [r for r in old if r["case_name"] == name and r["algorithm"] == alg]
+    if not a:
+        return ""
+    return (f"{100 * sum(optimal(r) for r in a) / len(a):.0f}%, {fmt(mean(r['gap'] for r in a) * 100, '.1f')}%, "
+            f"{fmt(med(r['cpu_seconds'] for r in a) * 1e3, '.3g')}")
+
+
+def quality_cell(ra: List[dict]) -> str:
+    solved = [r for r in ra if r["status"] == "solved"]
+    cell = f"{100 * sum(optimal(r) for r in ra) / max(1, len(ra)):.0f}% / {fmt(mean(r['gap'] for r in solved) * 100, '.1f')}%"
+    if len(solved) < len(ra):
+        cell += f" (found {100 * len(solved) / len(ra):.0f}%)"
+    return cell
+
+
+def ant_walk(rb: List[dict]) -> float:
+    """Steps an ACA ant takes in an iteration (moves and backtracks), against the optimum."""
+    return mean(r["ant_steps"] / (r["param_ants"] * r["iterations"]) / r["optimal_length"]
+                for r in rb if r["algorithm"] == "aca" and r["iterations"] and r["optimal_length"] > 0)
+
+
+def quality_table(name: str, recs: List[dict], before: Optional[List[dict]] = None) -> List[str]:
     out = [f"**{name}** ({len(recs)} runs; {len({r['case'] for r in recs})} scenarios)\n",
            "| bucket | c* | " + " | ".join(PLANNERS) + " | ACA walk / c* |", "|---|---|" + "---|" * len(PLANNERS) + "---|"]
     for b in sorted({r["bucket"] for r in recs}):
         rb = [r for r in recs if r["bucket"] == b]
+        ob = [r for r in before or [] if r["bucket"] == b]
         cells = []
         for a in PLANNERS:
-            ra = [r for r in rb if r["algorithm"] == a]
-            solved = [r for r in ra if r["status"] == "solved"]
-            cell = (f"{100 * sum(optimal(r) for r in ra) / max(1, len(ra)):.0f}% / "
-                    f"{fmt(mean(r['gap'] for r in solved) * 100, '.1f')}%")
-            if len(solved) < len(ra):
-                cell += f" (found {100 * len(solved) / len(ra):.0f}%)"
+            cell = quality_cell([r for r in rb if r["algorithm"] == a])
+            if ob:
+                cell += f" [{quality_cell([r for r in ob if r['algorithm'] == a])}]"
             cells.append(cell)
-        # Steps an ACA ant takes in an iteration (moves and backtracks), against the optimum.
-        walk = mean(r["ant_steps"] / (r["param_ants"] * r["iterations"]) / r["optimal_length"]
-                    for r in rb if r["algorithm"] == "aca" and r["iterations"] and r["optimal_length"] > 0)
+        walk = fmt(ant_walk(rb), ".1f") + (f" [{fmt(ant_walk(ob), '.1f')}]" if ob else "")
         copt = sorted({round(r["optimal_length"], 1) for r in rb})
         out.append(f"| {b} | {copt[0]}" + (f"-{copt[-1]}" if len(copt) > 1 else "") + " | " + " | ".join(cells) +
-                   f" | {fmt(walk, '.1f')} |")
+                   f" | {walk} |")
     return out + [""]
 
 
