@@ -16,12 +16,14 @@
 
 namespace acoga {
 
-// Bytes one run needs, roughly: per cell the pheromone field (8 floats), the distances to the
-// goal and the A* arrays; per ant (or GA individual) and cell its tabu bits and a share of its
-// walk. bench/memory_by_map_size.py measures 59 bytes a cell for 40 ants (this says 55).
+// Bytes one run needs at most, roughly: per cell the pheromone field (8 floats), the heuristic's
+// weights (a double) and the shortcut's places (4 bytes); per ant (or GA individual) and cell
+// its tabu bits and a share of its walk, and one set more (the closed cells). On a large map a
+// run touches only what its ants reach, so this is an upper bound (bench/memory_by_map_size.py
+// measured 59 bytes a cell for 40 ants under the defaults before issue 13, when this said 55).
 inline double run_bytes(const Grid& grid, const Params& p) noexcept {
   const double cells = grid.size();
-  return cells * (8 * 4 + 8) + double(std::max(p.ants, p.population)) * (cells / 8 + 4 * cells / 16);
+  return cells * (8 * 4 + 8 + 4) + double(std::max(p.ants, p.population) + 1) * (cells / 8 + 4 * cells / 16);
 }
 
 inline double physical_memory_bytes() noexcept {
