@@ -24,7 +24,12 @@ def main() -> None:
         cov = re.search(r"cov: (\d+) ft: (\d+) corp: (\d+)/(\S+)", last)
         execs = int(re.search(r"stat::number_of_executed_units: (\d+)", text).group(1)) if "stat::number_of" in text else 0
         finding = re.search(r"Finding: ([^\n]{0,90})", text)
+        if not finding and "ERROR: libFuzzer: timeout" in text:
+            finding = re.search(r"(timeout after \d+ seconds)", text)
         seconds = int(done.group(2)) if done else None
+        rate = re.search(r"stat::average_exec_per_sec:\s+(\d+)", text)
+        if seconds is None and rate and int(rate.group(1)) > 0:  # stopped by a finding: its time from its rate
+            seconds = round(execs / int(rate.group(1)))
         rows.append((log.name, target, seconds, execs, cov.groups() if cov else ("?",) * 4,
                      finding.group(1) if finding else "none"))
         t = totals[target]
@@ -33,7 +38,7 @@ def main() -> None:
         t[2] += bool(finding)
     print("| log | seconds | executions | cov / ft at the end | corpus | finding |\n|---|---|---|---|---|---|")
     for name, target, seconds, execs, (cov, ft, corp, size), finding in rows:
-        shown = "stopped on it" if seconds is None else seconds
+        shown = "stopped on it" if seconds is None else f"{seconds} (stopped)" if finding != "none" else seconds
         print(f"| `{name}` | {shown} | {execs:,} | {cov} / {ft} | {corp} inputs, {size} | {finding} |")
     print("\n| target | seconds in all | executions | runs stopped by a finding |\n|---|---|---|---|")
     for target, (seconds, execs, findings) in sorted(totals.items()):

@@ -15,6 +15,7 @@ adds to it), results in bench/results/large_maps/. `report` prints the tables of
     python3 bench/large_maps.py ros
     python3 bench/large_maps.py report
     python3 bench/large_maps.py figure      # bench/results/large_maps/gap_vs_cstar.png
+    python3 bench/large_maps.py ablation    # the defaults before issue 13, then each change added
 """
 from __future__ import annotations
 
@@ -73,6 +74,41 @@ def buckets(scen: Path) -> List[int]:
     if len(have) <= 20:
         return have
     return sorted({have[round(i * (len(have) - 1) / 19)] for i in range(20)})
+
+
+# One long query a map of 256 x 256 and more (map, bucket), and the settings from the defaults
+# before issue 13 to today's, one change at a time.
+ABLATION_QUERIES = [("Berlin_0_256", 60), ("Boston_0_256", 90), ("Paris_1_256", 90), ("64room_005", 150),
+                    ("maze512-32-9", 400), ("maze512-8-4", 800), ("random512-40-5", 300)]
+BEFORE_13 = ("ants=40", "q0=0.5", "dead_end=backtrack", "walk_limit=0", "taut=off", "taut_window=0", "stall=0",
+             "ga_init=walk")
+ABLATION = [("defaults before issue 13", BEFORE_13),
+            ("+ dead_end=share", BEFORE_13[:2] + BEFORE_13[3:]),
+            ("+ walk_limit=6, q0=0.9", BEFORE_13[:1] + BEFORE_13[4:]),
+            ("+ taut=best, taut_window=16", BEFORE_13[:1] + BEFORE_13[6:]),
+            ("+ ants=20, stall=10: today's defaults", ())]
+
+
+def task_ablation(_args) -> None:
+    print("| setting | map, bucket | c* | median gap | median CPU ms | A* ms | walk / c* an iteration |")
+    print("|---|---|---|---|---|---|---|")
+    for label, params in ABLATION:
+        for name, bucket in ABLATION_QUERIES:
+            mapfile = f"maps/benchmarks/movingai/{name}.map"
+            cmd = [str(BENCH), "--map", mapfile, "--scen", mapfile + ".scen", "--bucket", str(bucket), "--per-bucket", "1",
+                   "--algorithm", "aca-ga,astar", "--runs", "2", "--threads", "1", "--no-progress", "--diagonal", RULE]
+            for o in params:
+                cmd += ["--param", o]
+            r = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
+            if r.returncode != 0:
+                sys.exit(f"acoga-bench failed: {r.stderr.strip()}")
+            recs = [json.loads(x) for x in r.stdout.splitlines()]
+            runs = [x for x in recs if x["algorithm"] == "aca-ga"]
+            astar = statistics.median(x["cpu_seconds"] for x in recs if x["algorithm"] == "astar")
+            walk = statistics.median(x["ant_steps"] / (x["ants"] * x["iterations"]) / x["optimal_length"] for x in runs)
+            print(f"| {label} | {name}, {bucket} | {runs[0]['optimal_length']:.0f} | "
+                  f"{statistics.median(100 * x['gap'] for x in runs):.2f} % | "
+                  f"{statistics.median(x['cpu_seconds'] for x in runs) * 1e3:.0f} | {astar * 1e3:.1f} | {walk:.1f} |", flush=True)
 
 
 def task_movingai(args) -> None:
@@ -200,11 +236,11 @@ def task_figure(_args) -> None:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "figure"))
+    ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "figure", "ablation"))
     ap.add_argument("--maps", default="", help="movingai: only these maps (comma-separated names)")
     args = ap.parse_args()
     tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": task_report,
-             "figure": task_figure}
+             "figure": task_figure, "ablation": task_ablation}
     tasks[args.task](args)
     return 0
 

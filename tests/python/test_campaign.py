@@ -60,6 +60,9 @@ def test_settings_seeds_and_scenario_selections(tmp_path):
     (("seeds = 6", "seed = 6"), r"small.toml: unknown key 'seed'"),
     (("beta = [3, 5]", "betta = [3, 5]"), r"small.toml: grid \(betta=3\): unknown parameter 'betta'"),
     (("beta = [3, 5]", "rho = [2]"), r"grid \(rho=2\): parameter 'rho' = 2 is out of range \[0, 1\]"),
+    # Refused before the settings are expanded (a fuzzer's find: 90,000 of them, then a quadratic
+    # search for the twice-named one took 20 s; tests/data/fuzz/campaign/).
+    (("beta = [3, 5]", "beta = [3, 5, 3]"), r"small.toml: grid.beta: 3 given twice"),
     (('"ga", "aca"', '"pso", "aca"'), r"algorithms: unknown algorithm 'pso'"),
     (("start = 1\n", "start = 16\n"), r"case 'map02'.start: cell 16 is an obstacle"),
     (("start = 1\n", "start = 101\n"), r"case 'map02'.start: serial 101 is off the map"),

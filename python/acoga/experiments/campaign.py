@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict, Iterable, Iterator, List, Mapping, Sequence, Set, Tuple
 
-from .._internal import PathLike, read_toml
+from .._internal import PathLike, read_toml, shown
 from ..grid import Grid
 from ..io.scenarios import read_scenarios
 from ..paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES
@@ -220,6 +220,11 @@ def _settings(w: _Where, doc: Mapping[str, Any], preset: str) -> List[Setting]:
         for n, v in zip(names, values):
             if not v:
                 raise w.error(f"grid.{n}", "no values")
+            seen_values: Set[str] = set()
+            for x in v:  # a value given twice would name every setting with it twice
+                if str(x) in seen_values:
+                    raise w.error(f"grid.{n}", f"{shown(x)} given twice")
+                seen_values.add(str(x))
         if math.prod(len(v) for v in values) > MAX_CAMPAIGN_RUNS:  # before they are expanded
             raise w.error("grid", f"{' x '.join(str(len(v)) for v in values)} settings is more than the limit "
                                   f"of {MAX_CAMPAIGN_RUNS} runs a campaign")
@@ -236,9 +241,11 @@ def _settings(w: _Where, doc: Mapping[str, Any], preset: str) -> List[Setting]:
                                              {**common, **params}))
     else:
         settings.append(_checked_setting(w, "params", "default", preset, dict(common)))
-    names = [s.name for s in settings]
-    if len(set(names)) != len(names):
-        raise w.error("setting", f"two settings are named {next(n for n in names if names.count(n) > 1)!r}")
+    seen: Set[str] = set()
+    for s in settings:  # one pass: a grid may hold up to MAX_CAMPAIGN_RUNS settings
+        if s.name in seen:
+            raise w.error("setting", f"two settings are named {s.name!r}")
+        seen.add(s.name)
     return settings
 
 
