@@ -76,11 +76,13 @@ def test_a_campaign_of_too_many_seeds_is_refused_before_they_are_listed(tmp_path
 def test_a_campaign_of_too_many_runs_is_refused(tmp_path):
     grid = "[grid]\n" + "".join(f"{n} = [{', '.join(str(v / 10) for v in range(1, 11))}]\n"
                                 for n in ("alpha", "rho", "q0", "global_rate"))
-    with pytest.raises(ValueError, match=r"c\.toml: 1 cases x 4 algorithms x 10000 settings x 100 seeds = 4000000 runs"):
+    # 10^4 settings, each run by 4 algorithms for 100 seeds: refused before the grid is expanded
+    # (a long fuzz run's find: 10^6 settings were checked one by one, 9 s, before the total was).
+    with pytest.raises(ValueError, match=r"c\.toml: grid: 10 x 10 x 10 x 10 settings x 400 runs each \(algorithms x seeds\)"):
         load_campaign(campaign_file(tmp_path, grid))
     huge = "[grid]\n" + "".join(f"{n} = [{', '.join(str(v / 100) for v in range(1, 41))}]\n"
                                 for n in ("alpha", "rho", "q0", "global_rate"))
-    with pytest.raises(ValueError, match=r"grid: 40 x 40 x 40 x 40 settings is more than the limit"):
+    with pytest.raises(ValueError, match=r"grid: 40 x 40 x 40 x 40 settings x 400 runs each"):
         load_campaign(campaign_file(tmp_path, huge))
 
 

@@ -120,12 +120,14 @@ def load_campaign(path: PathLike) -> Campaign:
     if preset not in PRESETS:
         raise w.error("preset", f"unknown preset {preset!r} (known: {', '.join(PRESETS)})")
     algorithms = _algorithms(w, doc.get("algorithms", list(ALGORITHMS)))
-    settings = _settings(w, doc, preset)
+    seeds = _seeds(w, doc.get("seeds", 100))
+    # Every setting runs at least once a seed and algorithm (on the first case): a grid that
+    # would pass the limit so is refused before it is expanded and checked setting by setting.
+    settings = _settings(w, doc, preset, runs_each=len(algorithms) * len(seeds))
     cases, grids = _cases(w, doc)
     chunk = doc.get("chunk", 10)
     if isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1:
         raise w.error("chunk", f"expected a whole number of seeds per task, at least 1, got {chunk!r}")
-    seeds = _seeds(w, doc.get("seeds", 100))
     runs = len(cases) * len(algorithms) * len(settings) * len(seeds)
     if runs > MAX_CAMPAIGN_RUNS:
         raise w.error("", f"{len(cases)} cases x {len(algorithms)} algorithms x {len(settings)} settings x "
@@ -202,7 +204,7 @@ def _checked_setting(w: _Where, where: str, name: str, preset: str, params: Dict
     return s
 
 
-def _settings(w: _Where, doc: Mapping[str, Any], preset: str) -> List[Setting]:
+def _settings(w: _Where, doc: Mapping[str, Any], preset: str, runs_each: int = 1) -> List[Setting]:
     """``[[setting]]`` tables (a name, an optional preset, parameters) or a ``[grid]`` of
     parameter lists, expanded; ``[params]`` applies under every setting."""
     common = doc.get("params", {})
@@ -225,9 +227,10 @@ def _settings(w: _Where, doc: Mapping[str, Any], preset: str) -> List[Setting]:
                 if str(x) in seen_values:
                     raise w.error(f"grid.{n}", f"{shown(x)} given twice")
                 seen_values.add(str(x))
-        if math.prod(len(v) for v in values) > MAX_CAMPAIGN_RUNS:  # before they are expanded
-            raise w.error("grid", f"{' x '.join(str(len(v)) for v in values)} settings is more than the limit "
-                                  f"of {MAX_CAMPAIGN_RUNS} runs a campaign")
+        count = math.prod(len(v) for v in values)
+        if count * runs_each > MAX_CAMPAIGN_RUNS:  # before they are expanded
+            raise w.error("grid", f"{' x '.join(str(len(v)) for v in values)} settings x {runs_each} runs each "
+                                  f"(algorithms x seeds) is more than the limit of {MAX_CAMPAIGN_RUNS} runs a campaign")
         for combo in itertools.product(*values):
             name = ",".join(f"{n}={v}" for n, v in zip(names, combo))
             settings.append(_checked_setting(w, f"grid ({name})", name, preset, {**common, **dict(zip(names, combo))}))
