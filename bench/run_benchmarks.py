@@ -109,14 +109,14 @@ def scenarios(scen: str) -> List[Tuple[int, float]]:
 
 # ---------------------------------------------------------------------------------------------
 def task_steps(args) -> None:
-    """Two counts a case: the construction alone (TransitionRule::bind: the ants' steps with the
+    """Two counts a case: the construction alone (Colony::walk: the ants' steps with the
     rule, the tabu test and the local update), which is what an ant step costs, and the whole
     run (plan_with: also the per-path work after each construction: writing paths out, the
     shortcut, the global update, the history)."""
     out = {"cases": []}
     for preset, rule in STEP_CASES:
         row = {"preset": preset, "diagonal": rule}
-        for part, fn in (("construction", "*acoga::ops::TransitionRule::bind<*"), ("run", "acoga::plan_with(*")):
+        for part, fn in (("construction", "*acoga::ops::Colony::walk<*"), ("run", "acoga::plan_with(*")):
             cmd = ["valgrind", "--tool=callgrind", f"--toggle-collect={fn}", "--callgrind-out-file=/dev/null", BENCH,
                    "--map", "maps/map04.map", "--start", "1", "--goal", "100", "--diagonal", rule, "--preset", preset,
                    "--algorithm", "aca", "--runs", "3", "--threads", "1", "--no-progress"]

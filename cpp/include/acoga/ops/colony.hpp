@@ -198,8 +198,11 @@ class Colony {
   // 512 x 512 maps closing took the walks from 64 to 179 times c* down to 4 to 50 times
   // (bench/README.md, "Shorter walks"); tests/cpp/test_colony.cpp measures both effects.
   // Lazy: the heuristic and pheromone are made ready (cover()) where the ants move.
+  // Never inlined (it runs once a construction, so that costs nothing): the benchmarks count
+  // the instructions of an ant step as this function's (bench/README.md, "Instructions per ant
+  // step").
   template <bool Shared, bool Lazy, class Rule, class Field, class AfterStep>
-  long long walk(const Rule rule, const MoveTable& moves, const Cell goal, const DeadEnd dead_end, Field& tau,
+  [[gnu::noinline]] long long walk(const Rule rule, const MoveTable& moves, const Cell goal, const DeadEnd dead_end, Field& tau,
                  const Heuristic& eta_beta, Rng& engine, AfterStep& after_step) {
     PairedUniform rng(engine);
     const std::uint8_t* const legal = moves.masks();
