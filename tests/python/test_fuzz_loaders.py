@@ -82,7 +82,7 @@ def test_a_campaign_of_too_many_runs_is_refused(tmp_path):
         load_campaign(campaign_file(tmp_path, grid))
     huge = "[grid]\n" + "".join(f"{n} = [{', '.join(str(v / 100) for v in range(1, 41))}]\n"
                                 for n in ("alpha", "rho", "q0", "global_rate"))
-    with pytest.raises(ValueError, match=r"grid: 40 x 40 x 40 x 40 settings x 400 runs each"):
+    with pytest.raises(ValueError, match=r"grid: 40 x 40 x 40 x 40 settings is more than the limit of 10000 settings"):
         load_campaign(campaign_file(tmp_path, huge))
 
 

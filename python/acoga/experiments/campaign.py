@@ -30,6 +30,10 @@ RunKey = Tuple[str, str, str, int]  # case id, algorithm, setting name, seed
 # mistyped file (seeds = 3000000000) would exhaust memory before anything runs, which fuzzing
 # found. Split a larger study into campaigns of their own --out.
 MAX_CAMPAIGN_RUNS = 1_000_000
+# Settings of one campaign: each is checked against the C++ parameter table when the file is
+# loaded (about 20 us each), so 10,000 load in a fraction of a second; a grid beyond it is refused
+# before it is expanded.
+MAX_CAMPAIGN_SETTINGS = 10_000
 
 TOP_KEYS = {"name", "description", "algorithms", "preset", "seeds", "chunk", "params", "setting", "grid",
             "case", "scen"}
@@ -228,14 +232,20 @@ def _settings(w: _Where, doc: Mapping[str, Any], preset: str, runs_each: int = 1
                     raise w.error(f"grid.{n}", f"{shown(x)} given twice")
                 seen_values.add(str(x))
         count = math.prod(len(v) for v in values)
-        if count * runs_each > MAX_CAMPAIGN_RUNS:  # before they are expanded
+        if count > MAX_CAMPAIGN_SETTINGS:  # before they are expanded
+            raise w.error("grid", f"{' x '.join(str(len(v)) for v in values)} settings is more than the limit "
+                                  f"of {MAX_CAMPAIGN_SETTINGS} settings a campaign")
+        if count * runs_each > MAX_CAMPAIGN_RUNS:
             raise w.error("grid", f"{' x '.join(str(len(v)) for v in values)} settings x {runs_each} runs each "
                                   f"(algorithms x seeds) is more than the limit of {MAX_CAMPAIGN_RUNS} runs a campaign")
         for combo in itertools.product(*values):
             name = ",".join(f"{n}={v}" for n, v in zip(names, combo))
             settings.append(_checked_setting(w, f"grid ({name})", name, preset, {**common, **dict(zip(names, combo))}))
     elif "setting" in doc:
-        for i, t in enumerate(_tables(w, doc, "setting"), 1):
+        tables = _tables(w, doc, "setting")
+        if len(tables) > MAX_CAMPAIGN_SETTINGS:
+            raise w.error("setting", f"{len(tables)} settings is more than the limit of {MAX_CAMPAIGN_SETTINGS}")
+        for i, t in enumerate(tables, 1):
             label = t.get("name")
             if not isinstance(label, str) or not label:
                 raise w.error(f"setting {i}", "needs a name")
