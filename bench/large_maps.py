@@ -182,20 +182,55 @@ def task_report(_args) -> None:
     print("|---|---|---|---|---|---|---|---|---|---|")
     for name, recs in runs_by_map().items():
         for planner in PLANNERS:
-            rs = [r for r in recs if r["algorithm"] == planner]
+            rs = [r for r in recs if r["algorithm"] == planner and reachable(r)]
             if not rs:
                 continue
-            gaps = [100 * r["gap"] if r["gap"] is not None else math.inf for r in rs]
+            gaps = [gap_pct(r) for r in rs]
             per_bucket: Dict[object, List[float]] = {}
             for r, g in zip(rs, gaps):
                 per_bucket.setdefault(r["bucket"] if r["bucket"] is not None else r["case"], []).append(g)
             worst = max(statistics.median(v) for v in per_bucket.values())
             walks = [r["ant_steps"] / (r["ants"] * r["iterations"]) / r["optimal_length"]
-                     for r in rs if r["ant_steps"] and r["optimal_length"]]
+                     for r in rs if r["ant_steps"] and r["optimal_length"]]  # c* 0: no walk to compare
             print(f"| {name} | {size_of(recs)} | {planner} | {len(rs)} | {statistics.median(gaps):.2f} % | "
                   f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {worst:.2f} % | "
                   f"{statistics.median(ratios(recs, planner)):.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | "
                   f"{statistics.median(walks) if walks else float('nan'):.1f} |")
+
+
+def reachable(r: dict) -> bool:
+    return r["optimal_length"] is not None and math.isfinite(r["optimal_length"])
+
+
+def gap_pct(r: dict) -> float:
+    """The gap in percent; a start that is the goal (c* 0) has none to miss; no path: infinite."""
+    if r["optimal_length"] == 0 and r["status"] == "solved":
+        return 0.0
+    return 100 * r["gap"] if r["gap"] is not None else math.inf
+
+
+def task_summary(_args) -> None:
+    """Per planner, over every query on the maps of 256 x 256 cells and more: the issue's targets."""
+    print("| planner | runs | median gap | within 1 % | within 3 % | median CPU / A* | CPU / A*, 90th pct | "
+          "slowest run, s | walk / c* an iteration, median |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    big = {name: recs for name, recs in runs_by_map().items() if cells_of(recs) >= 256 * 256}
+    for planner in PLANNERS:
+        rs = [r for recs in big.values() for r in recs if r["algorithm"] == planner and reachable(r)]
+        gaps = sorted(gap_pct(r) for r in rs)
+        rat = sorted(x for recs in big.values() for x in ratios(recs, planner))
+        walks = [r["ant_steps"] / (r["ants"] * r["iterations"]) / r["optimal_length"] for r in rs
+                 if r["ant_steps"] and r["optimal_length"]]
+        print(f"| {planner} | {len(rs)} | {statistics.median(gaps):.2f} % | {100 * sum(g <= 1 for g in gaps) / len(gaps):.0f} % | "
+              f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {statistics.median(rat):.1f} | "
+              f"{rat[int(0.9 * (len(rat) - 1))]:.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | "
+              f"{statistics.median(walks):.1f} |")
+    print(f"\nMaps: {', '.join(big)}.")
+
+
+def cells_of(recs: List[dict]) -> int:
+    w, h = (int(x) for x in size_of(recs).split(" x "))
+    return w * h
 
 
 def size_of(recs: List[dict]) -> str:
@@ -215,11 +250,11 @@ def task_figure(_args) -> None:
     data = runs_by_map()
     fig, axes = plt.subplots(1, len(PLANNERS), figsize=(4.2 * len(PLANNERS), 4.2), sharey=True)
     for ax, planner in zip(axes, PLANNERS):
-        for name, recs in data.items():
-            pts = [(r["optimal_length"], 100 * r["gap"]) for r in recs
-                   if r["algorithm"] == planner and r["gap"] is not None and r["optimal_length"]]
+        for i, (name, recs) in enumerate(data.items()):
+            pts = [(r["optimal_length"], gap_pct(r)) for r in recs
+                   if r["algorithm"] == planner and reachable(r) and r["optimal_length"] > 0 and r["gap"] is not None]
             if pts:
-                ax.scatter(*zip(*pts), s=6, alpha=0.6, label=name)
+                ax.scatter(*zip(*pts), s=7, alpha=0.6, label=name, color=plt.cm.tab20(i % 20), marker="os^D"[i // 20 % 4])
         ax.set_xscale("log")
         ax.set_yscale("symlog", linthresh=1)
         ax.axhline(1, color="grey", lw=0.6, ls="--")
@@ -236,11 +271,11 @@ def task_figure(_args) -> None:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "figure", "ablation"))
+    ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "summary", "figure", "ablation"))
     ap.add_argument("--maps", default="", help="movingai: only these maps (comma-separated names)")
     args = ap.parse_args()
     tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": task_report,
-             "figure": task_figure, "ablation": task_ablation}
+             "figure": task_figure, "ablation": task_ablation, "summary": task_summary}
     tasks[args.task](args)
     return 0
 
