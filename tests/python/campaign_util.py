@@ -10,6 +10,11 @@ MAPS = REPO / "maps"
 SCEN = "version 1\n0\tmap01.map\t10\t10\t0\t9\t9\t0\t14.48528137\n1\tmap01.map\t10\t10\t0\t0\t9\t9\t14.48528137\n"
 
 
+# Params for runs that take a while (about 0.1 s a chunk of 5 seeds): 40 ants and every one of
+# `{}` iterations (no stall limit), for the tests that kill or interrupt a campaign mid-way.
+LONG_RUNS = "ants = 40\nstall = 0\niterations = {}\n"
+
+
 def write_campaign(directory: Path, seeds: int = 6, chunk: int = 2, params: str = "ants = 10\niterations = 15\n"
                    "population = 10\ngenerations = 4\n", settings: str = "[grid]\nbeta = [3, 5]\n",
                    name: str = "small") -> Path:

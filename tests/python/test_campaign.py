@@ -17,7 +17,7 @@ from acoga.experiments.records import read_jsonl
 from acoga.experiments.tables import index_rows
 from acoga.experiments.runlog import RunLog
 
-from campaign_util import MAPS, assert_same_runs, by_key, key, lines, write_campaign, written
+from campaign_util import LONG_RUNS, MAPS, assert_same_runs, by_key, key, lines, write_campaign, written
 from conftest import REPO
 
 
@@ -151,7 +151,7 @@ def test_a_file_of_another_campaign_is_not_mixed_in(tmp_path):
 def test_interrupted_and_killed_campaigns_resume_exactly_once(tmp_path):
     """SIGINT (Ctrl-C) and then SIGKILL stop `acoga campaign` mid-way; the same command then
     completes it: every run once, each the same as in an uninterrupted run."""
-    toml = write_campaign(tmp_path / "c", seeds=12, chunk=2, params="iterations = 50\n")
+    toml = write_campaign(tmp_path / "c", seeds=12, chunk=2, params=LONG_RUNS.format(50))
     c = load_campaign(toml)
     reference = tmp_path / "reference"
     run_campaign(c, reference, workers=2, progress=False)

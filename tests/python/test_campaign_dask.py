@@ -14,7 +14,7 @@ import pytest
 from acoga.experiments.campaign import load_campaign
 from acoga.experiments.campaign_run import run_campaign
 
-from campaign_util import assert_same_runs, lines, write_campaign, written
+from campaign_util import LONG_RUNS, assert_same_runs, lines, write_campaign, written
 
 distributed = pytest.importorskip("distributed", reason="the [dask] extra is not installed")
 
@@ -55,8 +55,9 @@ def test_a_cluster_gives_the_same_runs_as_local_threads(tmp_path, cluster):
 
 def test_a_killed_worker_loses_no_run_and_duplicates_none(tmp_path, cluster):
     local_cluster, client = cluster
-    # Tasks of ~0.1 s (default ants, 5 seeds): several are always running when the worker dies.
-    c = load_campaign(write_campaign(tmp_path / "c", seeds=10, chunk=5, params="iterations = 60\n"))
+    # Tasks of ~0.1 s (40 ants, 60 whole iterations, 5 seeds): several are always running when the
+    # worker dies (the defaults' 20 ants and stall limit would finish them too soon).
+    c = load_campaign(write_campaign(tmp_path / "c", seeds=10, chunk=5, params=LONG_RUNS.format(60)))
     run_campaign(c, tmp_path / "local", workers=2, progress=False)
     pids = client.run(os.getpid)
     killed = []
@@ -85,7 +86,7 @@ def test_a_killed_worker_loses_no_run_and_duplicates_none(tmp_path, cluster):
 
 def test_an_interrupted_cluster_campaign_resumes_exactly_once(tmp_path, cluster):
     """Ctrl-C stops `acoga campaign --scheduler` mid-way; the same command finishes it."""
-    toml = write_campaign(tmp_path / "c", seeds=12, chunk=2, params="iterations = 50\n")
+    toml = write_campaign(tmp_path / "c", seeds=12, chunk=2, params=LONG_RUNS.format(50))
     c = load_campaign(toml)
     run_campaign(c, tmp_path / "local", workers=2, progress=False)
     out = tmp_path / "dask"
