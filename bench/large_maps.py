@@ -20,7 +20,6 @@ adds to it), results in bench/results/large_maps/. `report` prints the tables of
 from __future__ import annotations
 
 import argparse
-import gzip
 import json
 import math
 import os
@@ -29,6 +28,8 @@ import subprocess
 import sys
 from pathlib import Path
 from typing import Dict, List
+
+from run_benchmarks import read_jsonl_gz as read, write_jsonl_gz as write  # the same records
 
 REPO = Path(__file__).resolve().parents[1]
 BENCH = Path(os.environ.get("ACOGA_BENCH", REPO / "build" / "cpp" / "bench" / "acoga-bench"))
@@ -44,11 +45,6 @@ PARAMS: tuple = ()  # --param NAME=VALUE over the default preset, if a study wan
 PLANNERS = ("aca", "aca-ga", "ga-aca", "ga")
 
 
-def read(path: Path) -> List[dict]:
-    with gzip.open(path, "rt") as f:
-        return [json.loads(line) for line in f]
-
-
 def bench(mapfile: str, selection: List[str], runs: int) -> List[dict]:
     cmd = [str(BENCH), "--map", mapfile, *selection, "--algorithm", ",".join(PLANNERS + ("astar",)),
            "--runs", str(runs), "--threads", "1", "--no-progress", "--diagonal", RULE]
@@ -59,13 +55,6 @@ def bench(mapfile: str, selection: List[str], runs: int) -> List[dict]:
     if r.returncode != 0:
         sys.exit(f"acoga-bench failed: {r.stderr.strip()}")
     return [json.loads(x) for x in r.stdout.splitlines()]
-
-
-def write(path: Path, records: List[dict]) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with gzip.open(path, "wt") as f:
-        for rec in records:
-            f.write(json.dumps(rec, separators=(",", ":")) + "\n")
 
 
 def buckets(scen: Path) -> List[int]:
