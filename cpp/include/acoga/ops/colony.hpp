@@ -195,7 +195,7 @@ class Colony {
   // the others. A closed cell is one from which the goal cannot be reached but through the
   // closing ant's own way or cells closed before it; yet it may have been another ant's only
   // link to that way, and that ant then searches what is left to it and is dropped. On the
-  // 512 x 512 maps closing took the walks from 64 to 179 times c* down to 4 to 50 times
+  // 512 x 512 maps closing took the walks from 62 to 185 times c* down to 4 to 48 times
   // (bench/README.md, "Large maps"); tests/cpp/test_colony.cpp measures both effects.
   // Lazy: the heuristic and pheromone are made ready (cover()) where the ants move.
   // Never inlined (it runs once a construction, so that costs nothing): the benchmarks count
