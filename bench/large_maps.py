@@ -16,6 +16,10 @@ adds to it), results in bench/results/large_maps/. `report` prints the tables of
     python3 bench/large_maps.py report
     python3 bench/large_maps.py figure      # bench/results/large_maps/gap_vs_cstar.png
     python3 bench/large_maps.py ablation    # the defaults before issue 13, then each change added
+
+A named option is measured apart, in its own folder: `--param NAME=VALUE` (repeatable) on every
+task writes and reads bench/results/large_maps-NAME=VALUE/ instead, e.g.
+`python3 bench/large_maps.py movingai --param pheromone=mmas`, then `summary --param pheromone=mmas`.
 """
 from __future__ import annotations
 
@@ -41,7 +45,7 @@ ROS_MAPS = {"turtlebot3": "maps/benchmarks/ros/turtlebot3_navigation2/map.yaml",
 ROS_QUERIES = REPO / "bench" / "large_maps_ros.json"
 ROS_MOVINGAI = REPO / "build" / "large_maps"  # the ROS maps as Moving AI text, for acoga-bench
 RULE = "only_when_no_obstacle"
-PARAMS: tuple = ()  # --param NAME=VALUE over the default preset, if a study wants any
+PARAMS: tuple = ()  # --param NAME=VALUE over the default preset (main sets it, and RESULTS with it)
 PLANNERS = ("aca", "aca-ga", "ga-aca", "ga")
 
 
@@ -262,7 +266,13 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "summary", "figure", "ablation"))
     ap.add_argument("--maps", default="", help="movingai: only these maps (comma-separated names)")
+    ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                    help="over the default preset, for every run; results in bench/results/large_maps-NAME=VALUE/")
     args = ap.parse_args()
+    global PARAMS, RESULTS
+    PARAMS = tuple(args.param)
+    if PARAMS:
+        RESULTS = RESULTS.with_name("-".join((RESULTS.name, *PARAMS)))
     tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": task_report,
              "figure": task_figure, "ablation": task_ablation, "summary": task_summary}
     tasks[args.task](args)

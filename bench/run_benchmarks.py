@@ -195,7 +195,8 @@ def task_thesis(args) -> None:
 def task_iteration_cost(args) -> None:
     """The same short query (10 cells diagonally apart) on open maps of growing size: the cost of
     an iteration must stay put, while the per-run setup (field, heuristic, move table) grows.
-    An iteration's cost is the difference between runs of 1001 and 1 iterations, over 1000."""
+    An iteration's cost is the difference between runs of 1001 and 1 iterations, over 1000 (no
+    stall limit, so that a run makes every iteration it is given)."""
     folder = REPO / "build" / "bench-maps"
     folder.mkdir(parents=True, exist_ok=True)
     out = []
@@ -206,7 +207,7 @@ def task_iteration_cost(args) -> None:
         row = {"size": n}
         for its in (1, 1001):
             recs, _ = bench("--map", str(path), "--start", "3,3", "--goal", "13,13", "--algorithm", "aca", "--runs",
-                            "10", "--threads", "1", "--param", f"iterations={its}")
+                            "10", "--threads", "1", "--param", f"iterations={its}", "--param", "stall=0")
             row[f"cpu_{its}"] = med(r["cpu_seconds"] for r in recs)
             row[f"steps_{its}"] = med(r["ant_steps"] for r in recs)
             row["peak_rss_mb"] = recs[-1]["peak_rss_mb"]
