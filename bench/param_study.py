@@ -8,6 +8,7 @@ traps, seeded), the thesis's maps, and the Moving AI map random-32-32-10.
 
     python bench/param_study.py sweep  --out bench/study     # one-at-a-time sweeps around the defaults
     python bench/param_study.py final  --out bench/study     # the defaults and the thesis preset, 100 seeds
+    python bench/param_study.py final  --out bench/study-mmas --param pheromone=mmas   # a named option
 
 Each writes CSV rows (one per map, rule, algorithm and setting) and prints a summary; the
 write-up is bench/param_study.md.
@@ -142,11 +143,12 @@ def sweep(out: Path, runs: int) -> None:
     write_rows(rows, out / "sweeps.csv")
 
 
-def final(out: Path, runs: int) -> None:
+def final(out: Path, runs: int, params: Dict[str, acoga.planning.ParamValue]) -> None:
+    """The defaults and the thesis preset; with params, the defaults with those changed alone."""
     rows: List[Dict[str, object]] = []
     for label, cases in (("tuning", classic_cases()), ("held_out", held_out_cases())):
-        for preset in ("default", "thesis"):
-            got = evaluate(cases, acoga.ALGORITHMS, runs, preset=preset)
+        for preset in ("default",) if params else ("default", "thesis"):
+            got = evaluate(cases, acoga.ALGORITHMS, runs, preset=preset, **params)
             for r in got:
                 rows.append({"set": label, "preset": preset, **r})
             for r in got:
@@ -176,12 +178,15 @@ def main(argv: List[str]) -> int:
     p.add_argument("what", choices=["sweep", "final", "tables"])
     p.add_argument("--out", type=Path, default=REPO / "bench" / "study")
     p.add_argument("--runs", type=int, default=None, help="seeds per setting (sweep 20, final 100)")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="final: the defaults with this changed (repeatable), e.g. --param pheromone=mmas --out bench/study-mmas")
     a = p.parse_args(argv)
     a.out.mkdir(parents=True, exist_ok=True)
     if a.what == "sweep":
         sweep(a.out, a.runs or 20)
     elif a.what == "final":
-        final(a.out, a.runs or 100)
+        params = {k: acoga.parse_param(k, v) for k, v in (o.split("=", 1) for o in a.param)}
+        final(a.out, a.runs or 100, params)
     else:
         tables(a.out)
     return 0
