@@ -81,6 +81,31 @@ py::array column(const std::vector<T>& v, const py::object& owner) {
   return read_only(py::array_t<T>({static_cast<py::ssize_t>(v.size())}, {static_cast<py::ssize_t>(sizeof(T))}, v.data(), owner));
 }
 
+// Cells as serials, copied into an array of its own.
+py::array_t<long long> serials(const Path& path) {
+  std::vector<long long> s(path.size());
+  for (std::size_t i = 0; i < s.size(); ++i) s[i] = Grid::serial_of(path[i]);
+  return to_numpy(std::move(s));
+}
+
+// One snapshot as a dict; its field a read-only view on the result that `owner` holds.
+py::dict snapshot_dict(const Snapshot& s, const py::object& owner) {
+  py::dict d;
+  d["iteration"] = s.iteration;
+  d["phase"] = static_cast<int>(s.phase);
+  d["iteration_best"] = serials(s.iteration_best);
+  d["best"] = serials(s.best);
+  d["pheromone"] = s.pheromone.empty() ? py::object(py::none()) : py::object(column(s.pheromone, owner));
+  if (s.phase == Phase::ga) {
+    py::list population;
+    for (const Path& p : s.population) population.append(serials(p));
+    d["population"] = population;
+  } else {
+    d["population"] = py::none();
+  }
+  return d;
+}
+
 struct Query {
   const Grid& grid;
   Cell start, goal;
@@ -167,22 +192,35 @@ void register_planners(py::module_& m) {
         if (tau.size() == 0) return py::none();
         // A const reference: pybind11 makes a read-only view that keeps the result alive.
         return py::cast(tau, py::return_value_policy::reference_internal, self);
-      }, "The final pheromone field, cells x 8 directions (None unless kept).");
+      }, "The final pheromone field, cells x 8 directions (None unless kept).")
+      .def("snapshots", [](const py::object& self) {
+        py::list out;
+        for (const Snapshot& s : self.cast<const PlanOutput&>().result.snapshots.frames) out.append(snapshot_dict(s, self));
+        return out;
+      }, "The run's snapshots, one dict a frame (empty unless asked for).")
+      .def_property_readonly("snapshots_truncated", [](const PlanOutput& o) { return o.result.snapshots.truncated; })
+      .def_property_readonly("snapshot_bytes", [](const PlanOutput& o) { return o.result.snapshots.bytes; });
 
   m.def(
       "plan",
       [](const Grid& g, long long start, long long goal, const std::string& algorithm, std::uint64_t seed,
-         const std::string& diagonal, const std::string& preset_name, const py::dict& overrides, bool keep_pheromone) {
+         const std::string& diagonal, const std::string& preset_name, const py::dict& overrides, bool keep_pheromone,
+         int snapshot_every, double snapshot_max_bytes) {
         const Query q = query(g, start, goal, diagonal);
         const Algorithm a = parse_algorithm(algorithm);
         const Params p = params_from(preset_name, overrides);
         require_memory(q.grid, p, 1);
+        PlanOptions options{keep_pheromone};
+        options.snapshots.every = snapshot_every;
+        options.snapshots.max_bytes = snapshot_max_bytes;
+        require_snapshot_memory(q.grid, a, p, options.snapshots);  // before the GIL is let go: no run to wait for
         py::gil_scoped_release release;
         const Problem problem(q.grid, q.start, q.goal, q.rule);
-        return plan_with(problem, a, p, seed, PlanOptions{keep_pheromone});
+        return plan_with(problem, a, p, seed, options);
       },
       py::arg("grid"), py::arg("start"), py::arg("goal"), py::arg("algorithm"), py::arg("seed"), py::arg("diagonal"),
-      py::arg("preset"), py::arg("params"), py::arg("keep_pheromone"));
+      py::arg("preset"), py::arg("params"), py::arg("keep_pheromone"), py::arg("snapshot_every") = 0,
+      py::arg("snapshot_max_bytes") = SnapshotOptions{}.max_bytes);
 
   m.def(
       "plan_many",

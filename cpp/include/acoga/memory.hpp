@@ -9,10 +9,12 @@
 #include <algorithm>
 #include <string>
 
+#include "acoga/algorithm.hpp"
 #include "acoga/detail/text.hpp"
 #include "acoga/error.hpp"
 #include "acoga/grid.hpp"
 #include "acoga/params.hpp"
+#include "acoga/result.hpp"
 
 namespace acoga {
 
@@ -41,6 +43,38 @@ inline void require_memory(const Grid& grid, const Params& p, long long runs_in_
                           std::to_string(grid.width()) + " x " + std::to_string(grid.height()) + " map with " +
                           std::to_string(std::max(p.ants, p.population)) + " ants (or individuals); the machine has " +
                           detail::format_number(have / 1e9) + " GB (fewer ants, a smaller population or fewer threads may fit)");
+}
+
+// The bytes a run's snapshots (result.hpp) would hold, estimated before it starts: per frame of
+// a colony phase the field (4 bytes a cell) and two paths, per frame of a GA phase the
+// population and two paths, a path taken as width + height cells (a staircase across the map;
+// the run's paths are shortened, so most are shorter). A phase of n rows has n / every frames
+// and one more at its end.
+inline double snapshot_bytes(const Grid& grid, Algorithm a, const Params& p, int every) {
+  if (every <= 0) return 0;
+  const double path = 4.0 * double(grid.width() + grid.height());
+  const auto frames = [every](int rows) { return rows > 0 ? double(rows / every + 1) : 0.0; };
+  const double colony = frames(p.iterations) * (4.0 * double(grid.size()) + 2 * path);
+  const auto ga = [&](int rows) { return frames(rows) * double(p.population + 2) * path; };
+  switch (a) {
+    case Algorithm::ga: return ga(p.iterations);
+    case Algorithm::aca:
+    case Algorithm::aca_ga: return colony;
+    case Algorithm::ga_aca: return ga(p.generations) + colony;
+  }
+  return colony;
+}
+
+// Refuses snapshots whose estimate exceeds their limit, with what would fit.
+inline void require_snapshot_memory(const Grid& grid, Algorithm a, const Params& p, const SnapshotOptions& o) {
+  if (o.every < 0) throw InvalidArgument("snapshot every " + std::to_string(o.every) + ": must be 0 (none) or a row count of 1 or more");
+  if (!(o.max_bytes > 0)) throw InvalidArgument("the snapshots' byte limit must be positive, got " + detail::format_number(o.max_bytes));
+  const double need = snapshot_bytes(grid, a, p, o.every);
+  if (need > o.max_bytes)
+    throw InvalidArgument("snapshots every " + std::to_string(o.every) + " rows would need about " +
+                          detail::format_number(need / 1e6) + " MB on a " + std::to_string(grid.width()) + " x " +
+                          std::to_string(grid.height()) + " map, over their limit of " +
+                          detail::format_number(o.max_bytes / 1e6) + " MB: snapshot less often (a larger every) or raise the limit");
 }
 
 }  // namespace acoga

@@ -23,6 +23,7 @@
 #include "acoga/algorithms/ga.hpp"
 #include "acoga/algorithms/ga_aca.hpp"
 #include "acoga/astar.hpp"
+#include "acoga/memory.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
 #include "acoga/result.hpp"
@@ -34,6 +35,7 @@ struct PlanOptions {
   PlanOptions() = default;
   explicit PlanOptions(bool keep) : keep_pheromone(keep) {}
   bool keep_pheromone = false;  // copy the final pheromone field into the result (cells x 8)
+  SnapshotOptions snapshots;    // the run's snapshots into result.snapshots (none by default)
   // plan_many calls it after each run (one call at a time, from any of its threads).
   std::function<void(const RunResult&)> on_run_done;
 };
@@ -76,6 +78,7 @@ struct PlanOutput {
 inline PlanOutput plan_with(const Problem& problem, Algorithm algorithm, const Params& params, std::uint64_t seed,
                             const PlanOptions& options = {}, const ShortestPath* optimum = nullptr) {
   validate(params);
+  require_snapshot_memory(problem.grid(), algorithm, params, options.snapshots);
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = detail::thread_cpu_seconds();
   PlanOutput out;
@@ -83,6 +86,7 @@ inline PlanOutput plan_with(const Problem& problem, Algorithm algorithm, const P
   r.seed = seed;
   r.rule = problem.rule();
   r.params = params;
+  r.snapshots.options = options.snapshots;
   const ShortestPath own = optimum ? ShortestPath{} : shortest_path(problem.grid(), problem.moves(), problem.start(), problem.goal());
   const ShortestPath& best = optimum ? *optimum : own;
   r.optimal_length = best.length;

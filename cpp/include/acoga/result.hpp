@@ -63,6 +63,34 @@ struct History {
   }
 };
 
+// What the run looked like at one history row, for pictures of the colony at work (acoga
+// animate). Taken after the row's updates, so the field is the one the next iteration reads.
+struct Snapshot {
+  int iteration = 0;                 // 1-based history row
+  Phase phase = Phase::aca;
+  Path iteration_best;               // the row's best path; empty when nothing arrived
+  Path best;                         // the best path so far; empty before anything arrived
+  std::vector<float> pheromone;      // colony rows: per cell, its largest outgoing pheromone; GA rows: empty
+  std::vector<Path> population;      // GA rows: the population; colony rows: empty
+};
+
+// Snapshots are a recording option, not a parameter: they change nothing the run computes (no
+// random draws, no filled pheromone blocks), so a run's record and hashes stay as they were.
+struct SnapshotOptions {
+  int every = 0;  // a snapshot every this many history rows and at each phase's last; 0: none
+  // The snapshots' bytes may not exceed this: a run whose estimate does is refused before it
+  // starts (memory.hpp), and a run whose paths come out longer than estimated keeps the
+  // snapshots taken so far (`truncated`).
+  double max_bytes = 256e6;
+};
+
+struct Snapshots {
+  SnapshotOptions options;
+  std::vector<Snapshot> frames;
+  double bytes = 0;        // what the frames hold
+  bool truncated = false;  // stopped at max_bytes before the run ended
+};
+
 // The fields a record of the run holds, and their order, are visit_record's (record.hpp).
 struct RunResult {
   Status status = Status::no_path;
@@ -80,6 +108,7 @@ struct RunResult {
   DiagonalRule rule = default_diagonal_rule;
   Params params;
   History history;
+  Snapshots snapshots;  // none unless PlanOptions::snapshots asks (not part of the record)
 };
 
 }  // namespace acoga

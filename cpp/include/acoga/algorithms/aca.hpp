@@ -42,6 +42,7 @@ struct AntColony {
     const ops::PheromoneUpdate update = ops::make_pheromone_update(p);
     const ops::Tighten tighten(p);
     Path best;
+    bool arrived = false;  // in the last iteration, for its snapshot
     rec.begin_phase();
     std::visit(
         [&](const auto& u) {
@@ -70,7 +71,10 @@ struct AntColony {
                                             rec.best_length()};
             u.after_iteration(tau, problem.moves(), paths);
             rec.end_iteration(best_length, c.mean_length, static_cast<int>(c.arrived.size()), Phase::aca);
+            arrived = c.best >= 0;
+            if (rec.snapshot_due()) rec.snapshot_colony(tau, arrived ? &best : nullptr);
           }
+          if (rec.snapshot_pending()) rec.snapshot_colony(tau, arrived ? &best : nullptr);
         },
         update);
   }

@@ -46,6 +46,7 @@ struct GeneticAlgorithm {
     std::vector<double> lengths, fit;
     std::vector<std::size_t> picks, uses;
     std::vector<Path> next;
+    std::size_t best_i = 0;  // the last generation's best, for its snapshot
     rec.begin_phase();
     for (int g = 0; g < generations && !rec.budget_spent(); ++g) {
       lengths.resize(pop.size());
@@ -80,7 +81,7 @@ struct GeneticAlgorithm {
       }
       pop.swap(next);
       double best = std::numeric_limits<double>::infinity(), total = 0;
-      std::size_t best_i = 0;
+      best_i = 0;
       for (std::size_t i = 0; i < pop.size(); ++i) {
         const double len = path_length(grid, pop[i]);
         total += len;
@@ -93,7 +94,9 @@ struct GeneticAlgorithm {
       }
       rec.offer(pop[best_i], best);
       rec.end_iteration(best, total / double(pop.size()), static_cast<int>(pop.size()), phase);
+      if (rec.snapshot_due()) rec.snapshot_population(pop, &pop[best_i]);
     }
+    if (rec.snapshot_pending()) rec.snapshot_population(pop, &pop[best_i]);
     return pop;
   }
 

@@ -1,10 +1,13 @@
-// Keeps the best path so far and the history row of every iteration, for every planner alike.
+// Keeps the best path so far and the history row of every iteration, for every planner alike,
+// and the snapshots of the run when asked for them (result.hpp).
 #pragma once
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "acoga/params.hpp"
 #include "acoga/path.hpp"
@@ -63,10 +66,71 @@ class Recorder {
 
   void count_steps(long long steps) noexcept { r_.ant_steps += steps; }
 
+  // Whether the row just ended is one of every N to snapshot. The caller takes it with
+  // snapshot_colony or snapshot_population, which read the run's state and change none of it.
+  bool snapshot_due() const noexcept {
+    const int every = r_.snapshots.options.every;
+    return every > 0 && !r_.snapshots.truncated && r_.history.size() % static_cast<std::size_t>(every) == 0;
+  }
+  // Whether the phase just ended has rows and its last one no snapshot yet: called after a
+  // phase's loop, whatever stopped it (iterations, stall, time), so the last row is always shown.
+  bool snapshot_pending() const noexcept {
+    const Snapshots& s = r_.snapshots;
+    return s.options.every > 0 && !s.truncated && r_.history.size() > phase_start_ &&
+           (s.frames.empty() || s.frames.back().iteration != static_cast<int>(r_.history.size()));
+  }
+
+  // The field as one float per cell, its largest outgoing pheromone (what plots.plot_pheromone
+  // draws of the final field). get() reads a block not yet filled as tau0 without filling it.
+  template <class Field>
+  void snapshot_colony(const Field& tau, const Path* iteration_best) {
+    Snapshot s = frame(iteration_best);
+    s.pheromone.resize(static_cast<std::size_t>(tau.cells()));
+    const double top = tau.levels().tau_max;
+    for (Cell c = 0; c < tau.cells(); ++c) {
+      double most = 0;
+      for (int d = 0; d < 8; ++d) most = std::max(most, tau.get(c, d));
+      s.pheromone[static_cast<std::size_t>(c)] = static_cast<float>(std::min(most, top));
+    }
+    keep(std::move(s));
+  }
+
+  void snapshot_population(const std::vector<Path>& population, const Path* iteration_best) {
+    Snapshot s = frame(iteration_best);
+    s.population = population;
+    keep(std::move(s));
+  }
+
+  // Bytes one snapshot holds: 4 a cell of field, 4 a cell of every path.
+  static double snapshot_bytes(const Snapshot& s) noexcept {
+    double cells = double(s.pheromone.size() + s.iteration_best.size() + s.best.size());
+    for (const Path& p : s.population) cells += double(p.size());
+    return 4 * cells + double(sizeof(Snapshot));
+  }
+
   double best_length() const noexcept { return r_.length; }
   const Path& best_path() const noexcept { return r_.path; }
 
  private:
+  Snapshot frame(const Path* iteration_best) const {
+    Snapshot s;
+    s.iteration = static_cast<int>(r_.history.size());
+    s.phase = static_cast<Phase>(r_.history.phase.back());
+    if (iteration_best) s.iteration_best = *iteration_best;
+    s.best = r_.path;
+    return s;
+  }
+  void keep(Snapshot&& s) {
+    Snapshots& all = r_.snapshots;
+    const double bytes = snapshot_bytes(s);
+    if (all.bytes + bytes > all.options.max_bytes) {
+      all.truncated = true;
+      return;
+    }
+    all.bytes += bytes;
+    all.frames.push_back(std::move(s));
+  }
+
   RunResult& r_;
   int stall_;
   bool timed_;
