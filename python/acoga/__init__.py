@@ -2,11 +2,13 @@
 algorithm (GA) and their hybrids (GA-ACA, ACA-GA), after C. Wang's 2017 thesis.
 
 The public API is re-exported here. Below it: the core types (``grid``, ``paths``, ``planning``
-over the compiled ``_core``), the map formats (``io``), figures (``plots``), many runs and their
+over the compiled ``_core``), the map formats (``io``), figures (``plots``), animations of a
+run (``animation``), many runs and their
 indexes (``experiments``) and the command line (``cli``); ARCHITECTURE.md draws how they depend.
 """
 
 from ._core import __version__
+from .animation import Animation, animate, write_animation
 from .experiments import indexes
 from .experiments.experiment import Case, load_cases, run_experiment
 from .grid import Grid
@@ -26,6 +28,7 @@ from .planning import (
     History,
     Parameter,
     Result,
+    Snapshot,
     parameters,
     parse_param,
     plan,
@@ -53,6 +56,10 @@ __all__ = [
     "Parameter",
     "Result",
     "History",
+    "Snapshot",
+    "animate",
+    "write_animation",
+    "Animation",
     "Scenario",
     "read_scenarios",
     "load_map",

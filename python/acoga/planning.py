@@ -96,6 +96,31 @@ class History(Mapping[str, np.ndarray]):
         return f"History({self.iterations} iterations, columns: {', '.join(self._columns)})"
 
 
+# What a run's snapshots may hold unless the caller says otherwise (C++ SnapshotOptions).
+DEFAULT_SNAPSHOT_MAX_BYTES = 256e6
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """The run at one history row, taken after the row's updates (``plan(snapshot_every=N)``):
+
+    ``iteration`` (1-based history row), ``phase`` (0 = GA, 1 = ACA, as the history's), the
+    row's best path ``iteration_best`` and the ``best`` so far (serials; empty when none), for
+    colony rows ``pheromone``, one float per cell (row = serial - 1): the largest pheromone on
+    the cell's outgoing moves, and for GA rows ``population``, the individuals' paths."""
+
+    iteration: int
+    phase: int
+    iteration_best: np.ndarray
+    best: np.ndarray
+    pheromone: Optional[np.ndarray]
+    population: Optional[Tuple[np.ndarray, ...]]
+
+    @property
+    def phase_name(self) -> str:
+        return PHASES[self.phase]
+
+
 class Result:
     """One run: ``path`` (serials), ``length``, ``optimal_length`` (c*, by A*),
     ``found_iteration`` (1-based history row where ``length`` was first reached; 0 if never),
@@ -103,7 +128,7 @@ class Result:
     moves and backtracks over the run; 0 for the GA), ``status`` (``"solved"``, ``"unreachable"`` or ``"no_path"``), ``history``,
     and what produced it: ``algorithm``, ``seed``, ``diagonal``, ``params``."""
 
-    __slots__ = ("_core", "algorithm", "start", "goal", "_history")
+    __slots__ = ("_core", "algorithm", "start", "goal", "_history", "_snapshots")
 
     def __init__(self, core: _core.RunResult, algorithm: str, start: int, goal: int) -> None:
         self._core = core
@@ -111,6 +136,7 @@ class Result:
         self.start = start
         self.goal = goal
         self._history: Optional[History] = None
+        self._snapshots: Optional[Tuple[Snapshot, ...]] = None
 
     status = property(lambda self: self._core.status)
     path = property(lambda self: self._core.path, doc="the best path found, as serials")
@@ -137,6 +163,22 @@ class Result:
         """The final pheromone field (cells x 8 directions, row = serial - 1), when the run was
         asked to keep it (``keep_pheromone=True``); None otherwise and for the GA."""
         return self._core.pheromone()
+
+    @property
+    def snapshots(self) -> Tuple[Snapshot, ...]:
+        """The run's snapshots, in row order: every ``snapshot_every`` history rows and the last
+        row of each phase (empty unless ``plan`` was asked for them). Not part of ``to_dict``."""
+        if self._snapshots is None:
+            self._snapshots = tuple(
+                Snapshot(**{**d, "population": None if d["population"] is None else tuple(d["population"])})
+                for d in self._core.snapshots()
+            )
+        return self._snapshots
+
+    @property
+    def snapshots_truncated(self) -> bool:
+        """Whether the snapshots stopped at their byte limit before the run ended."""
+        return bool(self._core.snapshots_truncated)
 
     @property
     def gap(self) -> float:
@@ -191,6 +233,8 @@ def plan(
     *,
     preset: str = "default",
     keep_pheromone: bool = False,
+    snapshot_every: int = 0,
+    snapshot_max_bytes: Optional[float] = None,
     **params: ParamValue,
 ) -> Result:
     """Plan one path with ``algorithm`` (``"ga"``, ``"aca"``, ``"ga-aca"``, ``"aca-ga"``).
@@ -198,11 +242,22 @@ def plan(
     ``params`` set parameters by name over the ``preset`` (``"default"`` or ``"thesis"``); see
     ``acoga.parameters()``. The run depends on ``seed`` alone. An unreachable goal gives a result
     with status ``"unreachable"``, an empty path and ``length = inf``.
+
+    ``snapshot_every=N`` records ``Result.snapshots`` every N history rows and at each phase's
+    last (0: none). They are a recording option, not a parameter: the run computes the same with
+    or without them. Their bytes are estimated first (4 a cell a frame for the field, 4 a path
+    cell) and a run over ``snapshot_max_bytes`` (default ``DEFAULT_SNAPSHOT_MAX_BYTES``) is
+    refused with a ValueError; a run whose paths outgrow the estimate stops recording at the
+    limit (``Result.snapshots_truncated``).
     """
     start, goal = as_int(start, "start"), as_int(goal, "goal")
+    every = as_int(snapshot_every, "snapshot_every")
+    if not 0 <= every < 2**31:
+        raise ValueError(f"snapshot_every {every}: a count of history rows, 0 (none) or more")
+    limit = DEFAULT_SNAPSHOT_MAX_BYTES if snapshot_max_bytes is None else float(snapshot_max_bytes)
     core = _core.plan(
         grid._core, start, goal, algorithm, _check_seed(seed), diagonal,
-        preset, params, bool(keep_pheromone),
+        preset, params, bool(keep_pheromone), every, limit,
     )
     return Result(core, algorithm, start, goal)
 

@@ -6,9 +6,10 @@ import argparse
 import os
 import sys
 from pathlib import Path
-from typing import Dict, List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence, Tuple
 
 from .._core import __version__
+from ..animation import DEFAULT_DPI, DEFAULT_FPS, DEFAULT_MAX_BYTES, DEFAULT_MAX_FRAMES
 from ..grid import Grid
 from ..paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES, check_path, shortest_path
 from ..planning import ALGORITHMS, PRESETS, ParamValue, parameters, parse_param, plan
@@ -58,8 +59,8 @@ def parse_param_options(items: Sequence[str]) -> Dict[str, ParamValue]:
     return out
 
 
-def _cmd_plan(args: argparse.Namespace) -> int:
-    loaded = cli_maps.load(args)
+def _endpoints(args: argparse.Namespace, loaded: cli_maps.LoadedMap) -> Tuple[int, int]:
+    """Start and goal from --start / --goal (serial or x,y) or --start-world / --goal-world."""
     grid = loaded.grid
     for a, b in (("--start", "--start-world"), ("--goal", "--goal-world")):
         if getattr(args, a[2:]) is not None and getattr(args, b[2:].replace("-", "_")) is not None:
@@ -70,6 +71,13 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     goal = cli_maps.endpoint(loaded, args.goal_world, "--goal-world")
     if goal is None:
         goal = _cell(grid, args.goal, grid.size, "--goal")
+    return start, goal
+
+
+def _cmd_plan(args: argparse.Namespace) -> int:
+    loaded = cli_maps.load(args)
+    grid = loaded.grid
+    start, goal = _endpoints(args, loaded)
     record: Dict[str, object] = {"map": str(args.map)}
     if args.algorithm == "astar":
         length, path = shortest_path(grid, start, goal, args.diagonal)
@@ -110,6 +118,25 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     print(f"length {length:.4f}{gap}, {len(path)} cells")
     print("path " + "-".join(map(str, path)))
     print(ascii_map(grid, path))
+    return 0
+
+
+def _cmd_animate(args: argparse.Namespace) -> int:
+    from ..animation import animate
+
+    loaded = cli_maps.load(args)
+    start, goal = _endpoints(args, loaded)
+    if args.every is not None and args.every < 1:
+        raise ValueError(f"--every {args.every}: the snapshot interval must be 1 or more iterations")
+    overrides: Dict[str, ParamValue] = parse_param_options(args.param)
+    written, run = animate(loaded, start, goal, args.out, args.algorithm, args.seed, args.diagonal,
+                           preset=args.preset, every=args.every, max_frames=args.max_frames,
+                           max_bytes=args.max_kb * 1000, fps=args.fps, dpi=args.dpi,
+                           **overrides)  # type: ignore[arg-type]
+    length = f"length {run.length:.4f}" if run.path else f"no path ({run.status})"
+    print(f"wrote {written.file}: {written.frames} frames (iterations {written.iterations[0]} to "
+          f"{written.iterations[-1]} of {run.history.iterations}), {written.bytes / 1000:.0f} KB at "
+          f"{written.dpi:g} dpi; {run.algorithm}, seed {run.seed}, {length}")
     return 0
 
 
@@ -233,6 +260,37 @@ def _parser() -> argparse.ArgumentParser:
     plan.add_argument("--plot", metavar="FILE", help="also draw the path on the map into FILE (PNG)")
     cli_maps.add_map_arguments(plan)
     plan.set_defaults(run=_cmd_plan)
+
+    anim = sub.add_parser(
+        "animate",
+        help="draw one run as a GIF: the pheromone field and the paths, iteration by iteration",
+        description="Plans one run with snapshots every N iterations and writes them as an animation: "
+                    "per frame the pheromone field (log colour scale, obstacles grey), the iteration's best "
+                    "path and the best so far, with the iteration and the lengths; the GA's population in GA "
+                    "iterations. The snapshots change nothing the run computes. Long runs keep the file "
+                    "small: N is chosen so that at most --max-frames frames come out, and a file over "
+                    "--max-kb is drawn again at a lower resolution, then with fewer frames.",
+    )
+    anim.add_argument("map", help="map file: ROS .yaml, PGM / PNG, .npy, Moving AI .map, 0/1 text")
+    anim.add_argument("--start", help="start cell: serial (1 = bottom-left) or x,y (default 1)")
+    anim.add_argument("--goal", help="goal cell: serial or x,y (default the last serial, top-right)")
+    anim.add_argument("--out", required=True, metavar="FILE",
+                      help="the animation: FILE.gif, or FILE.mp4 where ffmpeg is installed")
+    anim.add_argument("--algorithm", default="aca", choices=ALGORITHMS, help="planner (default aca)")
+    anim.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    anim.add_argument("--every", type=int, metavar="N",
+                      help="a frame every N iterations, and the last of each phase (default: the smallest N "
+                           "that keeps to --max-frames)")
+    anim.add_argument("--max-frames", type=int, default=DEFAULT_MAX_FRAMES, metavar="N",
+                      help=f"at most N frames, an even stride that keeps the last (default {DEFAULT_MAX_FRAMES})")
+    anim.add_argument("--max-kb", type=float, default=DEFAULT_MAX_BYTES / 1000, metavar="KB",
+                      help=f"file size limit in kilobytes (default {DEFAULT_MAX_BYTES / 1000:g})")
+    anim.add_argument("--fps", type=float, default=DEFAULT_FPS, help=f"frames a second (default {DEFAULT_FPS:g})")
+    anim.add_argument("--dpi", type=float, default=DEFAULT_DPI,
+                      help=f"resolution to draw at, lowered to meet --max-kb (default {DEFAULT_DPI:g})")
+    _add_planner_options(anim)
+    cli_maps.add_map_arguments(anim, output_format=False)
+    anim.set_defaults(run=_cmd_animate)
 
     exp = sub.add_parser(
         "experiment",

@@ -17,7 +17,9 @@ from ..io.world import format_points, parse_point
 OUTPUT_FORMATS = ("text", "csv", "json")
 
 
-def add_map_arguments(p: argparse.ArgumentParser) -> None:
+def add_map_arguments(p: argparse.ArgumentParser, output_format: bool = True) -> None:
+    """The map and world-coordinate options; ``output_format`` adds --output-format (for the
+    commands that print a path)."""
     g = p.add_argument_group("map and world coordinates")
     g.add_argument(
         "--unknown",
@@ -37,6 +39,8 @@ def add_map_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--coarsen", type=int, metavar="N", help="plan on cells N times larger (after inflating)")
     g.add_argument("--start-world", metavar="X,Y", help="start as a world point in metres (instead of --start)")
     g.add_argument("--goal-world", metavar="X,Y", help="goal as a world point in metres (instead of --goal)")
+    if not output_format:
+        return
     g.add_argument(
         "--output-format",
         choices=OUTPUT_FORMATS,
