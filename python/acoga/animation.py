@@ -277,6 +277,8 @@ def animate(
     grid = source.grid if isinstance(source, LoadedMap) else source
     max_frames = as_int(max_frames, "max_frames")
     thin(1, max_frames)  # checks it
+    for value, what in ((max_bytes, "max_bytes"), (fps, "fps"), (dpi, "dpi")):
+        _positive(value, what)
     resolved = resolve_params(preset, **params)
     ga_aca = algorithm == "ga-aca"
     rows = int(resolved["iterations"]) + (int(resolved["generations"]) if ga_aca else 0)

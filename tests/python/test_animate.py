@@ -155,7 +155,7 @@ def test_bad_options_are_clear_errors(grid, tmp_path, monkeypatch):
     monkeypatch.setattr("shutil.which", lambda name: None)
     with pytest.raises(ValueError, match="MP4 needs ffmpeg"):
         acoga.animate(grid, 1, 100, tmp_path / "a.mp4", **QUICK)
-    walled = acoga.Grid(np.array([[0, 1, 0]] * 3, dtype=np.uint8))
+    walled = acoga.Grid.from_array(np.array([[0, 1, 0]] * 3, dtype=np.uint8))
     with pytest.raises(ValueError, match="unreachable from the start, so nothing ran"):
         acoga.animate(walled, 1, 9, tmp_path / "a.gif", **QUICK)
     plain = acoga.plan(grid, 1, 100, "aca", 0, "always", **QUICK)
