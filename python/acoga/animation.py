@@ -80,6 +80,8 @@ def _check_file(file: PathLike) -> Path:
     suffix = out.suffix.lower()
     if suffix not in FORMATS:
         raise ValueError(f"{out}: an animation is written as .gif or .mp4, not {suffix or 'a name without a suffix'!r}")
+    if not out.parent.is_dir():
+        raise ValueError(f"{out}: the directory {out.parent} does not exist")
     if suffix == ".mp4" and shutil.which("ffmpeg") is None:
         raise ValueError(f"{out}: writing MP4 needs ffmpeg, which is not on PATH; write a .gif instead "
                          "(or install ffmpeg)")
@@ -245,7 +247,7 @@ def write_animation(
             else:
                 out.unlink(missing_ok=True)
                 raise ValueError(f"{out}: even 2 frames at {MIN_DPI:g} dpi take {size} bytes, over max_bytes "
-                                 f"{limit:g}: raise max_bytes")
+                                 f"{limit:g}: raise the size limit (max_bytes; --max-kb on the command line)")
     finally:
         frames.fig.clear()
 

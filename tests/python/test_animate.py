@@ -3,6 +3,7 @@
 and size of the file, and clear errors."""
 
 import runpy
+import shutil
 import subprocess
 import sys
 
@@ -122,8 +123,8 @@ def test_the_file_is_kept_under_max_bytes(grid, tmp_path):
     assert small.bytes <= limit and small.file.stat().st_size <= limit
     assert small.dpi < free.dpi or small.frames < free.frames
     assert gif_frames(small.file) == small.frames
-    with pytest.raises(ValueError, match=f"even 2 frames at {MIN_DPI:g} dpi .* raise max_bytes"):
-        acoga.animate(grid, 1, 100, tmp_path / "tiny.gif", "aca", 1, "always", max_bytes=300, **QUICK)
+    with pytest.raises(ValueError, match=f"even 2 frames at {MIN_DPI:g} dpi .* raise the size limit"):
+        acoga.animate(grid, 1, 100, tmp_path / "tiny.gif", "aca", 1, "always", every=3, max_bytes=300, **QUICK)
     assert not (tmp_path / "tiny.gif").exists()
 
 
@@ -146,6 +147,8 @@ def test_ga_frames_draw_the_population(grid):
 def test_bad_options_are_clear_errors(grid, tmp_path, monkeypatch):
     with pytest.raises(ValueError, match="written as .gif or .mp4"):
         acoga.animate(grid, 1, 100, tmp_path / "a.png", **QUICK)
+    with pytest.raises(ValueError, match="the directory .* does not exist"):
+        acoga.animate(grid, 1, 100, tmp_path / "no" / "a.gif", **QUICK)
     with pytest.raises(ValueError, match="max_frames 1"):
         acoga.animate(grid, 1, 100, tmp_path / "a.gif", max_frames=1, **QUICK)
     with pytest.raises(ValueError, match="fps must be a positive number"):
@@ -182,6 +185,10 @@ def test_cli_animate_errors_are_one_line(tmp_path):
         (["--out", str(tmp_path / "a.gif"), "--max-frames", "1"], "max_frames 1"),
         (["--out", str(tmp_path / "a.gif"), "--param", "ants=0"], "ants"),
         (["--out", str(tmp_path / "a.gif"), "--start", "99,99"], "--start"),
+        (["--out", str(tmp_path / "a.mp4")], "MP4 needs ffmpeg") if shutil.which("ffmpeg") is None else
+        (["--out", str(tmp_path / "a.gif"), "--fps", "0"], "fps"),
+        (["--out", str(tmp_path / "a.gif"), "--max-kb", "0.1", "--param", "ants=5", "--param", "iterations=4"],
+         "raise the size limit"),
     ):
         res = acoga_cli("animate", str(MAP04), *args)
         assert res.returncode == 2, (args, res.stderr)

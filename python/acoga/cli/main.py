@@ -133,7 +133,9 @@ def _cmd_animate(args: argparse.Namespace) -> int:
                            preset=args.preset, every=args.every, max_frames=args.max_frames,
                            max_bytes=args.max_kb * 1000, fps=args.fps, dpi=args.dpi,
                            **overrides)  # type: ignore[arg-type]
-    length = f"length {run.length:.4f}" if run.path else f"no path ({run.status})"
+    resolution = loaded.info.resolution
+    metres = f" ({run.length * resolution:.3f} m)" if resolution != 1 else ""
+    length = f"length {run.length:.4f}{metres}" if run.path else f"no path ({run.status})"
     print(f"wrote {written.file}: {written.frames} frames (iterations {written.iterations[0]} to "
           f"{written.iterations[-1]} of {run.history.iterations}), {written.bytes / 1000:.0f} KB at "
           f"{written.dpi:g} dpi; {run.algorithm}, seed {run.seed}, {length}")
