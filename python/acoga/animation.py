@@ -117,7 +117,10 @@ class _Frames:
         values = np.concatenate(fields) if fields else np.array([1.0])
         lo, hi = float(np.log10(values.min())), float(np.log10(values.max()))
         w, h = grid.width, grid.height
-        self.fig = Figure(figsize=(5.6, 0.9 + 4.4 * h / w), layout="constrained")
+        # The map's longer side 4.4 inches, whatever its shape; room beside it for the colour bar
+        # and above and below for the text and the legend, which need 4.6 inches across.
+        self.fig = Figure(figsize=(max(4.6, 1.2 + 4.4 * min(1.0, w / h)), 0.9 + max(2.0, 4.4 * min(1.0, h / w))),
+                          layout="constrained")
         FigureCanvasAgg(self.fig)
         ax = self.fig.add_subplot()
         extent = (0, w, 0, h)
