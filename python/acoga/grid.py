@@ -22,12 +22,21 @@ def set_file_reader(reader: Callable[..., "Grid"]) -> None:
 
 
 class Grid:
-    """A map of free and blocked cells.
+    """A map of free and blocked cells, read-only once made.
 
     Cells are named by the thesis's serial numbers: 1 is the bottom-left cell, numbers run left
     to right, then bottom to top, so cell (x, y) (y = 0 the bottom row) has serial
-    ``y * width + x + 1`` and centre ``(x + 0.5, y + 0.5)``. Arrays are image-oriented: row 0
-    is the top row.
+    ``y * width + x + 1`` and centre ``(x + 0.5, y + 0.5)`` (in cells). Arrays are
+    image-oriented: row 0 is the top row.
+
+    Make one with :meth:`from_array`, :meth:`from_file` or :meth:`from_movingai`; the
+    constructor takes only the compiled core's grid. A grid compares equal to another of the
+    same cells, pickles, and may be shared between threads.
+
+    Raises
+    ------
+    TypeError
+        When constructed from anything but the compiled core's grid.
     """
 
     __slots__ = ("_core",)
@@ -41,7 +50,25 @@ class Grid:
 
     @classmethod
     def from_array(cls, array: Any) -> "Grid":
-        """A grid from a 2-D array: row 0 = the top row (as in an image), non-zero = obstacle."""
+        """A grid from a 2-D array.
+
+        Parameters
+        ----------
+        array : array_like
+            A 2-D boolean or numeric array of shape (height, width): row 0 is the top row (as
+            in an image), non-zero is an obstacle.
+
+        Returns
+        -------
+        Grid
+            The grid, its cells copied.
+
+        Raises
+        ------
+        ValueError
+            When the array is not 2-D, not boolean or numeric, holds NaN or infinity, has no
+            cells, or more than ``MAX_GRID_CELLS`` (2^26).
+        """
         a = np.asarray(array)
         if a.ndim != 2:
             raise ValueError(f"a grid needs a 2-D array, got shape {a.shape}")
@@ -53,76 +80,259 @@ class Grid:
 
     @classmethod
     def from_file(cls, path: PathLike, **options: Any) -> "Grid":
-        """Read a map file of any supported format: ROS map_server ``.yaml`` (+ its image),
-        PGM / PNG images, numpy ``.npy``, Moving AI ``.map`` and 0/1 text matrices. The format
-        comes from the file's first bytes; ``options`` are those of :func:`acoga.load_map`
-        (``unknown="free"``, ``threshold`` ...). Use ``load_map`` to get the resolution and
-        origin too."""
+        """Read a map file of any supported format.
+
+        The formats are ROS map_server ``.yaml`` (with its image), PGM / PNG images, numpy
+        ``.npy``, Moving AI ``.map`` and 0/1 text matrices; the format comes from the file's
+        first bytes (:func:`acoga.detect_format`). Use :func:`acoga.load_map` to get the
+        resolution and origin too.
+
+        Parameters
+        ----------
+        path : PathLike
+            The map file.
+        **options
+            The keyword options of :func:`acoga.load_map` (``unknown="free"``, ``threshold``,
+            ``negate``, ``resolution``, ``origin``, ``lethal``).
+
+        Returns
+        -------
+        Grid
+            The map's cells.
+
+        Raises
+        ------
+        FileNotFoundError
+            When the file (or the image a yaml names) does not exist.
+        ValueError
+            When the file is malformed, too large or of an unknown format: the message starts
+            with the file's name (and ``:line`` for text formats).
+        RuntimeError
+            When ``acoga.grid`` was imported without the package (``import acoga`` registers
+            the file formats).
+        """
         if _file_reader is None:  # only if acoga.grid was loaded without the package
             raise RuntimeError("Grid.from_file needs acoga.io: import acoga")
         return _file_reader(path, **options)
 
     @classmethod
     def from_movingai(cls, text: str, source: str = "<string>") -> "Grid":
-        """Parse the text of a Moving AI ``.map`` file."""
+        """Parse the text of a Moving AI ``.map`` file.
+
+        Parameters
+        ----------
+        text : str
+            The file's text: the ``type``, ``height``, ``width`` and ``map`` header lines, then
+            the rows, ``.``, ``G``, ``S`` free and ``@``, ``O``, ``T``, ``W`` blocked.
+        source : str, optional
+            The name errors start with.
+
+        Returns
+        -------
+        Grid
+            The map's cells.
+
+        Raises
+        ------
+        ValueError
+            When the text is malformed, naming ``source`` and the line.
+        """
         return cls(_core.parse_map(text, source))
 
     def save(self, path: PathLike) -> None:
-        """Write the grid as a Moving AI ``.map`` file."""
+        """Write the grid as a Moving AI ``.map`` file (the text of :meth:`to_movingai`).
+
+        Parameters
+        ----------
+        path : PathLike
+            The file to write; an existing one is replaced.
+
+        Raises
+        ------
+        OSError
+            When the file cannot be written.
+        """
         Path(path).write_text(self.to_movingai())
 
     def to_movingai(self) -> str:
+        """The grid as the text of a Moving AI ``.map`` file (``type octile``, ``.`` free,
+        ``@`` blocked), which :meth:`from_movingai` reads back to an equal grid.
+
+        Returns
+        -------
+        str
+            The file's text.
+        """
         return self._core.to_movingai()
 
     # shape and cells ----------------------------------------------------------------------
 
     @property
     def width(self) -> int:
+        """Columns of the grid, in cells."""
         return self._core.width
 
     @property
     def height(self) -> int:
+        """Rows of the grid, in cells."""
         return self._core.height
 
     @property
     def size(self) -> int:
-        """Number of cells, W * H: the largest serial."""
+        """The number of cells, width times height, which is also the largest serial."""
         return self._core.size
 
     @property
     def obstacle_count(self) -> int:
+        """How many cells are blocked."""
         return self._core.obstacle_count
 
     def to_array(self) -> np.ndarray:
-        """A read-only (H, W) uint8 view of the grid, row 0 = the top row, 1 = obstacle."""
+        """The cells as an image-oriented array.
+
+        Returns
+        -------
+        numpy.ndarray
+            A read-only (height, width) ``uint8`` view of the grid's cells (no copy): row 0 is
+            the top row, 1 an obstacle, 0 free.
+        """
         return self._core.to_array()
 
     def is_free(self, serial: int) -> bool:
+        """Whether a cell is free.
+
+        Parameters
+        ----------
+        serial : int
+            The cell's serial, 1 to :attr:`size`.
+
+        Returns
+        -------
+        bool
+            True when the cell is free, False when it is an obstacle.
+
+        Raises
+        ------
+        TypeError
+            When ``serial`` is not an integer.
+        ValueError
+            When the serial is off the map.
+        """
         return self._core.is_free(as_int(serial, "serial"))
 
     def serial(self, x: int, y: int) -> int:
-        """The serial of cell (x, y), x the column from the left, y the row from the bottom."""
+        """The serial of a cell.
+
+        Parameters
+        ----------
+        x : int
+            The column, 0 the leftmost.
+        y : int
+            The row, 0 the bottom one.
+
+        Returns
+        -------
+        int
+            ``y * width + x + 1``.
+
+        Raises
+        ------
+        TypeError
+            When ``x`` or ``y`` is not an integer.
+        ValueError
+            When the cell is off the map.
+        """
         x, y = as_int(x, "x"), as_int(y, "y")
         if not (0 <= x < self.width and 0 <= y < self.height):
             raise ValueError(f"cell ({x}, {y}) is off the {self.width} x {self.height} map")
         return y * self.width + x + 1
 
     def xy(self, serial: int) -> Tuple[int, int]:
-        """(x, y) of a serial, the inverse of :meth:`serial`."""
+        """The column and row of a serial, the inverse of :meth:`serial`.
+
+        Parameters
+        ----------
+        serial : int
+            The cell's serial, 1 to :attr:`size`.
+
+        Returns
+        -------
+        tuple of int
+            ``(x, y)``: the column from the left and the row from the bottom, from 0.
+
+        Raises
+        ------
+        TypeError
+            When ``serial`` is not an integer.
+        ValueError
+            When the serial is off the map.
+        """
         s = self._check_serial(serial)
         return (s - 1) % self.width, (s - 1) // self.width
 
     def centre(self, serial: int) -> Tuple[float, float]:
-        """The thesis's rectangular coordinates of a cell: its centre (x + 0.5, y + 0.5)."""
+        """The thesis's rectangular coordinates of a cell: its centre.
+
+        Parameters
+        ----------
+        serial : int
+            The cell's serial, 1 to :attr:`size`.
+
+        Returns
+        -------
+        tuple of float
+            ``(x + 0.5, y + 0.5)``, in cells from the map's lower-left corner (for metres, see
+            :meth:`MapInfo.serial_centre`).
+
+        Raises
+        ------
+        TypeError
+            When ``serial`` is not an integer.
+        ValueError
+            When the serial is off the map.
+        """
         x, y = self.xy(serial)
         return x + 0.5, y + 0.5
 
     def neighbors(self, serial: int, diagonal: str = _core.DEFAULT_DIAGONAL_RULE) -> list[int]:
-        """The cells one legal move away under a diagonal rule."""
+        """The cells one legal move away.
+
+        Parameters
+        ----------
+        serial : int
+            The cell's serial, 1 to :attr:`size`.
+        diagonal : str, optional
+            The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
+
+        Returns
+        -------
+        list of int
+            The serials of the free cells a move from this one may reach (up to 8).
+
+        Raises
+        ------
+        TypeError
+            When ``serial`` is not an integer.
+        ValueError
+            When the serial is off the map or the rule is unknown.
+        """
         return list(_core.neighbors(self._core, self._check_serial(serial), diagonal))
 
     def distance_matrix(self) -> np.ndarray:
-        """The thesis's dense n x n DISTANCE matrix (Definition 3); maps up to 10,000 cells."""
+        """The thesis's dense n x n DISTANCE matrix (its Definition 3).
+
+        Returns
+        -------
+        numpy.ndarray
+            An (n, n) ``float64`` array, n = :attr:`size`: entry (i, j) is the straight-line
+            distance in cells between the centres of the cells of serials i + 1 and j + 1
+            (obstacles do not enter it; neighbours are 1 or √2 apart). No planner uses it.
+
+        Raises
+        ------
+        ValueError
+            When the grid has more than ``MAX_DISTANCE_MATRIX_CELLS`` (10,000) cells.
+        """
         return _core.distance_matrix(self._core)
 
     def _check_serial(self, serial: Any, what: str = "serial") -> int:

@@ -27,10 +27,30 @@ def _serials(path: Sequence[int]) -> np.ndarray:
 def shortest_path(
     grid: Grid, start: int, goal: int, diagonal: str = DEFAULT_DIAGONAL_RULE
 ) -> Tuple[float, List[int]]:
-    """The exact optimum by A*: ``(length, path)`` with the path as serials.
+    """The exact optimum c* by A* (octile heuristic), against which the thesis's indexes are
+    computed.
 
-    Raises ``ValueError`` when start or goal is off the map or on an obstacle, or the rule is
-    unknown. An unreachable goal gives ``(math.inf, [])``.
+    Parameters
+    ----------
+    grid : Grid
+        The map.
+    start, goal : int
+        The serials of the start and goal cells.
+    diagonal : str, optional
+        The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
+
+    Returns
+    -------
+    tuple
+        ``(length, path)``: the shortest length in cells (moves cost 1 and √2) and a shortest
+        path as serials from start to goal. An unreachable goal gives ``(math.inf, [])``.
+
+    Raises
+    ------
+    TypeError
+        When start or goal is not an integer.
+    ValueError
+        When start or goal is off the map or on an obstacle, or the rule is unknown.
     """
     length, path = _core.shortest_path(
         grid._core, as_int(start, "start"), as_int(goal, "goal"), diagonal
@@ -41,18 +61,83 @@ def shortest_path(
 def check_path(
     grid: Grid, start: int, goal: int, path: Sequence[int], diagonal: str = DEFAULT_DIAGONAL_RULE
 ) -> Tuple[bool, str]:
-    """``(True, "")`` when the path runs from start to goal by legal moves under the rule,
-    through free cells, none twice; otherwise ``(False, reason)``."""
+    """Whether a path is valid: from start to goal by legal moves under the rule, through free
+    cells, none twice.
+
+    Parameters
+    ----------
+    grid : Grid
+        The map.
+    start, goal : int
+        The serials the path must begin and end at.
+    path : sequence of int
+        The path as serials.
+    diagonal : str, optional
+        The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
+
+    Returns
+    -------
+    tuple
+        ``(True, "")`` for a valid path, otherwise ``(False, reason)`` with the reason naming
+        the first fault and its position (a cell off the map, an obstacle, an illegal move, a
+        repeated cell, the wrong end).
+
+    Raises
+    ------
+    TypeError
+        When start or goal is not an integer.
+    ValueError
+        When start or goal is off the map, the rule is unknown, or ``path`` is not a 1-D
+        sequence of integers.
+    """
     return _core.check_path(
         grid._core, as_int(start, "start"), as_int(goal, "goal"), _serials(path), diagonal
     )
 
 
 def path_length(grid: Grid, path: Sequence[int]) -> float:
-    """Sum of the distances between consecutive cell centres (1 or sqrt 2 per legal move)."""
+    """The length of a path: the sum of the straight-line distances between consecutive cell
+    centres, in cells (1 or √2 a move for a path of legal moves).
+
+    The moves are not checked (see :func:`check_path`).
+
+    Parameters
+    ----------
+    grid : Grid
+        The map.
+    path : sequence of int
+        The path as serials; an empty path or a single cell has length 0.
+
+    Returns
+    -------
+    float
+        The length in cells (multiply by :attr:`MapInfo.resolution` for metres).
+
+    Raises
+    ------
+    ValueError
+        When a serial is off the map, or ``path`` is not a 1-D sequence of integers.
+    """
     return float(_core.path_length(grid._core, _serials(path)))
 
 
 def erase_loops(path: Sequence[int]) -> List[int]:
-    """Cut out the segment between two visits of a cell, so that every cell appears once."""
+    """A path with its loops cut out: the part between two visits of a cell is removed, so
+    that every cell appears once.
+
+    Parameters
+    ----------
+    path : sequence of int
+        The path as serials (not checked against a map).
+
+    Returns
+    -------
+    list of int
+        The path without loops, from the same first to the same last cell.
+
+    Raises
+    ------
+    ValueError
+        When ``path`` is not a 1-D sequence of integers.
+    """
     return _core.erase_loops(_serials(path)).tolist()

@@ -25,19 +25,37 @@ ParamValue = Union[int, float, str]
 
 @dataclass(frozen=True)
 class Parameter:
-    """One planner parameter as the C++ core declares it."""
+    """One planner parameter as the C++ core declares it (``params.hpp``); see
+    :func:`parameters` and the parameter table of the docs."""
 
+    #: The name ``plan`` and ``--param`` take it by.
     name: str
-    kind: str  # "int", "float" or "choice"
+    #: ``"int"``, ``"float"`` or ``"choice"``.
+    kind: str
+    #: The smallest value accepted (0 for a choice).
     min: float
+    #: The largest value accepted (0 for a choice).
     max: float
+    #: Whether ``min`` itself is refused (the range is open there).
     min_exclusive: bool
+    #: The names a choice takes; empty for numbers.
     choices: Tuple[str, ...]
+    #: The value under the ``default`` preset.
     default: ParamValue
+    #: The value under the ``thesis`` preset.
     thesis: ParamValue
+    #: What it means, in a sentence (the table's "meaning" column).
     doc: str
 
     def range_text(self) -> str:
+        """The accepted values as the parameter table prints them.
+
+        Returns
+        -------
+        str
+            ``"[1, 1000000]"`` for an int, ``"(0, 1e+12]"`` for a float open at its minimum,
+            ``"drop | backtrack | share"`` for a choice.
+        """
         if self.kind == "choice":
             return " | ".join(self.choices)
         lo = "(" if self.min_exclusive else "["
@@ -46,28 +64,80 @@ class Parameter:
 
 
 def parameters() -> List[Parameter]:
-    """Every parameter: name, kind, range, default, the thesis preset's value, meaning."""
+    """Every planner parameter, from the C++ core's table.
+
+    Returns
+    -------
+    list of Parameter
+        One per parameter, in the table's order: name, kind, range, the value under each
+        preset and its meaning.
+    """
     return [Parameter(**{**d, "choices": tuple(d["choices"])}) for d in _core.param_specs()]
 
 
 def resolve_params(preset: str = "default", **params: ParamValue) -> Dict[str, ParamValue]:
-    """The full parameter set a run would use: the preset with ``params`` applied, validated."""
+    """The full parameter set a run would use: the preset with ``params`` applied, validated.
+
+    Parameters
+    ----------
+    preset : str, optional
+        ``"default"`` or ``"thesis"`` (see :data:`acoga.PRESETS`).
+    **params : int, float or str
+        Parameters by name (see :func:`parameters`), over the preset's values.
+
+    Returns
+    -------
+    dict
+        Every parameter's name and value.
+
+    Raises
+    ------
+    ValueError
+        When the preset or a parameter name is unknown, or a value is out of its range or of
+        the wrong kind; the message names the parameter.
+    """
     return dict(_core.resolve_params(preset, params))
 
 
 def parse_param(name: str, text: str) -> ParamValue:
-    """A parameter's value from text (``"7"``, ``"0.25"``, ``"backtrack"``), as the C++ table
-    reads it for ``acoga-bench --param``; an unknown name or a bad value is a ValueError."""
+    """A parameter's value from text, as the C++ table reads it for ``acoga-bench --param``.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name.
+    text : str
+        Its value as text: ``"7"``, ``"0.25"``, ``"backtrack"``.
+
+    Returns
+    -------
+    int, float or str
+        The value, of the parameter's kind.
+
+    Raises
+    ------
+    ValueError
+        When the name is unknown, or the text is not a value of the parameter's kind or is out
+        of its range.
+    """
     return _core.parse_param(name, text)
 
 
 class History(Mapping[str, np.ndarray]):
-    """A run's per-iteration record, one numpy array per column (read-only views, no copies):
+    """A run's per-iteration record: a read-only mapping of column name to a numpy array with
+    one row per iteration (views of the C++ arrays, no copies).
 
-    ``iteration`` (1-based), ``best`` (best-so-far length), ``iteration_best``, ``mean`` (mean
-    length of the paths that reached the goal; NaN when none did), ``arrived`` (how many did),
-    ``phase`` (0 = GA, 1 = ACA; see ``PHASES``). Lengths are ``inf`` while nothing has arrived.
+    The columns (:data:`acoga.HISTORY_COLUMNS`): ``iteration`` (1-based), ``best`` (the
+    best-so-far length, in cells), ``iteration_best`` (the iteration's best length),
+    ``mean`` (the mean length of the paths that reached the goal; NaN when none did),
+    ``arrived`` (how many did: ants or GA individuals), ``phase`` (0 = GA, 1 = colony; a
+    GA-ACA run's GA generations come first). Lengths are ``inf`` while nothing has arrived.
     ``pandas.DataFrame(dict(history))`` makes a table of it.
+
+    Raises
+    ------
+    KeyError
+        On reading a column that does not exist, naming the columns that do.
     """
 
     __slots__ = ("_columns",)
@@ -90,6 +160,7 @@ class History(Mapping[str, np.ndarray]):
 
     @property
     def iterations(self) -> int:
+        """The number of rows, one an iteration run, GA generations included."""
         return len(self._columns["best"])
 
     def __repr__(self) -> str:
@@ -97,13 +168,20 @@ class History(Mapping[str, np.ndarray]):
 
 
 class Result:
-    """One run: ``path`` (serials), ``length``, ``optimal_length`` (c*, by A*),
-    ``found_iteration`` (1-based history row where ``length`` was first reached; 0 if never),
-    ``seconds`` (wall), ``cpu_seconds`` (of the thread that ran it), ``ant_steps`` (the ants'
-    moves and backtracks over the run; 0 for the GA), ``status`` (``"solved"``, ``"unreachable"`` or ``"no_path"``), ``history``,
-    and what produced it: ``algorithm``, ``seed``, ``diagonal``, ``params``."""
+    """One run of a planner, as :func:`plan` and :func:`plan_many` return it: what it found
+    (``path``, ``length``, ``status``, ``history``), against the optimum (``optimal_length``,
+    ``gap``), what it cost (``seconds``, ``cpu_seconds``, ``ant_steps``) and what produced it
+    (``algorithm``, ``start``, ``goal``, ``seed``, ``diagonal``, ``params``). A plain value,
+    safe to read from several threads; :meth:`to_dict` is its record.
+    """
 
-    __slots__ = ("_core", "algorithm", "start", "goal", "_history")
+    __slots__ = {
+        "_core": "the compiled run",
+        "algorithm": "The planner, one of :data:`acoga.ALGORITHMS`.",
+        "start": "The serial of the query's start cell.",
+        "goal": "The serial of the query's goal cell.",
+        "_history": "the history, once built",
+    }
 
     def __init__(self, core: _core.RunResult, algorithm: str, start: int, goal: int) -> None:
         self._core = core
@@ -112,47 +190,66 @@ class Result:
         self.goal = goal
         self._history: Optional[History] = None
 
-    status = property(lambda self: self._core.status)
-    path = property(lambda self: self._core.path, doc="the best path found, as serials")
-    length = property(lambda self: self._core.length)
-    optimal_length = property(lambda self: self._core.optimal_length)
-    found_iteration = property(lambda self: self._core.found_iteration)
-    ga_generations = property(lambda self: self._core.ga_generations, doc="GA rows at the head of the history")
+    status = property(lambda self: self._core.status, doc='"solved" (a path was found), "unreachable" (A* proved the goal cannot be reached; nothing ran) or "no_path" (reachable, but no ant or individual ever arrived)')
+    path = property(lambda self: self._core.path, doc="the best path found, as serials from start to goal (empty without one); valid under the run's rule")
+    length = property(lambda self: self._core.length, doc="the best path's length in cells (inf without a path)")
+    optimal_length = property(lambda self: self._core.optimal_length, doc='c*, the exact optimum by A*, in cells (inf when unreachable)')
+    found_iteration = property(lambda self: self._core.found_iteration, doc='the 1-based history row at which length was first reached; 0 if never')
+    ga_generations = property(lambda self: self._core.ga_generations, doc="how many rows at the head of the history are GA generations (GA-ACA's GA phase; all of the GA's)")
     ants = property(lambda self: self._core.ants, doc="ants (or GA individuals) per iteration")
-    seconds = property(lambda self: self._core.seconds)
-    cpu_seconds = property(lambda self: self._core.cpu_seconds, doc="CPU time of the thread that ran it")
-    ant_steps = property(lambda self: self._core.ant_steps, doc="ant steps over the run (0 for the GA)")
-    seed = property(lambda self: self._core.seed)
-    diagonal = property(lambda self: self._core.diagonal)
-    params = property(lambda self: self._core.params, doc="every parameter value the run used")
+    seconds = property(lambda self: self._core.seconds, doc='wall time of the run, in seconds')
+    cpu_seconds = property(lambda self: self._core.cpu_seconds, doc="CPU time of the thread that ran it, in seconds")
+    ant_steps = property(lambda self: self._core.ant_steps, doc="the ants' moves and backtracks over the run (0 for the GA)")
+    seed = property(lambda self: self._core.seed, doc='the seed the run is a function of')
+    diagonal = property(lambda self: self._core.diagonal, doc='the diagonal rule the run planned under')
+    params = property(lambda self: self._core.params, doc="every parameter's value the run used, by name (the preset with the call's parameters applied)")
 
     @property
     def history(self) -> History:
+        """The run's per-iteration record (built on first access)."""
         if self._history is None:
             self._history = History(self._core.history())
         return self._history
 
     @property
     def pheromone(self) -> Optional[np.ndarray]:
-        """The final pheromone field (cells x 8 directions, row = serial - 1), when the run was
-        asked to keep it (``keep_pheromone=True``); None otherwise and for the GA."""
+        """The final pheromone field, when the run was asked to keep it
+        (``keep_pheromone=True``): a (cells, 8) ``float64`` array, row = serial - 1, one column
+        per direction of a move out of the cell. None otherwise, and for the GA."""
         return self._core.pheromone()
 
     @property
     def gap(self) -> float:
-        """(length - c*) / c*: 0 when the optimum was reached."""
+        """The relative gap to the optimum, ``(length - c*) / c*``.
+
+        0 when the optimum was reached, inf without a path, NaN when c* is 0 or not finite.
+        """
         if not self.path or not math.isfinite(self.optimal_length) or self.optimal_length == 0:
             return math.nan if self.path else math.inf
         return (self.length - self.optimal_length) / self.optimal_length
 
     def to_dict(self, history: bool = True) -> Dict[str, Any]:
-        """The run as one flat, JSON-ready record: the query (``algorithm``, ``start``,
-        ``goal``), then the fields the C++ core defines for every run (``seed``, ``diagonal``,
-        every parameter as ``param_NAME``, ``status``, ``length``, ``optimal_length``,
-        ``found_iteration``, ``iterations``, ``ga_generations``, ``ants``, ``ant_steps``,
-        ``seconds``, ``cpu_seconds``; NaN and infinity as None), the ``path`` and, unless
-        ``history=False``, the ``history`` columns as lists. Experiments, campaigns and the
-        command line write this record, each with its own fields added."""
+        """The run as one flat, JSON-ready record.
+
+        Experiments, campaigns and the command line write this record, each with its own
+        fields added.
+
+        Parameters
+        ----------
+        history : bool, optional
+            Whether to include the history.
+
+        Returns
+        -------
+        dict
+            The query (``algorithm``, ``start``, ``goal``), then the fields the C++ core
+            defines for every run (``seed``, ``diagonal``, every parameter as ``param_NAME``,
+            ``status``, ``length``, ``optimal_length``, ``found_iteration``, ``iterations``,
+            ``ga_generations``, ``ants``, ``ant_steps``, ``seconds``, ``cpu_seconds``,
+            ``stopped_by``: ``"iterations"``, ``"time_limit"`` or ``"stall"``; NaN and infinity
+            as None), the ``path`` and, unless ``history=False``, the ``history`` columns
+            ``best``, ``iteration_best``, ``mean``, ``arrived`` and ``phase`` as lists.
+        """
         record: Dict[str, Any] = {"algorithm": self.algorithm, "start": self.start, "goal": self.goal,
                                   **self._core.record(), "path": self.path}
         if history:
@@ -193,11 +290,47 @@ def plan(
     keep_pheromone: bool = False,
     **params: ParamValue,
 ) -> Result:
-    """Plan one path with ``algorithm`` (``"ga"``, ``"aca"``, ``"ga-aca"``, ``"aca-ga"``).
+    """Plan one path with a planner: one seeded run.
 
-    ``params`` set parameters by name over the ``preset`` (``"default"`` or ``"thesis"``); see
-    ``acoga.parameters()``. The run depends on ``seed`` alone. An unreachable goal gives a result
-    with status ``"unreachable"``, an empty path and ``length = inf``.
+    The run is a function of its seed alone (unless ``time_limit`` is set): the same seed gives
+    a bit-identical result from C++, Python and :func:`plan_many`. The GIL is released while it
+    runs.
+
+    Parameters
+    ----------
+    grid : Grid
+        The map.
+    start, goal : int
+        The serials of the start and goal cells.
+    algorithm : str
+        ``"ga"``, ``"aca"``, ``"ga-aca"`` or ``"aca-ga"`` (:data:`acoga.ALGORITHMS`).
+    seed : int, optional
+        The random seed, 0 to 2^64 - 1.
+    diagonal : str, optional
+        The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
+    preset : str, optional
+        ``"default"`` or ``"thesis"``: the parameter values that ``params`` change.
+    keep_pheromone : bool, optional
+        Keep the final pheromone field in :attr:`Result.pheromone`.
+    **params : int, float or str
+        Parameters by name over the preset (``ants=5``, ``beta=3``, ``taut="off"``); see
+        :func:`parameters`.
+
+    Returns
+    -------
+    Result
+        The run. An unreachable goal gives status ``"unreachable"``, an empty path and
+        ``length = inf``; a run in which nothing arrived, status ``"no_path"``.
+
+    Raises
+    ------
+    TypeError
+        When start, goal or seed is not an integer.
+    ValueError
+        When start or goal is off the map or on an obstacle; the algorithm, rule, preset or a
+        parameter is unknown; a value is out of its range; the seed is outside [0, 2^64); or
+        the run would need more memory than the machine has (said before anything is
+        allocated).
     """
     start, goal = as_int(start, "start"), as_int(goal, "goal")
     core = _core.plan(
@@ -225,9 +358,47 @@ def plan_many(
     keep_pheromone: bool = False,
     **params: ParamValue,
 ) -> List[Result]:
-    """Independent runs, one per seed (an int ``n`` means seeds 0..n-1), on ``workers`` C++
-    threads (default: every core) with the GIL released. Results come in seed order and each is
-    the same as ``plan`` with that seed gives, whatever the number of workers."""
+    """Independent runs of one query, one per seed, on C++ threads with the GIL released.
+
+    Results come in seed order and each is the same as :func:`plan` gives with that seed,
+    whatever the number of workers.
+
+    Parameters
+    ----------
+    grid : Grid
+        The map.
+    start, goal : int
+        The serials of the start and goal cells.
+    algorithm : str
+        ``"ga"``, ``"aca"``, ``"ga-aca"`` or ``"aca-ga"`` (:data:`acoga.ALGORITHMS`).
+    seeds : int or iterable of int
+        An int ``n`` means seeds 0 to n - 1; otherwise the seeds themselves, each 0 to
+        2^64 - 1. At most ``MAX_PLAN_MANY_RUNS`` (1,000,000) runs a call.
+    workers : int, optional
+        Threads to run on; by default every core.
+    diagonal : str, optional
+        The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
+    preset : str, optional
+        ``"default"`` or ``"thesis"``: the parameter values that ``params`` change.
+    keep_pheromone : bool, optional
+        Keep each run's final pheromone field in :attr:`Result.pheromone`.
+    **params : int, float or str
+        Parameters by name over the preset; see :func:`parameters`.
+
+    Returns
+    -------
+    list of Result
+        One per seed, in the seeds' order.
+
+    Raises
+    ------
+    TypeError
+        When start, goal, workers or a seed is not an integer.
+    ValueError
+        As :func:`plan` does; and when there are more than ``MAX_PLAN_MANY_RUNS`` seeds,
+        ``workers`` is below 1, or the runs at once would need more memory than the machine
+        has.
+    """
     if isinstance(seeds, numbers.Integral):
         n = int(seeds)
         if not 0 <= n <= MAX_PLAN_MANY_RUNS:  # before the list of them is made

@@ -18,24 +18,73 @@ THESIS_CASES = Path(__file__).resolve().parents[1] / "thesis" / "thesis.toml"
 
 @dataclass(frozen=True)
 class Case:
-    """One planning problem of an experiment."""
+    """One planning problem of an experiment: a map, a start and a goal, a diagonal rule.
 
+    :func:`load_cases` reads them from a TOML file's ``[[case]]`` tables.
+    """
+
+    #: The case's name in records and tables.
     id: str
+    #: The map file, in any format :func:`acoga.load_map` reads.
     map: Path
+    #: The start cell's serial.
     start: int
+    #: The goal cell's serial.
     goal: int
+    #: The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
     diagonal: str
-    table: Optional[int] = None        # the thesis table it belongs to, if any
+    #: The thesis table the case belongs to, if any.
+    table: Optional[int] = None
+    #: The thesis's group of experiments, if any.
     group: Optional[int] = None
+    #: The algorithms the thesis ran on it (lower case).
     thesis_algorithms: Tuple[str, ...] = ()
+    #: What the case is, in words.
     description: str = ""
 
     def grid(self) -> Grid:
+        """The case's map, read from :attr:`map`.
+
+        Returns
+        -------
+        Grid
+            The map's cells.
+
+        Raises
+        ------
+        FileNotFoundError
+            When the map file does not exist.
+        ValueError
+            When it is malformed, naming the file.
+        """
         return Grid.from_file(self.map)
 
 
 def load_cases(path: PathLike = THESIS_CASES) -> List[Case]:
-    """Cases from a TOML file of ``[[case]]`` tables (the format of ``maps/thesis.toml``)."""
+    """Cases from a TOML file of ``[[case]]`` tables (the format of ``maps/thesis.toml``).
+
+    Each table has ``id``, ``map`` (relative to the file), ``start`` and ``goal`` (serials),
+    and optionally ``rule`` (default ``only_when_no_obstacle``), ``table``, ``group``,
+    ``thesis_algorithms`` and ``description``.
+
+    Parameters
+    ----------
+    path : PathLike, optional
+        The TOML file; by default the thesis's cases, installed with the package.
+
+    Returns
+    -------
+    list of Case
+        In the file's order.
+
+    Raises
+    ------
+    FileNotFoundError
+        When the file does not exist.
+    ValueError
+        When the file is not valid TOML, has no ``[[case]]`` tables, or a case lacks a key
+        (naming the file, the case and the key).
+    """
     p = Path(path)
     doc = read_toml(p)
     cases = []
@@ -64,21 +113,65 @@ def run_record(case: Case, result: Result, preset: str) -> Dict[str, Any]:
 
 @dataclass
 class Experiment:
-    """The runs of one or more algorithms on one case."""
+    """The runs of one or more algorithms on one case, as :func:`acoga.run_experiment` returns
+    them."""
 
+    #: The case the runs planned on.
     case: Case
+    #: The preset the parameters were set over.
     preset: str
+    #: The parameters the call set, by name (over the preset).
     params: Dict[str, ParamValue]
+    #: One flat record a run (``Result.to_dict()`` with ``case``, ``map`` and ``preset`` in
+    #: front), in run order: what ``runs.jsonl`` holds.
     records: List[Dict[str, Any]] = field(default_factory=list)
-    results: List[Result] = field(default_factory=list)  # in memory only: paths, pheromone
+    #: The runs themselves, in the same order, kept in memory only (paths, pheromone fields).
+    results: List[Result] = field(default_factory=list)
 
     def algorithms(self) -> List[str]:
+        """The algorithms run, in the order they ran.
+
+        Returns
+        -------
+        list of str
+            Each algorithm's name once.
+        """
         return list(dict.fromkeys(r["algorithm"] for r in self.records))
 
     def by_algorithm(self, algorithm: str) -> List[Dict[str, Any]]:
+        """The records of one algorithm's runs.
+
+        Parameters
+        ----------
+        algorithm : str
+            The algorithm's name.
+
+        Returns
+        -------
+        list of dict
+            Its runs' records, in seed order (empty when it was not run).
+        """
         return [r for r in self.records if r["algorithm"] == algorithm]
 
     def summary(self, algorithm: str) -> Dict[str, Any]:
+        """The thesis's indexes and the others of one algorithm's runs
+        (:func:`acoga.indexes.summarize`).
+
+        Parameters
+        ----------
+        algorithm : str
+            The algorithm's name.
+
+        Returns
+        -------
+        dict
+            The indexes, as :func:`acoga.indexes.summarize` names them.
+
+        Raises
+        ------
+        ValueError
+            When the algorithm has no runs here.
+        """
         return indexes.summarize(self.by_algorithm(algorithm))
 
 
@@ -93,8 +186,44 @@ def run_experiment(
     keep_pheromone: bool = False,
     **params: ParamValue,
 ) -> Experiment:
-    """``runs`` seeded runs (seeds ``seed`` .. ``seed + runs - 1``) of each algorithm on the case.
-    A progress bar (tqdm) shows on stderr when ``progress`` is true."""
+    """Seeded runs of each algorithm on one case, with :func:`acoga.plan_many`.
+
+    Every parameter is checked before the first run.
+
+    Parameters
+    ----------
+    case : Case
+        The map, start, goal and rule.
+    algorithms : sequence of str
+        The planners to run, each of :data:`acoga.ALGORITHMS`.
+    runs : int, optional
+        Runs an algorithm, at least 1: seeds ``seed`` to ``seed + runs - 1``.
+    seed : int, optional
+        The first seed.
+    preset : str, optional
+        ``"default"`` or ``"thesis"``: the parameter values that ``params`` change.
+    workers : int, optional
+        Threads to run on; by default every core.
+    progress : bool, optional
+        Show a progress bar (tqdm) on stderr, once the runs take more than a second.
+    keep_pheromone : bool, optional
+        Keep each run's final pheromone field (in the experiment's ``results``).
+    **params : int, float or str
+        Parameters by name over the preset; see :func:`acoga.parameters`.
+
+    Returns
+    -------
+    ~acoga.experiments.experiment.Experiment
+        The records and results of every run, algorithm by algorithm, in seed order.
+
+    Raises
+    ------
+    FileNotFoundError
+        When the case's map file does not exist.
+    ValueError
+        When ``runs`` is below 1, the preset, an algorithm or a parameter is unknown or out of
+        range, or the start or goal is off the map or on an obstacle.
+    """
     if runs < 1:
         raise ValueError(f"runs must be at least 1, got {runs}")
     resolve_params(preset, **params)  # fail on a bad parameter before any run

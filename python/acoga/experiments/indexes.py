@@ -39,14 +39,36 @@ import numpy as np
 
 from .._internal import floats
 
+__all__ = [
+    "CONVERGENCE_TOL", "CONVERGENCE_WINDOW", "OPTIMUM_TOL",
+    "summarize", "run_measures", "timing_index", "convergence_iteration", "optimum_found_iteration",
+    "optimum_convergence_iteration", "colony_start", "smoothed",
+]
+
+#: The band, relative, within which a smoothed mean has stabilised (5 %).
 CONVERGENCE_TOL = 0.05
+#: Iterations of the trailing moving average that smooths the iteration means.
 CONVERGENCE_WINDOW = 10
-OPTIMUM_TOL = 1e-9  # relative: a length this close to c* has reached it
+#: Relative: a length this close to c* has reached it (floating-point noise).
+OPTIMUM_TOL = 1e-9
 
 
 def smoothed(values: Sequence[float], window: int) -> np.ndarray:
-    """Trailing moving average: element i is the mean of values[max(0, i - window + 1) .. i],
-    NaN when any of those is NaN."""
+    """A trailing moving average.
+
+    Parameters
+    ----------
+    values : sequence of float
+        The series (iteration means, in cells); NaN for a missing value.
+    window : int
+        Values averaged, at least 1 (fewer at the start).
+
+    Returns
+    -------
+    numpy.ndarray
+        Element i is the mean of ``values[max(0, i - window + 1)]`` to ``values[i]``, NaN when
+        any of those is NaN.
+    """
     v = np.asarray(values, dtype=float)
     missing = np.isnan(v)
     c = np.concatenate([[0.0], np.cumsum(np.where(missing, 0.0, v))])
@@ -61,8 +83,29 @@ def smoothed(values: Sequence[float], window: int) -> np.ndarray:
 def convergence_iteration(
     mean: Sequence[float], tol: float = CONVERGENCE_TOL, window: int = CONVERGENCE_WINDOW
 ) -> Optional[int]:
-    """The 1-based iteration from which the smoothed mean length stays within ``tol`` of its
-    final value, or None when the run has not converged (see the module's docstring)."""
+    """The iteration at which a run stabilised: from it on, the smoothed mean length stays
+    within ``tol`` of its final value (see the module's docstring).
+
+    Parameters
+    ----------
+    mean : sequence of float
+        The run's iteration-mean lengths (the history's ``mean``; NaN when none arrived).
+    tol : float, optional
+        The band, relative to the final smoothed value, at least 0.
+    window : int, optional
+        Iterations of the trailing moving average, at least 1.
+
+    Returns
+    -------
+    int or None
+        The 1-based iteration, or None when the run has not stabilised (its last smoothed
+        value is NaN).
+
+    Raises
+    ------
+    ValueError
+        When ``tol`` is negative or NaN, or ``window`` is below 1.
+    """
     if not tol >= 0 or window < 1:
         raise ValueError(f"convergence needs tol >= 0 and window >= 1, got tol={tol}, window={window}")
     s = smoothed(mean, window)
@@ -74,7 +117,20 @@ def convergence_iteration(
 
 
 def optimum_found_iteration(best: Sequence[float], optimum: float) -> Optional[int]:
-    """The 1-based iteration at which the best-so-far length first reached c*, or None."""
+    """The iteration at which the best-so-far length first reached c*.
+
+    Parameters
+    ----------
+    best : sequence of float
+        The best-so-far lengths, one an iteration (the history's ``best``).
+    optimum : float
+        c*, in cells.
+
+    Returns
+    -------
+    int or None
+        The 1-based iteration, or None when c* was never reached (within ``OPTIMUM_TOL``).
+    """
     b = np.asarray(best, dtype=float)
     hit = np.flatnonzero(b <= optimum * (1 + OPTIMUM_TOL))
     return int(hit[0]) + 1 if hit.size else None
@@ -82,9 +138,26 @@ def optimum_found_iteration(best: Sequence[float], optimum: float) -> Optional[i
 
 def optimum_convergence_iteration(mean: Sequence[float], optimum: float, tol: float = CONVERGENCE_TOL,
                                   window: int = CONVERGENCE_WINDOW) -> Optional[int]:
-    """The 1-based iteration from which the smoothed mean length stays within ``tol`` of c*
-    itself (not of its own final value), or None when it never does: the colony converged to the
-    optimum, not merely stopped moving."""
+    """The iteration at which the colony converged to c*: from it on, the smoothed mean length
+    stays within ``tol`` of c* itself (not of its own final value), so the colony did not
+    merely stop moving.
+
+    Parameters
+    ----------
+    mean : sequence of float
+        The run's iteration-mean lengths (NaN when none arrived).
+    optimum : float
+        c*, in cells.
+    tol : float, optional
+        The band, relative to c*.
+    window : int, optional
+        Iterations of the trailing moving average, at least 1.
+
+    Returns
+    -------
+    int or None
+        The 1-based iteration, or None when the smoothed mean does not end within the band.
+    """
     s = smoothed(mean, window)
     inside = np.abs(s - optimum) <= tol * optimum  # NaN compares False
     if s.size == 0 or not inside[-1]:
@@ -94,8 +167,26 @@ def optimum_convergence_iteration(mean: Sequence[float], optimum: float, tol: fl
 
 
 def colony_start(record: Mapping[str, Any]) -> int:
-    """The first history row of the colony: GA-ACA's GA generations come first (phase 0, as many
-    as ``ga_generations``); the GA's own run is all GA, and counts whole."""
+    """The first history row of the colony.
+
+    GA-ACA's GA generations come first (phase 0, as many as ``ga_generations``); the GA's own
+    run is all GA, and counts whole.
+
+    Parameters
+    ----------
+    record : mapping
+        A run record (:meth:`acoga.Result.to_dict`) with its history.
+
+    Returns
+    -------
+    int
+        The 0-based row: ``ga_generations`` for a run with a colony phase, else 0.
+
+    Raises
+    ------
+    KeyError
+        When the record has no history.
+    """
     phases = record["history"].get("phase")
     if phases and 1 in phases:
         return int(record.get("ga_generations") or 0)
@@ -104,10 +195,37 @@ def colony_start(record: Mapping[str, Any]) -> int:
 
 def run_measures(record: Mapping[str, Any], optimum: float, tol: float = CONVERGENCE_TOL,
                  window: int = CONVERGENCE_WINDOW) -> Dict[str, Any]:
-    """What the indexes take from one run. Iteration counts come twice: over the colony phase
-    (``*_colony``: GA-ACA's ACA iterations, numbered from 1 as in the thesis's figures; the whole
-    run for the others) and over the whole run (``*_run``). The colony found c* at the first of
-    its iterations whose best path so far, counting the colony's own paths only, reached it."""
+    """What the indexes take from one run.
+
+    Iteration counts come twice: over the colony phase (``*_colony``: GA-ACA's ACA iterations,
+    numbered from 1 as in the thesis's figures; the whole run for the others) and over the whole
+    run (``*_run``). The colony found c* at the first of its iterations whose best path so far,
+    counting the colony's own paths only, reached it.
+
+    Parameters
+    ----------
+    record : mapping
+        A run record (:meth:`acoga.Result.to_dict`) with its history.
+    optimum : float
+        c*, in cells.
+    tol : float, optional
+        The convergence band, relative.
+    window : int, optional
+        Iterations of the trailing moving average.
+
+    Returns
+    -------
+    dict
+        ``length`` (cells; inf without a path), ``found_colony``, ``found_run``,
+        ``stable_colony``, ``stable_run``, ``at_optimum_colony`` (1-based iterations or None),
+        ``iterations_colony``, ``iterations_run`` and ``seconds_per_iteration`` (CPU seconds
+        where the record has them, else wall).
+
+    Raises
+    ------
+    KeyError
+        When the record lacks a field the measures need (``history``, ``seconds``).
+    """
     h = record["history"]
     start = colony_start(record)
     best, mean = floats(h["best"]), floats(h["mean"])
@@ -130,8 +248,23 @@ def run_measures(record: Mapping[str, Any], optimum: float, tol: float = CONVERG
 
 
 def timing_index(stable: Sequence[Optional[int]], iterations: Sequence[int], seconds_per_iteration: Sequence[float]) -> float:
-    """E_T = I_a T0 / I_max: I_a the median iteration at which the runs stabilised (a run that
-    did not counts I_max), T0 the mean CPU seconds per iteration, I_max the mean iterations."""
+    """The thesis's time index, E_T = I_a T0 / I_max.
+
+    Parameters
+    ----------
+    stable : sequence of int or None
+        Each run's iteration of stabilising (None: it did not, and counts its iterations).
+    iterations : sequence of int
+        Each run's iterations.
+    seconds_per_iteration : sequence of float
+        Each run's CPU seconds per iteration.
+
+    Returns
+    -------
+    float
+        E_T in seconds: I_a the median iteration at which the runs stabilised, T0 the mean
+        seconds per iteration, I_max the mean iterations; NaN without iterations.
+    """
     i_max = float(np.mean(iterations)) if len(iterations) else 0.0
     if not i_max:
         return math.nan
@@ -152,12 +285,43 @@ def _pct(x: float) -> float:
 
 def summarize(records: Iterable[Mapping[str, Any]], tol: float = CONVERGENCE_TOL,
               window: int = CONVERGENCE_WINDOW) -> Dict[str, Any]:
-    """The indexes of one case and algorithm from its runs' records (all from the same case).
+    """The indexes of one case and algorithm from its runs' records.
 
-    Percentages are in percent. Runs with no path count in ``runs`` and against
-    ``success_rate``; the length statistics are over the runs that found a path. Iteration
-    counts are over the colony phase (see ``run_measures``), with the whole run's beside them
-    (``*_run``); E_T takes CPU time where the records have it."""
+    Runs with no path count in ``runs`` and against ``success_rate``; the length statistics are
+    over the runs that found a path. Iteration counts are over the colony phase (see
+    :func:`run_measures`), with the whole run's beside them (``*_run``); E_T takes CPU time
+    where the records have it.
+
+    Parameters
+    ----------
+    records : iterable of mapping
+        The runs' records (:meth:`acoga.Result.to_dict`), all of the same case; c* is the
+        first one's ``optimal_length``.
+    tol : float, optional
+        The convergence band, relative.
+    window : int, optional
+        Iterations of the trailing moving average.
+
+    Returns
+    -------
+    dict
+        ``runs``; lengths in cells: ``optimal_length``, ``best_length``, ``mean_length``,
+        ``worst_length``, ``std_length``; in percent: ``best_pct`` (E_O), ``robustness_pct``
+        (E_R), ``timing_pct`` (E_T, seconds times 100), ``success_rate`` (runs that reached
+        c*), ``solved_rate`` (runs with a path), ``arrival_rate``, ``converged_rate``,
+        ``converged_to_optimum_rate``; ``seconds_per_iteration``; the iterations
+        ``optimum_found_iteration``, ``convergence_iteration``,
+        ``optimum_convergence_iteration`` (and ``*_run`` for the first two) each as a dict of
+        ``median``, ``q1``, ``q3`` (None without runs to count); ``iterations`` and
+        ``iterations_run`` (means).
+
+    Raises
+    ------
+    ValueError
+        When there are no records.
+    KeyError
+        When a record lacks a field the indexes need.
+    """
     recs = list(records)
     if not recs:
         raise ValueError("no runs to summarize")

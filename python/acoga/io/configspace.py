@@ -54,8 +54,34 @@ def _row_distance(blocked: np.ndarray) -> np.ndarray:
 
 
 def inflate(grid: Grid, radius_cells: float, *, outside: str = "obstacle") -> Grid:
-    """The grid with obstacles grown by a round robot's radius, given in cells (divide metres
-    by the resolution, or use :meth:`LoadedMap.inflated`). See the module's docstring."""
+    """The configuration space of a round robot: the grid with obstacles grown by its radius.
+
+    A cell is blocked when a disc of the robot's radius centred on the cell's centre overlaps
+    (not merely touches) an obstacle cell's square: a radius of 0.5 cells blocks nothing new, a
+    radius of 1 the 8 neighbours of each obstacle. A path planned on the result under the
+    default diagonal rule ``only_when_no_obstacle`` keeps the whole robot clear of every
+    obstacle.
+
+    Parameters
+    ----------
+    grid : Grid
+        The map.
+    radius_cells : float
+        The robot's radius in cells (divide metres by the resolution, or use
+        :meth:`LoadedMap.inflated`), finite and at least 0.
+    outside : str, optional
+        ``"obstacle"`` (cells off the map count as obstacles) or ``"free"``.
+
+    Returns
+    -------
+    Grid
+        The inflated grid, of the same size.
+
+    Raises
+    ------
+    ValueError
+        When the radius is not a finite non-negative number or ``outside`` is neither policy.
+    """
     if isinstance(radius_cells, bool) or not isinstance(radius_cells, (int, float)):
         raise ValueError(f"robot radius must be a number of cells, got {radius_cells!r}")
     r = float(radius_cells)
@@ -84,11 +110,30 @@ def inflate(grid: Grid, radius_cells: float, *, outside: str = "obstacle") -> Gr
 
 
 def coarsen(grid: Grid, factor: int) -> Grid:
-    """A grid ``factor`` times coarser: coarse cell (X, Y) covers fine cells x in
-    [X*f, X*f + f), y in [Y*f, Y*f + f) (y up, so the origin stays the lower-left corner) and
-    is blocked if any of them is. When the size is not a multiple of the factor, the last
+    """A grid ``factor`` times coarser, blocked wherever any of its fine cells is.
+
+    Coarse cell (X, Y) covers fine cells x in [X*f, X*f + f), y in [Y*f, Y*f + f) (y up, so the
+    origin stays the lower-left corner). When the size is not a multiple of the factor, the last
     coarse column and top coarse row reach past the map, and the part outside counts as
-    blocked: a coarse cell is free only where the whole of it is known to be free."""
+    blocked: a coarse cell is free only where the whole of it is known to be free.
+
+    Parameters
+    ----------
+    grid : Grid
+        The map.
+    factor : int
+        Fine cells per coarse cell along each side, at least 1.
+
+    Returns
+    -------
+    Grid
+        The coarse grid, ceil(width / factor) x ceil(height / factor) cells.
+
+    Raises
+    ------
+    ValueError
+        When the factor is not a positive integer.
+    """
     f = check_factor(factor)
     bottom_first = grid.to_array()[::-1].astype(bool)
     h, w = bottom_first.shape

@@ -45,21 +45,41 @@ MAX_TEXT_BYTES = 1 << 28  # a text matrix of MAX_GRID_CELLS cells is about this 
 
 
 class LoadedMap(NamedTuple):
-    """A grid with its world metadata and, for image maps, map_server's occupancy values.
+    """A grid with its world metadata and, for image maps, map_server's occupancy values, as
+    :func:`acoga.load_map` returns it (a named tuple: ``grid, info, occupancy = m``)."""
 
-    ``occupancy`` is the (H, W) int8 occupancy grid (row 0 the top row; -1 unknown, 0..100)
-    before the unknown policy and the lethal threshold made it one bit per cell, or ``None``
-    for formats that have only free and blocked cells."""
-
+    #: The cells, free or blocked.
     grid: Grid
+    #: Size, resolution, origin and source.
     info: MapInfo
+    #: The (height, width) ``int8`` occupancy grid (row 0 the top row; -1 unknown, 0 to 100)
+    #: before the unknown policy and the lethal threshold made it one bit per cell, or None
+    #: for formats that have only free and blocked cells, and after inflating.
     occupancy: Optional[np.ndarray] = None
 
     def inflated(
         self, radius_m: Optional[float] = None, *, radius_cells: Optional[float] = None
     ) -> "LoadedMap":
-        """The configuration space of a round robot: see :func:`acoga.inflate`. Give the radius
-        in metres (converted with the map's resolution) or in cells."""
+        """The configuration space of a round robot (see :func:`acoga.inflate`).
+
+        Parameters
+        ----------
+        radius_m : float, optional
+            The robot's radius in metres, converted with the map's resolution.
+        radius_cells : float, optional
+            Or the radius in cells; give exactly one of the two.
+
+        Returns
+        -------
+        LoadedMap
+            The inflated grid with the same info, and no occupancy values.
+
+        Raises
+        ------
+        ValueError
+            When neither or both radii are given, or the radius is not a finite non-negative
+            number.
+        """
         if radius_m is not None and radius_cells is None:
             r = self.info.cells(radius_m)
         elif radius_cells is not None and radius_m is None:
@@ -69,7 +89,24 @@ class LoadedMap(NamedTuple):
         return self._replace(grid=inflate(self.grid, r), occupancy=None)
 
     def coarsened(self, factor: int) -> "LoadedMap":
-        """Downsampled by an integer factor: see :func:`acoga.coarsen`."""
+        """The map downsampled by an integer factor (see :func:`acoga.coarsen`).
+
+        Parameters
+        ----------
+        factor : int
+            Fine cells per coarse cell along each side, at least 1.
+
+        Returns
+        -------
+        LoadedMap
+            The coarse grid, its info (:meth:`MapInfo.coarsened`: same origin, cells
+            ``factor`` times larger) and no occupancy values.
+
+        Raises
+        ------
+        ValueError
+            When the factor is not a positive integer.
+        """
         return LoadedMap(coarsen(self.grid, factor), self.info.coarsened(factor), None)
 
 
@@ -77,7 +114,25 @@ class LoadedMap(NamedTuple):
 
 
 def detect_format(path: PathLike) -> str:
-    """The format of a map file (one of ``FORMATS``), from its first bytes and its name."""
+    """The format of a map file, from its first bytes and its name.
+
+    Parameters
+    ----------
+    path : PathLike
+        The map file.
+
+    Returns
+    -------
+    str
+        ``"ros"`` (a map_server yaml), ``"image"``, ``"npy"``, ``"movingai"`` or ``"text"``.
+
+    Raises
+    ------
+    FileNotFoundError
+        When the file does not exist.
+    ValueError
+        When the format is none of these, naming the file.
+    """
     p = Path(path)
     with open(p, "rb") as f:
         head = f.read(512)
@@ -117,18 +172,50 @@ def load_map(
     origin: Optional[Sequence[float]] = None,
     lethal: int = 100,
 ) -> LoadedMap:
-    """Read a map file of any supported format.
+    """Read a map file of any supported format, with its place in the world.
 
-    - ``unknown``: ``"obstacle"`` (default) or ``"free"``, for cells map_server calls unknown
-      (ROS maps and images).
-    - ``threshold``, ``negate``: for an image without a yaml. By default it is read as
-      map_server's old ``map_server image.pgm RESOLUTION`` form reads it (trinary, 0.65 /
-      0.196, see :mod:`acoga.ros`). With ``threshold`` a pixel is an obstacle exactly when
-      its occupancy ``p = 1 - shade`` (``shade`` with ``negate``) exceeds it, with no unknowns.
-    - ``resolution`` (metres per cell) and ``origin`` (``x, y`` or ``x, y, yaw``): for files
-      that do not state them (every format but a ROS yaml); default 1 and (0, 0, 0).
-    - ``lethal``: the occupancy value (1..100) from which a cell is an obstacle; the default 100
-      is Nav2's.
+    The format comes from the file's first bytes (:func:`detect_format`): ROS map_server
+    ``.yaml`` with its image (read as ROS 2 ``nav2_map_server`` reads it), PGM / PNG and other
+    images, numpy ``.npy``, Moving AI ``.map``, text matrices of 0/1 (see :doc:`maps`).
+
+    Parameters
+    ----------
+    path : PathLike
+        The map file.
+    unknown : str, optional
+        ``"obstacle"`` or ``"free"``: what the cells map_server calls unknown become (ROS maps
+        and images).
+    threshold : float, optional
+        For an image without a yaml, a probability in [0, 1]: a pixel is an obstacle exactly
+        when its occupancy ``p = 1 - shade`` (``shade`` with ``negate``) exceeds it, with no
+        unknowns. By default such an image is read as map_server's old ``map_server image.pgm
+        RESOLUTION`` form reads it (trinary, thresholds 0.65 / 0.196).
+    negate : bool, optional
+        For an image without a yaml: dark is free.
+    resolution : float, optional
+        Metres per cell, for files that do not state it (every format but a ROS yaml);
+        default 1.
+    origin : sequence of float, optional
+        ``(x, y)`` or ``(x, y, yaw)`` in metres and radians of the lower-left corner, for files
+        that do not state it; default (0, 0, 0).
+    lethal : int, optional
+        The occupancy value (1 to 100) from which a cell is an obstacle; the default 100 is
+        Nav2's.
+
+    Returns
+    -------
+    LoadedMap
+        The grid, its :class:`MapInfo` and, for image maps, the occupancy values.
+
+    Raises
+    ------
+    FileNotFoundError
+        When the file, or the image a yaml names, does not exist.
+    ValueError
+        When the file is malformed, of an unknown format or larger than ``MAX_GRID_CELLS``
+        (checked before the cells are allocated), or an option does not apply to it (a
+        ``resolution`` for a yaml, a ``threshold`` for a non-image) or is out of range. The
+        message starts with the file's name (and ``:line`` for text formats).
     """
     p = Path(path)
     require_file(p, "map file")

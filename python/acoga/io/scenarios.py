@@ -11,24 +11,28 @@ from ..grid import Grid
 
 
 class Scenario:
-    """One line of a scenario file. ``start_x`` .. ``goal_y`` are the file's coordinates (x the
-    column, y the row counted from the top); :meth:`start_serial` and :meth:`goal_serial` give
-    the thesis's serials on the grid the scenario belongs to."""
+    """One line of a Moving AI scenario file: a query on a map with its optimal length.
+
+    ``start_x`` to ``goal_y`` are the file's coordinates (x the column, y the row counted from
+    the top); :meth:`start_serial` and :meth:`goal_serial` give the thesis's serials on the
+    grid the scenario belongs to. Read them with :func:`acoga.read_scenarios`.
+    """
 
     __slots__ = ("_core",)
 
     def __init__(self, core: _core.Scenario) -> None:
         self._core = core
 
-    bucket = property(lambda self: self._core.bucket)
-    map = property(lambda self: self._core.map)
-    map_width = property(lambda self: self._core.map_width)
-    map_height = property(lambda self: self._core.map_height)
-    start_x = property(lambda self: self._core.start_x)
-    start_y = property(lambda self: self._core.start_y)
-    goal_x = property(lambda self: self._core.goal_x)
-    goal_y = property(lambda self: self._core.goal_y)
-    optimal_length = property(lambda self: self._core.optimal_length)
+    bucket = property(lambda self: self._core.bucket, doc="the file's bucket (Moving AI groups queries by length)")
+    map = property(lambda self: self._core.map, doc="the map file's name as the line gives it")
+    map_width = property(lambda self: self._core.map_width, doc="the map's width in cells, as the line gives it")
+    map_height = property(lambda self: self._core.map_height, doc="the map's height in cells, as the line gives it")
+    start_x = property(lambda self: self._core.start_x, doc="the start's column, from 0 at the left")
+    start_y = property(lambda self: self._core.start_y, doc="the start's row, from 0 at the top")
+    goal_x = property(lambda self: self._core.goal_x, doc="the goal's column, from 0 at the left")
+    goal_y = property(lambda self: self._core.goal_y, doc="the goal's row, from 0 at the top")
+    optimal_length = property(lambda self: self._core.optimal_length,
+                              doc="the optimal length the file states, in cells (diagonals √2, no corner cutting)")
     line = property(lambda self: self._core.line, doc="line number in the file")
     marked_unreachable = property(
         lambda self: self._core.marked_unreachable,
@@ -36,9 +40,43 @@ class Scenario:
     )
 
     def start_serial(self, grid: Grid) -> int:
+        """The start's serial on a grid.
+
+        Parameters
+        ----------
+        grid : Grid
+            The scenario's map.
+
+        Returns
+        -------
+        int
+            The thesis's serial of the start cell (1 the bottom-left).
+
+        Raises
+        ------
+        ValueError
+            When the grid's size is not the one the line states, or the start is off it.
+        """
         return self._core.start_serial(grid._core)
 
     def goal_serial(self, grid: Grid) -> int:
+        """The goal's serial on a grid.
+
+        Parameters
+        ----------
+        grid : Grid
+            The scenario's map.
+
+        Returns
+        -------
+        int
+            The thesis's serial of the goal cell (1 the bottom-left).
+
+        Raises
+        ------
+        ValueError
+            When the grid's size is not the one the line states, or the goal is off it.
+        """
         return self._core.goal_serial(grid._core)
 
     def __repr__(self) -> str:
@@ -50,7 +88,26 @@ class Scenario:
 
 
 def read_scenarios(path: PathLike) -> List[Scenario]:
-    """The scenarios of a ``.scen`` file, in file order."""
+    """The scenarios of a Moving AI ``.scen`` file, in file order.
+
+    Parameters
+    ----------
+    path : PathLike
+        The scenario file (``version 1`` and lines of ``bucket map width height start_x
+        start_y goal_x goal_y optimal_length``).
+
+    Returns
+    -------
+    list of Scenario
+        One per line.
+
+    Raises
+    ------
+    FileNotFoundError
+        When the file does not exist.
+    ValueError
+        When a line is malformed, naming the file and the line.
+    """
     p = Path(path)
     require_file(p, "scenario file")
     return [Scenario(s) for s in _core.read_scenarios(str(p))]

@@ -25,18 +25,31 @@ Point = Tuple[float, float]
 class MapInfo:
     """A grid's size and its place in the world, and where it was read from.
 
-    ``resolution`` is metres per cell; ``origin`` is ``(x, y, yaw)`` of the grid's lower-left
-    corner; ``unknown_count`` is how many cells the file marked unknown (map_server's -1),
-    counted before the unknown policy made them obstacles or free; ``format`` names the loader
-    that read the file (``ros``, ``image``, ``npy``, ``movingai``, ``text`` or ``array``).
+    World coordinates follow ROS (see the module ``acoga.io.world``): metres, x right, y up,
+    ``origin`` the pose of the lower-left corner of the bottom-left cell. A frozen value:
+    :meth:`coarsened` makes a new one.
+
+    Raises
+    ------
+    ValueError
+        When width or height is not a positive integer, the resolution is not positive and
+        finite, or the origin is not three finite numbers.
     """
 
+    #: Columns, in cells.
     width: int
+    #: Rows, in cells.
     height: int
+    #: Metres per cell.
     resolution: float = 1.0
+    #: ``(x, y, yaw)`` of the grid's lower-left corner, in metres and radians.
     origin: Tuple[float, float, float] = (0.0, 0.0, 0.0)
+    #: The file it was read from ("" for an array).
     source: str = ""
+    #: The loader that read it, ``ros``, ``image``, ``npy``, ``movingai``, ``text`` or ``array``.
     format: str = "array"
+    #: How many cells the file marked unknown (map_server's -1), counted before the unknown
+    #: policy made them obstacles or free.
     unknown_count: int = 0
 
     def __post_init__(self) -> None:
@@ -63,7 +76,25 @@ class MapInfo:
         return c * x - s * y, s * x + c * y
 
     def cell_centre(self, x: int, y: int) -> Point:
-        """World coordinates (metres) of the centre of cell (x, y), y = 0 the bottom row."""
+        """The world coordinates of a cell's centre.
+
+        Parameters
+        ----------
+        x, y : int
+            The cell: x the column from the left, y the row from the bottom, from 0.
+
+        Returns
+        -------
+        tuple of float
+            ``(x, y)`` in metres.
+
+        Raises
+        ------
+        TypeError
+            When a cell index is not an integer.
+        ValueError
+            When the cell is off the map.
+        """
         x, y = operator.index(x), operator.index(y)
         if not (0 <= x < self.width and 0 <= y < self.height):
             raise ValueError(f"cell ({x}, {y}) is off the {self.width} x {self.height} map")
@@ -71,10 +102,27 @@ class MapInfo:
         return self.origin[0] + dx, self.origin[1] + dy
 
     def cell_at(self, wx: float, wy: float) -> Tuple[int, int]:
-        """The cell (x, y) holding the world point (wx, wy); ``ValueError`` when it is off the map.
+        """The cell holding a world point.
 
         A point on the border between two cells belongs to the upper / right one, as with
-        ``floor``; the map's own top and right edges are off the map."""
+        ``floor``; the map's own top and right edges are off the map.
+
+        Parameters
+        ----------
+        wx, wy : float
+            The point, in metres.
+
+        Returns
+        -------
+        tuple of int
+            ``(x, y)``: the column from the left and the row from the bottom, from 0.
+
+        Raises
+        ------
+        ValueError
+            When the point is off the map (the message gives the map's extent in metres), or a
+            coordinate is not a finite number.
+        """
         wx, wy = finite_number(wx, "world x"), finite_number(wy, "world y")
         lx, ly = self._rotate(wx - self.origin[0], wy - self.origin[1], -1.0)
         fx, fy = math.floor(lx / self.resolution), math.floor(ly / self.resolution)
@@ -86,12 +134,46 @@ class MapInfo:
         return int(fx), int(fy)
 
     def serial_at(self, wx: float, wy: float) -> int:
-        """The thesis serial (1 = bottom-left) of the cell holding the world point (wx, wy)."""
+        """The serial of the cell holding a world point (see :meth:`cell_at`).
+
+        Parameters
+        ----------
+        wx, wy : float
+            The point, in metres.
+
+        Returns
+        -------
+        int
+            The thesis's serial, 1 the bottom-left cell.
+
+        Raises
+        ------
+        ValueError
+            When the point is off the map, or a coordinate is not a finite number.
+        """
         x, y = self.cell_at(wx, wy)
         return y * self.width + x + 1
 
     def serial_centre(self, serial: int) -> Point:
-        """World coordinates of the centre of the cell with this serial."""
+        """The world coordinates of the centre of the cell with a serial.
+
+        Parameters
+        ----------
+        serial : int
+            The cell's serial, 1 to width x height.
+
+        Returns
+        -------
+        tuple of float
+            ``(x, y)`` in metres.
+
+        Raises
+        ------
+        TypeError
+            When the serial is not an integer.
+        ValueError
+            When the serial is off the map.
+        """
         s = operator.index(serial)
         if not 1 <= s <= self.width * self.height:
             raise ValueError(
@@ -100,16 +182,50 @@ class MapInfo:
         return self.cell_centre((s - 1) % self.width, (s - 1) // self.width)
 
     def path_to_world(self, path: Iterable[int]) -> List[Point]:
-        """A path of serials as the world coordinates of its cell centres."""
+        """A path of serials as the world coordinates of its cell centres.
+
+        Parameters
+        ----------
+        path : iterable of int
+            The path as serials.
+
+        Returns
+        -------
+        list of tuple of float
+            One ``(x, y)`` in metres a cell.
+
+        Raises
+        ------
+        TypeError
+            When a serial is not an integer.
+        ValueError
+            When a serial is off the map.
+        """
         return [self.serial_centre(s) for s in path]
 
     def cells(self, metres: float) -> float:
-        """A length in metres as a (fractional) number of cells."""
+        """A length in metres as a (fractional) number of cells.
+
+        Parameters
+        ----------
+        metres : float
+            The length, in metres.
+
+        Returns
+        -------
+        float
+            ``metres / resolution``.
+
+        Raises
+        ------
+        ValueError
+            When the length is not a finite number.
+        """
         return finite_number(metres, "length") / self.resolution
 
     @property
     def size_metres(self) -> Point:
-        """Width and height of the map in metres."""
+        """The width and height of the map, in metres."""
         return self.width * self.resolution, self.height * self.resolution
 
     def _extent_text(self) -> str:
@@ -121,8 +237,24 @@ class MapInfo:
     # derived maps -------------------------------------------------------------------------
 
     def coarsened(self, factor: int) -> "MapInfo":
-        """The info of the map coarsened by ``factor`` (see :func:`acoga.coarsen`): same origin,
-        cells ``factor`` times larger, the size rounded up."""
+        """The info of the map coarsened by a factor (see :func:`acoga.coarsen`).
+
+        Parameters
+        ----------
+        factor : int
+            Fine cells per coarse cell along each side, at least 1.
+
+        Returns
+        -------
+        MapInfo
+            The same origin, cells ``factor`` times larger, the size divided by ``factor`` and
+            rounded up, no unknown cells.
+
+        Raises
+        ------
+        ValueError
+            When the factor is not a positive integer.
+        """
         f = check_factor(factor)
         return replace(
             self,
