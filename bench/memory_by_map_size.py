@@ -4,7 +4,7 @@ least-squares line through the open maps gives the bytes a run needs per cell.
 
     python3 bench/memory_by_map_size.py [--bench build/cpp/bench/acoga-bench] [--sizes 256,512,...]
 
-Prints a markdown table (README "Limits"). `peak_rss_mb` is the process's VmHWM, so each
+Prints a markdown table (docs/limits.md). `peak_rss_mb` is the process's VmHWM, so each
 measurement is a process of its own; the query is short ((3, 3) to (13, 13)), so the ants'
 walks stay short and what grows is the per-cell state: the grid, the move table, the distances
 to the goal, the pheromone field, the A* arrays and the ants' tabu bits.

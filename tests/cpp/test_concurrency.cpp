@@ -1,4 +1,4 @@
-// What the README promises about threads, exercised with real concurrency so that the
+// What docs/threads.md promises about threads, exercised with real concurrency so that the
 // ThreadSanitizer build (build/tsan, tests/run_all.sh) has something to catch: plan_many on
 // several threads for every algorithm (the path the Python bindings take after releasing the
 // GIL), plan and A* from many threads on one shared Grid and one shared Problem, and one

@@ -1,7 +1,7 @@
 """Coverage-guided fuzzing (atheris, libFuzzer's engine) of the Python map and campaign loaders.
 
 One target per loader; each writes the input to a file of the name and suffix its loader
-expects (the loaders take paths) and calls it. The promise checked (README "Map formats",
+expects (the loaders take paths) and calls it. The promise checked (docs/maps.md, "Map formats",
 "Campaigns"): every input loads, or raises ``ValueError`` whose message starts with the file's
 name; the ROS target may also raise ``FileNotFoundError`` when the yaml names a missing image.
 Any other exception, a broken invariant of what loaded, a hang (``-timeout``) or memory beyond

@@ -1,5 +1,5 @@
 """A short soak of a campaign on a failing Dask cluster (bench/soak_campaign.py, whose full run
-is in README "Campaigns"): 1,000 runs on a scheduler and 3 worker processes on 127.0.0.1, two
+is in docs/campaigns.md): 1,000 runs on a scheduler and 3 worker processes on 127.0.0.1, two
 workers killed with SIGKILL and replaced, the client killed once and resumed; every run must be
 in runs.jsonl once and equal its local-threads twin. The kills come at fixed shares of the runs
 written, so what is asserted does not depend on the machine's speed. Also the reading of a task's

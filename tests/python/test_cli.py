@@ -97,9 +97,10 @@ def test_unreachable_goal_is_exit_1(tmp_path):
     assert out.returncode == 1 and "no path: unreachable" in out.stdout
 
 
-def test_readme_parameter_table_is_the_module_s() -> None:
-    # The README's table is `acoga params --markdown`: a parameter added in C++ must show up there.
+def test_docs_parameter_table_is_the_module_s() -> None:
+    # docs/parameters.md's table is `acoga params --markdown`: a parameter added in C++ must show
+    # up there.
     from acoga.cli.main import params_markdown
 
-    readme = (REPO / "README.md").read_text()
-    assert params_markdown() in readme, "regenerate the README's table with `acoga params --markdown`"
+    page = (REPO / "docs" / "parameters.md").read_text()
+    assert params_markdown() in page, "regenerate docs/parameters.md's table with `acoga params --markdown`"

@@ -1,4 +1,4 @@
-"""The limits README "Limits" states, and the clear error past each: the largest map, the most
+"""The limits docs/limits.md states, and the clear error past each: the largest map, the most
 ants, iterations, population, generations and seeds, a plan_many call's runs, a campaign's runs,
 and a run that would not fit in the machine's memory."""
 

@@ -27,7 +27,7 @@ enum class GaSeeding : std::uint8_t { split, each };
 enum class GaInit : std::uint8_t { walk, colony };
 enum class TautOn : std::uint8_t { off, best, all };
 
-// Defaults are the library's documented choices (README, "Parameters"); the thesis preset
+// Defaults are the library's documented choices (docs/parameters.md); the thesis preset
 // overrides the values the thesis prints.
 struct Params {
   int ants = 20;
