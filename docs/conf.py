@@ -7,7 +7,14 @@ reference to an unknown name, an undocumented parameter type or a malformed docs
 
 from __future__ import annotations
 
+import sys
+
 import acoga
+
+# The API reference documents the indexes as the package exposes them, ``acoga.indexes`` (the
+# module acoga.experiments.indexes). autodoc reads the ``#:`` comments of a module's constants
+# from its source, found by the module's name: let that name find it.
+sys.modules.setdefault("acoga.indexes", acoga.indexes)
 
 project = "acoga"
 author = "the acoga authors"
@@ -60,3 +67,19 @@ napoleon_preprocess_types = True
 
 html_theme = "alabaster"
 html_title = f"acoga {release}"
+
+
+def _drop_type_docstring(app: object, what: str, name: str, obj: object, options: object,
+                         lines: list[str]) -> None:
+    """A constant (a tuple of names, the version string) has no docstring of its own, and
+    autodoc would show its type's (``str``'s, ``tuple``'s) instead: drop that, so that the
+    entry says only what api.md writes for it."""
+    if what not in ("data", "attribute") or callable(obj):
+        return
+    own = type(obj).__doc__
+    if isinstance(own, str) and own and " ".join("\n".join(lines).split()).startswith(" ".join(own.split()[:6])):
+        lines.clear()
+
+
+def setup(app: object) -> None:
+    app.connect("autodoc-process-docstring", _drop_type_docstring)  # type: ignore[attr-defined]

@@ -34,8 +34,10 @@ def shortest_path(
     ----------
     grid : Grid
         The map.
-    start, goal : int
-        The serials of the start and goal cells.
+    start : int
+        The start cell's serial.
+    goal : int
+        The goal cell's serial.
     diagonal : str, optional
         The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
 
@@ -68,8 +70,10 @@ def check_path(
     ----------
     grid : Grid
         The map.
-    start, goal : int
-        The serials the path must begin and end at.
+    start : int
+        The serial the path must begin at.
+    goal : int
+        The serial the path must end at.
     path : sequence of int
         The path as serials.
     diagonal : str, optional

@@ -190,19 +190,33 @@ class Result:
         self.goal = goal
         self._history: Optional[History] = None
 
-    status = property(lambda self: self._core.status, doc='"solved" (a path was found), "unreachable" (A* proved the goal cannot be reached; nothing ran) or "no_path" (reachable, but no ant or individual ever arrived)')
-    path = property(lambda self: self._core.path, doc="the best path found, as serials from start to goal (empty without one); valid under the run's rule")
-    length = property(lambda self: self._core.length, doc="the best path's length in cells (inf without a path)")
-    optimal_length = property(lambda self: self._core.optimal_length, doc='c*, the exact optimum by A*, in cells (inf when unreachable)')
-    found_iteration = property(lambda self: self._core.found_iteration, doc='the 1-based history row at which length was first reached; 0 if never')
-    ga_generations = property(lambda self: self._core.ga_generations, doc="how many rows at the head of the history are GA generations (GA-ACA's GA phase; all of the GA's)")
-    ants = property(lambda self: self._core.ants, doc="ants (or GA individuals) per iteration")
-    seconds = property(lambda self: self._core.seconds, doc='wall time of the run, in seconds')
-    cpu_seconds = property(lambda self: self._core.cpu_seconds, doc="CPU time of the thread that ran it, in seconds")
-    ant_steps = property(lambda self: self._core.ant_steps, doc="the ants' moves and backtracks over the run (0 for the GA)")
-    seed = property(lambda self: self._core.seed, doc='the seed the run is a function of')
-    diagonal = property(lambda self: self._core.diagonal, doc='the diagonal rule the run planned under')
-    params = property(lambda self: self._core.params, doc="every parameter's value the run used, by name (the preset with the call's parameters applied)")
+    status = property(
+        lambda self: self._core.status,
+        doc='One of "solved" (a path was found), "unreachable" (A* proved the goal cannot be reached; '
+            'nothing ran) or "no_path" (reachable, but no ant or individual ever arrived).')
+    path = property(
+        lambda self: self._core.path,
+        doc="The best path found, as serials from start to goal (empty without one); valid under the "
+            "run's rule.")
+    length = property(lambda self: self._core.length, doc="The best path's length in cells (inf without a path).")
+    optimal_length = property(
+        lambda self: self._core.optimal_length, doc="The exact optimum c* by A*, in cells (inf when unreachable).")
+    found_iteration = property(
+        lambda self: self._core.found_iteration,
+        doc="The 1-based history row at which length was first reached; 0 if never.")
+    ga_generations = property(
+        lambda self: self._core.ga_generations,
+        doc="How many rows at the head of the history are GA generations (GA-ACA's GA phase; all of the GA's).")
+    ants = property(lambda self: self._core.ants, doc="Ants (or GA individuals) per iteration.")
+    seconds = property(lambda self: self._core.seconds, doc="Wall time of the run, in seconds.")
+    cpu_seconds = property(lambda self: self._core.cpu_seconds, doc="CPU time of the thread that ran it, in seconds.")
+    ant_steps = property(
+        lambda self: self._core.ant_steps, doc="The ants' moves and backtracks over the run (0 for the GA).")
+    seed = property(lambda self: self._core.seed, doc="The seed the run is a function of.")
+    diagonal = property(lambda self: self._core.diagonal, doc="The diagonal rule the run planned under.")
+    params = property(
+        lambda self: self._core.params,
+        doc="Every parameter's value the run used, by name (the preset with the call's parameters applied).")
 
     @property
     def history(self) -> History:
@@ -300,8 +314,10 @@ def plan(
     ----------
     grid : Grid
         The map.
-    start, goal : int
-        The serials of the start and goal cells.
+    start : int
+        The start cell's serial.
+    goal : int
+        The goal cell's serial.
     algorithm : str
         ``"ga"``, ``"aca"``, ``"ga-aca"`` or ``"aca-ga"`` (:data:`acoga.ALGORITHMS`).
     seed : int, optional
@@ -367,8 +383,10 @@ def plan_many(
     ----------
     grid : Grid
         The map.
-    start, goal : int
-        The serials of the start and goal cells.
+    start : int
+        The start cell's serial.
+    goal : int
+        The goal cell's serial.
     algorithm : str
         ``"ga"``, ``"aca"``, ``"ga-aca"`` or ``"aca-ga"`` (:data:`acoga.ALGORITHMS`).
     seeds : int or iterable of int

@@ -88,6 +88,9 @@ def test_every_public_name_has_a_described_entry(build: Path) -> None:
             expected += [f"acoga.{name}.{member}" for member in _public(obj)]
             continue
         expected.append(f"acoga.{name}")
+        if not (inspect.isclass(obj) or callable(obj)):
+            # A constant's docstring is its type's (tuple's, str's): its entry must say more.
+            assert type(obj).__doc__.splitlines()[0] not in entries.get(f"acoga.{name}", ""), name
         if inspect.isclass(obj):
             expected += [f"acoga.{name}.{member}" for member in _members(obj)]
     assert _public(plots), "acoga.plots has no public functions to document"

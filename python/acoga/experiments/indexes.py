@@ -49,7 +49,7 @@ __all__ = [
 CONVERGENCE_TOL = 0.05
 #: Iterations of the trailing moving average that smooths the iteration means.
 CONVERGENCE_WINDOW = 10
-#: Relative: a length this close to c* has reached it (floating-point noise).
+#: The relative distance within which a length has reached c* (floating-point noise).
 OPTIMUM_TOL = 1e-9
 
 

@@ -23,20 +23,20 @@ class Scenario:
     def __init__(self, core: _core.Scenario) -> None:
         self._core = core
 
-    bucket = property(lambda self: self._core.bucket, doc="the file's bucket (Moving AI groups queries by length)")
-    map = property(lambda self: self._core.map, doc="the map file's name as the line gives it")
-    map_width = property(lambda self: self._core.map_width, doc="the map's width in cells, as the line gives it")
-    map_height = property(lambda self: self._core.map_height, doc="the map's height in cells, as the line gives it")
-    start_x = property(lambda self: self._core.start_x, doc="the start's column, from 0 at the left")
-    start_y = property(lambda self: self._core.start_y, doc="the start's row, from 0 at the top")
-    goal_x = property(lambda self: self._core.goal_x, doc="the goal's column, from 0 at the left")
-    goal_y = property(lambda self: self._core.goal_y, doc="the goal's row, from 0 at the top")
+    bucket = property(lambda self: self._core.bucket, doc="The file's bucket (Moving AI groups queries by length).")
+    map = property(lambda self: self._core.map, doc="The map file's name as the line gives it.")
+    map_width = property(lambda self: self._core.map_width, doc="The map's width in cells, as the line gives it.")
+    map_height = property(lambda self: self._core.map_height, doc="The map's height in cells, as the line gives it.")
+    start_x = property(lambda self: self._core.start_x, doc="The start's column, from 0 at the left.")
+    start_y = property(lambda self: self._core.start_y, doc="The start's row, from 0 at the top.")
+    goal_x = property(lambda self: self._core.goal_x, doc="The goal's column, from 0 at the left.")
+    goal_y = property(lambda self: self._core.goal_y, doc="The goal's row, from 0 at the top.")
     optimal_length = property(lambda self: self._core.optimal_length,
-                              doc="the optimal length the file states, in cells (diagonals √2, no corner cutting)")
-    line = property(lambda self: self._core.line, doc="line number in the file")
+                              doc="The optimal length the file states, in cells (diagonals √2, no corner cutting).")
+    line = property(lambda self: self._core.line, doc="Line number in the file.")
     marked_unreachable = property(
         lambda self: self._core.marked_unreachable,
-        doc="the file writes 0 as the optimum of a start and goal that are not connected",
+        doc="Whether the file marks the start and goal as not connected (it writes 0 as their optimum).",
     )
 
     def start_serial(self, grid: Grid) -> int:
