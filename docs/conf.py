@@ -58,6 +58,8 @@ nitpick_ignore = [(role, name) for name in _EXTERNAL + _BUILTIN
 
 autodoc_member_order = "bysource"
 autodoc_typehints = "signature"
+# Defaults as the source writes them (THESIS_CASES, not the install's absolute path).
+autodoc_preserve_defaults = True
 autodoc_default_options = {"members": True, "undoc-members": False}
 
 napoleon_google_docstring = False
