@@ -87,8 +87,10 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     if args.plot:
         from ..plots import plot_path
 
-        title = f"{args.algorithm.upper()} on {Path(args.map).name}: " + (f"{length:.4f}" if path else "no path")
-        plot_path(grid, path, args.plot, title=title, start=start, goal=goal)
+        label = "A*" if args.algorithm == "astar" else args.algorithm.upper()
+        plot_path(loaded, path, args.plot, title=f"{label} on {Path(args.map).name}", start=start, goal=goal,
+                  occupancy=cli_maps.plot_occupancy(args, loaded), diagonal=args.diagonal, label=label,
+                  optimum=args.algorithm != "astar")
     output = args.output_format or ("json" if args.json else "text")
     if output == "csv":
         if not path:
@@ -127,9 +129,11 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     from ..experiments.experiment import Case, run_experiment
     from ..experiments.records import write_jsonl
     from ..experiments.tables import index_markdown, index_rows, write_table_csv
+    from ..io.maps import load_map
     from ..plots import plot_distribution, plot_evolution, plot_paths_grid
 
-    grid = Grid.from_file(args.map)
+    loaded = load_map(args.map)
+    grid = loaded.grid
     algorithms = [a.strip() for a in args.algorithms.split(",") if a.strip()]
     for a in algorithms:
         if a not in ALGORITHMS:
@@ -154,7 +158,8 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     for a in algorithms:
         found = [r for r in exp.results if r.algorithm == a and r.path]
         best[a] = min(found, key=lambda r: (r.length, r.seed)).path if found else []
-    plot_paths_grid(grid, best, out / "paths.png", title=f"{case.id}: best path of each algorithm")
+    plot_paths_grid(loaded, best, out / "paths.png", title=f"{case.id}: best path of each algorithm",
+                    diagonal=case.diagonal, start=case.start, goal=case.goal)
     print(table)
     print(f"wrote {out}/runs.jsonl, indexes.csv, indexes.md, evolution.png, lengths.png, paths.png")
     return 0

@@ -10,6 +10,8 @@ import json
 import math
 from typing import Any, Dict, List, Optional, Sequence
 
+import numpy as np
+
 from ..io.maps import LoadedMap, load_map
 from ..io.ros import UNKNOWN_POLICIES
 from ..io.world import format_points, parse_point
@@ -44,22 +46,27 @@ def add_map_arguments(p: argparse.ArgumentParser) -> None:
     )
 
 
+def _origin(args: argparse.Namespace) -> Optional[List[float]]:
+    """``--origin X,Y[,YAW]`` as numbers, or None."""
+    if args.origin is None:
+        return None
+    try:
+        origin = [float(v) for v in args.origin.split(",")]
+    except ValueError:
+        raise ValueError(f"--origin {args.origin!r}: expected X,Y or X,Y,YAW") from None
+    if len(origin) not in (2, 3) or not all(math.isfinite(v) for v in origin):
+        raise ValueError(f"--origin {args.origin!r}: expected X,Y or X,Y,YAW")
+    return origin
+
+
 def load(args: argparse.Namespace) -> LoadedMap:
     """The map as the options ask: loaded, inflated by the robot's radius, then coarsened."""
-    origin: Optional[List[float]] = None
-    if args.origin is not None:
-        try:
-            origin = [float(v) for v in args.origin.split(",")]
-        except ValueError:
-            raise ValueError(f"--origin {args.origin!r}: expected X,Y or X,Y,YAW") from None
-        if len(origin) not in (2, 3) or not all(math.isfinite(v) for v in origin):
-            raise ValueError(f"--origin {args.origin!r}: expected X,Y or X,Y,YAW")
     m = load_map(
         args.map,
         unknown=args.unknown,
         threshold=args.threshold,
         resolution=args.resolution,
-        origin=origin,
+        origin=_origin(args),
     )
     if args.robot_radius is not None:
         if not (math.isfinite(args.robot_radius) and args.robot_radius >= 0):
@@ -68,6 +75,17 @@ def load(args: argparse.Namespace) -> LoadedMap:
     if args.coarsen is not None:
         m = m.coarsened(args.coarsen)
     return m
+
+
+def plot_occupancy(args: argparse.Namespace, m: LoadedMap) -> Optional[np.ndarray]:
+    """The occupancy to draw beside the map as planned: inflating drops the loaded map's (its
+    bits are no longer the file's), but the figure still shows the file's unknown cells, so it
+    is read again here; a coarsened map has no cell-for-cell occupancy, so none."""
+    if m.occupancy is not None or args.robot_radius is None or args.coarsen is not None:
+        return m.occupancy
+    raw = load_map(args.map, unknown=args.unknown, threshold=args.threshold, resolution=args.resolution,
+                   origin=_origin(args))
+    return raw.occupancy
 
 
 def endpoint(m: LoadedMap, text: Optional[str], option: str) -> Optional[int]:

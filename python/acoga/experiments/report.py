@@ -72,7 +72,8 @@ def _figures(case: Case, records: Sequence[Mapping[str, Any]], results: Sequence
     best = {a: best_result(a) for a in ALGORITHMS}
     name = f"{tag}_{case.id}_paths.png"
     plots.plot_paths_grid(grid, {a: (b.path if b else []) for a, b in best.items()}, out / name,
-                          title=f"{case.id}: best path of each algorithm ({tag} preset)")
+                          title=f"{case.id}: best path of each algorithm ({tag} preset)",
+                          diagonal=case.diagonal, start=case.start, goal=case.goal)
     figs.append((name, "best path of each algorithm (thesis Figures 11, 12, 18, 21, 22, 27, 28)"))
     name = f"{tag}_{case.id}_evolution.png"
     plots.plot_evolution(by_alg, out / name, title=f"{case.id} ({tag} preset): median over {len(by_alg['aca'])} runs, quartile bands",

@@ -1,0 +1,167 @@
+"""Paths on their map (the thesis's Figures 11, 12, 18, 21, 22, 27, 28), each beside the
+optimum, and the final pheromone field.
+
+A path figure draws the map as :mod:`acoga.plots.mapview` does (metres when the map has a
+place in the world, cropped to its known part, free / obstacle / unknown apart), the planner's
+path, the exact optimum between the same ends (A*, :func:`acoga.shortest_path`, under the same
+diagonal rule) as a dashed line, and a legend with both lengths and the gap in per cent.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Dict, List, Optional, Sequence, Union
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.colors import ListedColormap
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+
+from .._internal import PathLike
+from ..grid import Grid
+from ..io.maps import LoadedMap
+from ..io.world import MapInfo
+from ..paths import DEFAULT_DIAGONAL_RULE, shortest_path
+from .common import COLORS, save
+from .mapview import MapView, map_view
+
+MapLike = Union[Grid, LoadedMap]
+OPTIMUM_LABEL = "optimum (A*)"
+OPTIMUM_COLOR = "tab:blue"
+PATH_COLOR = "tab:orange"
+
+
+def gap_percent(length: float, optimum: float) -> float:
+    """How much longer than the optimum a path is, in per cent (0 for an optimal path)."""
+    return 100.0 * (length - optimum) / optimum if optimum > 0 else 0.0
+
+
+def _optimum(view: MapView, start: Optional[int], goal: Optional[int], diagonal: str) -> List[int]:
+    if start is None or goal is None:
+        return []
+    return shortest_path(view.grid, start, goal, diagonal)[1]
+
+
+def _draw_paths(ax: Any, view: MapView, path: Sequence[int], label: str, color: str,
+                start: Optional[int], goal: Optional[int], diagonal: str, optimum: bool,
+                serials: bool = False) -> None:
+    """The map, the optimum, the path, its ends and the legend on one axes."""
+    if path:
+        start = path[0] if start is None else start
+        goal = path[-1] if goal is None else goal
+    best = _optimum(view, start, goal, diagonal) if optimum else []
+    classes = view.draw(ax, [path, best], serials)
+    handles: List[Any] = []
+    small = view.grid.width <= 40 and view.grid.height <= 40
+    if path:
+        xy = view.points(path)
+        length = view.path_length(path)
+        text = f"{label}: {view.length_text(length)}"
+        if best:
+            text += f", gap {gap_percent(length, view.path_length(best)):.2f} %"
+        (line,) = ax.plot(xy[:, 0], xy[:, 1], color=color, linewidth=2.2, marker="o",
+                          markersize=4 if small else 2.5, label=text, zorder=3)
+        handles.append(line)
+    else:
+        handles.append(Line2D([], [], color=color, linewidth=2.2, label=f"{label}: no path"))
+    if best:
+        xy = view.points(best)
+        # On top of the planner's path and thinner, so that it shows where the two coincide.
+        (line,) = ax.plot(xy[:, 0], xy[:, 1], color=OPTIMUM_COLOR, linewidth=1.3, linestyle="--",
+                          label=f"{OPTIMUM_LABEL}: {view.length_text(view.path_length(best))}", zorder=4)
+        handles.append(line)
+    elif optimum and start is not None and goal is not None:
+        handles.append(Line2D([], [], color=OPTIMUM_COLOR, linestyle="--", label=f"{OPTIMUM_LABEL}: unreachable"))
+    for s, mark, mcolor, name in ((start, "s", "tab:green", "start"), (goal, "*", "tab:red", "goal")):
+        if s is not None:
+            (x, y), = view.points([s])
+            (m,) = ax.plot([x], [y], marker=mark, markersize=12 if small else 9, color=mcolor,
+                           markeredgecolor="black", linestyle="none", label=name, zorder=5)
+            handles.append(m)
+    ax.legend(handles=handles + classes, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=8,
+              frameon=False)
+
+
+def _figure_size(view: MapView, width: float, paths: Sequence[Sequence[int]]) -> float:
+    """The height that keeps a panel of this width at the cropped map's aspect."""
+    x0, x1, y0, y1 = view.limits(paths)
+    return min(2.0 * width, max(0.4 * width, width * (y1 - y0) / (x1 - x0)))
+
+
+def plot_path(grid: MapLike, path: Sequence[int], file: Optional[PathLike] = None, title: str = "",
+              serials: bool = False, start: Optional[int] = None, goal: Optional[int] = None, *,
+              info: Optional[MapInfo] = None, occupancy: Optional[np.ndarray] = None,
+              diagonal: str = DEFAULT_DIAGONAL_RULE, label: str = "path", optimum: bool = True) -> Figure:
+    """One path on its map, beside the optimum.
+
+    - ``grid``: a :class:`~acoga.Grid`, or a :class:`~acoga.LoadedMap` whose info and occupancy
+      place it in the world; ``info`` / ``occupancy`` override them (see
+      :func:`acoga.plots.mapview.map_view`).
+    - ``path``: serials; ``start`` / ``goal`` default to its ends (give them when the path is
+      empty, to mark them and draw the optimum).
+    - ``diagonal``: the rule the path was planned under, for the optimum (A*).
+    - ``label``: the planner's name in the legend; ``optimum=False`` leaves the optimum out.
+    - ``serials``: write each cell's serial number (maps up to 400 cells).
+
+    Lengths in the legend are in metres for maps drawn in metres, in cells otherwise; the gap
+    is ``100 (L - c*) / c*``. Returns the figure, written to ``file`` (and closed) when given.
+    Raises ``ValueError`` for a start or goal off the map or blocked, or sizes that disagree."""
+    view = map_view(grid, info, occupancy)
+    width = 6.0
+    fig, ax = plt.subplots(figsize=(width, _figure_size(view, width, [path])))
+    _draw_paths(ax, view, list(path), label, PATH_COLOR, start, goal, diagonal, optimum, serials)
+    ax.set_title(title, fontsize=10)
+    return save(fig, file)
+
+
+def plot_paths_grid(grid: MapLike, paths: Dict[str, Sequence[int]], file: Optional[PathLike] = None,
+                    title: str = "", *, info: Optional[MapInfo] = None,
+                    occupancy: Optional[np.ndarray] = None, diagonal: str = DEFAULT_DIAGONAL_RULE,
+                    start: Optional[int] = None, goal: Optional[int] = None,
+                    optimum: bool = True) -> Figure:
+    """Several paths (``{algorithm: serials}``) side by side on one map, one panel each as the
+    thesis's paired figures, each with the optimum and a legend of both lengths and the gap.
+    The other arguments are those of :func:`plot_path`; every panel shows the same crop."""
+    view = map_view(grid, info, occupancy)
+    n = max(1, len(paths))
+    everything = [list(p) for p in paths.values()]
+    width = 4.2
+    fig, axes = plt.subplots(1, n, figsize=(width * n, _figure_size(view, width, everything)),
+                             squeeze=False)
+    for ax, (name, path) in zip(axes[0], paths.items()):
+        _draw_paths(ax, view, list(path), name.upper(), COLORS.get(name, PATH_COLOR), start, goal,
+                    diagonal, optimum)
+        # The same crop in every panel, so that the paths compare by eye.
+        x0, x1, y0, y1 = view.limits(everything)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_title(name.upper(), fontsize=10)
+    fig.suptitle(title, fontsize=11)
+    return save(fig, file)
+
+
+def plot_pheromone(grid: Grid, pheromone: np.ndarray, file: Optional[PathLike] = None, title: str = "",
+                   path: Sequence[int] = ()) -> Figure:
+    """A heat map of the final pheromone field: each cell coloured by the largest pheromone on
+    its outgoing moves (log scale), obstacles grey, an optional path on top. In cells.
+
+    Raises ``ValueError`` when the field's shape is not (cells, 8)."""
+    tau = np.asarray(pheromone, dtype=float)
+    if tau.shape != (grid.size, 8):
+        raise ValueError(f"a pheromone field for this map has shape ({grid.size}, 8), got {tau.shape}")
+    level = tau.max(axis=1).reshape(grid.height, grid.width)[::-1]  # row 0 = the top row
+    blocked = grid.to_array().astype(bool)
+    shown = np.ma.masked_array(np.log10(level), mask=blocked)
+    fig, ax = plt.subplots(figsize=(5.8, 5 * grid.height / grid.width))
+    ax.imshow(np.where(blocked, 1.0, np.nan), cmap=ListedColormap(["0.55"]), extent=(0, grid.width, 0, grid.height))
+    im = ax.imshow(shown, cmap="viridis", extent=(0, grid.width, 0, grid.height), interpolation="nearest")
+    fig.colorbar(im, ax=ax, label="log10 of the largest outgoing pheromone")
+    if path:
+        xy = MapView(grid).points(list(path))
+        ax.plot(xy[:, 0], xy[:, 1], color="white", linewidth=1.5)
+    ax.set_xlim(0, grid.width)
+    ax.set_ylim(0, grid.height)
+    ax.set_aspect("equal")
+    ax.set_title(title, fontsize=10)
+    return save(fig, file)
+

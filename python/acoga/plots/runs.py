@@ -1,0 +1,78 @@
+"""Figures of many runs: the evolution of best and mean lengths over the iterations (the
+thesis's Figures 13 to 32) and the spread of the runs' best lengths, one colour per algorithm."""
+
+from __future__ import annotations
+
+import math
+from typing import Any, List, Mapping, Optional, Sequence
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.figure import Figure
+
+from .._internal import PathLike, floats
+from .common import COLORS, save
+
+
+def _bands(histories: List[List[float]]) -> Optional[np.ndarray]:
+    """Quartiles per iteration over runs of equal length: rows q1, median, q3."""
+    if not histories:
+        return None
+    n = min(len(h) for h in histories)
+    a = np.array([h[:n] for h in histories], dtype=float)
+    with np.errstate(all="ignore"):
+        import warnings
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN iterations stay NaN
+            return np.nanpercentile(a, [25, 50, 75], axis=0)
+
+
+def plot_evolution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]]],
+                   file: Optional[PathLike] = None, title: str = "",
+                   optimum: Optional[float] = None) -> Figure:
+    """(a) best-so-far length and (b) iteration-mean length against iteration: the median over
+    the runs with a band between the quartiles, one line per algorithm."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    for column, ax, label in ((("best"), axes[0], "(a) best length so far"),
+                              (("mean"), axes[1], "(b) mean length of the iteration")):
+        for algorithm, recs in records_by_algorithm.items():
+            q = _bands([floats(r["history"][column]) for r in recs])
+            if q is None:
+                continue
+            it = np.arange(1, q.shape[1] + 1)
+            color = COLORS.get(algorithm)
+            ax.plot(it, q[1], label=algorithm.upper(), color=color, linewidth=1.6)
+            ax.fill_between(it, q[0], q[2], color=color, alpha=0.18, linewidth=0)
+        if optimum is not None and math.isfinite(optimum):
+            ax.axhline(optimum, color="black", linestyle=":", linewidth=1, label="c* (A*)")
+        ax.set_xlabel("iteration")
+        ax.set_title(label, fontsize=10)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("path length")
+    axes[0].legend(fontsize=8)
+    fig.suptitle(title, fontsize=11)
+    return save(fig, file)
+
+
+def plot_distribution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]]],
+                      file: Optional[PathLike] = None, title: str = "",
+                      optimum: Optional[float] = None) -> Figure:
+    """A box per algorithm of the runs' best lengths, with c* drawn."""
+    fig, ax = plt.subplots(figsize=(6, 4))
+    names = list(records_by_algorithm)
+    data = [[r["length"] for r in records_by_algorithm[a] if r.get("length") is not None] for a in names]
+    kept = [(n, d) for n, d in zip(names, data) if d]
+    if kept:
+        bp = ax.boxplot([d for _, d in kept], patch_artist=True, widths=0.5)
+        ax.set_xticks(range(1, len(kept) + 1), [n.upper() for n, _ in kept])
+        for patch, (n, _) in zip(bp["boxes"], kept):
+            patch.set_facecolor(COLORS.get(n, "0.8"))
+            patch.set_alpha(0.5)
+    if optimum is not None and math.isfinite(optimum):
+        ax.axhline(optimum, color="black", linestyle=":", linewidth=1, label="c* (A*)")
+        ax.legend(fontsize=8)
+    ax.set_ylabel("best length of a run")
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3, axis="y")
+    return save(fig, file)
