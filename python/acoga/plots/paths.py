@@ -27,7 +27,7 @@ from .mapview import MapView, map_view
 
 MapLike = Union[Grid, LoadedMap]
 OPTIMUM_LABEL = "optimum (A*)"
-OPTIMUM_COLOR = "tab:blue"
+OPTIMUM_COLOR = "black"  # none of the algorithms' colours (COLORS)
 PATH_COLOR = "tab:orange"
 
 
