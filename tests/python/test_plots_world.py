@@ -224,3 +224,23 @@ def test_acoga_plan_plot_draws_the_turtlebot3_query_in_metres(tmp_path, monkeypa
     gap = check_checklist(fig.axes[0], grid, record["path"], record["diagonal"], world=True, resolution=0.05,
                           origin=(-10.0, -10.0), occupancy=raw.occupancy)
     assert gap == pytest.approx(100 * (record["length"] - record["optimal_length"]) / record["optimal_length"])
+
+
+def test_acoga_experiment_draws_every_planners_best_path_in_metres(tmp_path, monkeypatch, capsys):
+    figures = []
+    real_save = plot_paths_module.save
+    monkeypatch.setattr(plot_paths_module, "save", lambda fig, file: figures.append(fig) or real_save(fig, file))
+    m = load_map(TB3)
+    start, goal = tb3_query(m)
+    assert acoga_main(["experiment", str(TB3), "--start", str(start), "--goal", str(goal), "--algorithms", "aca,ga",
+                       "--runs", "2", "--param", "ants=5", "--param", "iterations=5",
+                       "--diagonal", "only_when_no_obstacle", "--out", str(tmp_path)]) == 0
+    import json
+
+    records = [json.loads(line) for line in (tmp_path / "runs.jsonl").read_text().splitlines()]
+    (fig,) = figures
+    assert [ax.get_title() for ax in fig.axes] == ["ACA", "GA"]
+    for ax, algorithm in zip(fig.axes, ("aca", "ga")):
+        best = min((r for r in records if r["algorithm"] == algorithm), key=lambda r: (r["length"], r["seed"]))
+        check_checklist(ax, m.grid, best["path"], "only_when_no_obstacle", world=True, resolution=0.05,
+                        origin=(-10.0, -10.0), occupancy=m.occupancy)

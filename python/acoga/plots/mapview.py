@@ -44,7 +44,7 @@ def is_world(info: Optional[MapInfo]) -> bool:
     """Whether a map with this info is drawn in metres (see the module's docstring)."""
     if info is None:
         return False
-    return info.format == "ros" or info.resolution != 1.0 or tuple(info.origin) != (0.0, 0.0, 0.0)
+    return info.format == "ros" or info.resolution != 1.0 or info.origin != (0.0, 0.0, 0.0)
 
 
 @dataclass(frozen=True)
@@ -70,10 +70,12 @@ class MapView:
 
     @property
     def origin(self) -> Tuple[float, float, float]:
-        return tuple(self.info.origin) if self.world and self.info is not None else (0.0, 0.0, 0.0)  # type: ignore[return-value]
+        """The world pose (x, y, yaw) of the map's lower-left corner; 0 in cells."""
+        return self.info.origin if self.world and self.info is not None else (0.0, 0.0, 0.0)
 
     @property
     def unit(self) -> str:
+        """``"m"`` or ``"cells"``: the unit of the axes and of the lengths shown."""
         return "m" if self.world else "cells"
 
     def length_text(self, cells: float) -> str:
