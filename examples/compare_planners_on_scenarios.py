@@ -30,6 +30,7 @@ from acoga.plots import COLORS  # noqa: E402
 
 SCEN = Path(__file__).resolve().parents[1] / "maps/benchmarks/movingai/random-32-32-10-random-1.scen"
 DIAGONAL = "only_when_no_obstacle"  # Moving AI's rule, under which its optima hold
+MARKERS = {"ga": "o", "aca": "s", "ga-aca": "^", "aca-ga": "D"}
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -74,7 +75,9 @@ def main(argv: list[str] | None = None) -> None:
         gaps = [r["gap_pct"] for r in solved]
         mean = sum(gaps) / len(gaps) if gaps else math.nan
         print(f"{algorithm:8} {len(solved):>3}/{len(mine):<3} {mean:11.2f} {max(gaps, default=math.nan):12.2f}")
-        ax.scatter([r["c_star"] for r in solved], gaps, s=14, color=COLORS[algorithm], label=algorithm.upper())
+        # Hollow markers of four shapes: where planners find the same path, all of them show.
+        ax.scatter([r["c_star"] for r in solved], gaps, s=30, facecolors="none", edgecolors=COLORS[algorithm],
+                   marker=MARKERS[algorithm], label=algorithm.upper())
     ax.set_xlabel("c* (cells)")
     ax.set_ylabel("gap to c* (%)")
     ax.set_title(f"{args.scen.name}: gap against c*", fontsize=10)
