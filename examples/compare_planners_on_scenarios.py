@@ -18,6 +18,7 @@ import argparse
 import csv
 import math
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -47,7 +48,7 @@ def main(argv: list[str] | None = None) -> None:
     if args.quick:
         scenarios = scenarios[:4]
     grid = acoga.Grid.from_file(args.map or args.scen.parent / scenarios[0].map)
-    params = dict(ants=5, iterations=5) if args.quick else {}
+    params: dict[str, Any] = dict(ants=5, iterations=5) if args.quick else {}  # planner parameters
 
     rows = []
     for sc in scenarios:

@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import csv
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -50,7 +51,7 @@ def main(argv: list[str] | None = None) -> None:
     print(f"{args.map.name}: {info.width} x {info.height} cells of {info.resolution} m, origin {info.origin[:2]}, "
           f"{info.unknown_count} unknown")
     start, goal = info.serial_at(*args.start), info.serial_at(*args.goal)
-    params = dict(ants=5, iterations=5) if args.quick else {}
+    params: dict[str, Any] = dict(ants=5, iterations=5) if args.quick else {}  # planner parameters
     r = acoga.plan(m.grid, start, goal, "aca-ga", seed=0, diagonal=DIAGONAL, **params)
     if not r.path:
         raise SystemExit(f"no path: {r.status}")

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -36,7 +37,7 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--quick", action="store_true", help="small planner settings (for tests)")
     args = p.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
-    params = dict(ants=5, iterations=5) if args.quick else {}
+    params: dict[str, Any] = dict(ants=5, iterations=5) if args.quick else {}  # planner parameters
 
     raw = acoga.load_map(MAP)
     m = raw.inflated(ROBOT_RADIUS)
