@@ -203,8 +203,21 @@ def test_sizes_that_disagree_are_refused():
         plot_path(occ, [])
 
 
-@pytest.mark.parametrize("radius", [None, "0.1"])
-def test_acoga_plan_plot_draws_the_turtlebot3_query_in_metres(tmp_path, monkeypatch, capsys, radius):
+def coarse_unknowns(occupancy, f):
+    """A coarse cell is unknown when all the fine cells it covers are (off the map counts)."""
+    h, w = occupancy.shape
+    hc, wc = -(-h // f), -(-w // f)
+    out = np.zeros((hc, wc), dtype=np.int8)
+    for yc in range(hc):  # yc counts rows from the bottom
+        for xc in range(wc):
+            fine = [occupancy[h - 1 - y, x] if y < h and x < w else -1
+                    for y in range(yc * f, yc * f + f) for x in range(xc * f, xc * f + f)]
+            out[hc - 1 - yc, xc] = -1 if all(v < 0 for v in fine) else 0
+    return out
+
+
+@pytest.mark.parametrize("radius, coarsen", [(None, None), ("0.1", None), ("0.1", "5")])
+def test_acoga_plan_plot_draws_the_turtlebot3_query_in_metres(tmp_path, monkeypatch, capsys, radius, coarsen):
     figures = []
     real_save = plot_paths_module.save
     monkeypatch.setattr(plot_paths_module, "save", lambda fig, file: figures.append(fig) or real_save(fig, file))
@@ -213,6 +226,8 @@ def test_acoga_plan_plot_draws_the_turtlebot3_query_in_metres(tmp_path, monkeypa
             "--json", "--param", "ants=5", "--param", "iterations=5"]
     if radius:
         argv += ["--robot-radius", radius]
+    if coarsen:
+        argv += ["--coarsen", coarsen]
     assert acoga_main(argv) == 0
     import json
 
@@ -220,10 +235,20 @@ def test_acoga_plan_plot_draws_the_turtlebot3_query_in_metres(tmp_path, monkeypa
     assert out.read_bytes()[:4] == b"\x89PNG" and out.stat().st_size < 150_000
     (fig,) = figures
     raw = load_map(TB3)
-    grid = raw.grid if radius is None else raw.inflated(float(radius)).grid
-    gap = check_checklist(fig.axes[0], grid, record["path"], record["diagonal"], world=True, resolution=0.05,
-                          origin=(-10.0, -10.0), occupancy=raw.occupancy)
+    m = raw if radius is None else raw.inflated(float(radius))
+    occupancy = raw.occupancy
+    if coarsen:
+        m = m.coarsened(int(coarsen))
+        occupancy = coarse_unknowns(raw.occupancy, int(coarsen))
+    gap = check_checklist(fig.axes[0], m.grid, record["path"], record["diagonal"], world=True,
+                          resolution=m.info.resolution, origin=(-10.0, -10.0), occupancy=occupancy)
     assert gap == pytest.approx(100 * (record["length"] - record["optimal_length"]) / record["optimal_length"])
+
+
+def test_acoga_plan_plot_into_a_missing_folder_is_one_line(tmp_path, capsys):
+    assert acoga_main(["plan", str(REPO / "maps" / "map01.map"), "--plot", str(tmp_path / "no" / "p.png")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("acoga: error: ") and err.count("\n") == 1 and "no/p.png" in err
 
 
 def test_acoga_experiment_draws_every_planners_best_path_in_metres(tmp_path, monkeypatch, capsys):

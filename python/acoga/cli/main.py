@@ -59,7 +59,8 @@ def parse_param_options(items: Sequence[str]) -> Dict[str, ParamValue]:
 
 
 def _cmd_plan(args: argparse.Namespace) -> int:
-    loaded = cli_maps.load(args)
+    raw = cli_maps.read(args)
+    loaded = cli_maps.prepare(args, raw)
     grid = loaded.grid
     for a, b in (("--start", "--start-world"), ("--goal", "--goal-world")):
         if getattr(args, a[2:]) is not None and getattr(args, b[2:].replace("-", "_")) is not None:
@@ -89,7 +90,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
         label = "A*" if args.algorithm == "astar" else args.algorithm.upper()
         plot_path(loaded, path, args.plot, title=f"{label} on {Path(args.map).name}", start=start, goal=goal,
-                  occupancy=cli_maps.plot_occupancy(args, loaded), diagonal=args.diagonal, label=label,
+                  occupancy=cli_maps.plot_occupancy(args, raw), diagonal=args.diagonal, label=label,
                   optimum=args.algorithm != "astar")
     output = args.output_format or ("json" if args.json else "text")
     if output == "csv":

@@ -59,15 +59,19 @@ def _origin(args: argparse.Namespace) -> Optional[List[float]]:
     return origin
 
 
-def load(args: argparse.Namespace) -> LoadedMap:
-    """The map as the options ask: loaded, inflated by the robot's radius, then coarsened."""
-    m = load_map(
+def read(args: argparse.Namespace) -> LoadedMap:
+    """The map file as the loading options read it (before --robot-radius and --coarsen)."""
+    return load_map(
         args.map,
         unknown=args.unknown,
         threshold=args.threshold,
         resolution=args.resolution,
         origin=_origin(args),
     )
+
+
+def prepare(args: argparse.Namespace, m: LoadedMap) -> LoadedMap:
+    """The map as planned: inflated by the robot's radius, then coarsened, as the options ask."""
     if args.robot_radius is not None:
         if not (math.isfinite(args.robot_radius) and args.robot_radius >= 0):
             raise ValueError(f"--robot-radius {args.robot_radius}: must be a non-negative length in metres")
@@ -77,15 +81,22 @@ def load(args: argparse.Namespace) -> LoadedMap:
     return m
 
 
-def plot_occupancy(args: argparse.Namespace, m: LoadedMap) -> Optional[np.ndarray]:
-    """The occupancy to draw beside the map as planned: inflating drops the loaded map's (its
-    bits are no longer the file's), but the figure still shows the file's unknown cells, so it
-    is read again here; a coarsened map has no cell-for-cell occupancy, so none."""
-    if m.occupancy is not None or args.robot_radius is None or args.coarsen is not None:
-        return m.occupancy
-    raw = load_map(args.map, unknown=args.unknown, threshold=args.threshold, resolution=args.resolution,
-                   origin=_origin(args))
-    return raw.occupancy
+def plot_occupancy(args: argparse.Namespace, raw: LoadedMap) -> Optional[np.ndarray]:
+    """What a figure of the planned map needs of the file's occupancy: its unknown cells (-1),
+    which inflating and coarsening drop. Inflating keeps the cells, so the file's occupancy
+    fits as it is; a coarse cell is unknown when every fine cell it covers is (the part past
+    the map's edge counting as unknown), and known (0) otherwise."""
+    occ = raw.occupancy
+    if occ is None or args.coarsen is None:
+        return occ
+    f = int(args.coarsen)  # checked by prepare() already
+    unknown = occ[::-1] < 0  # bottom row first, as coarsen() groups cells
+    h, w = unknown.shape
+    hc, wc = -(-h // f), -(-w // f)
+    padded = np.ones((hc * f, wc * f), dtype=bool)
+    padded[:h, :w] = unknown
+    coarse = np.asarray(padded.reshape(hc, f, wc, f).all(axis=(1, 3)))[::-1]
+    return np.where(coarse, -1, 0).astype(np.int8)
 
 
 def endpoint(m: LoadedMap, text: Optional[str], option: str) -> Optional[int]:
