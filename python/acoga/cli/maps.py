@@ -10,6 +10,8 @@ import json
 import math
 from typing import Any, Dict, List, Optional, Sequence
 
+import numpy as np
+
 from ..io.maps import LoadedMap, load_map
 from ..io.ros import UNKNOWN_POLICIES
 from ..io.world import format_points, parse_point
@@ -48,23 +50,32 @@ def add_map_arguments(p: argparse.ArgumentParser, output_format: bool = True) ->
     )
 
 
-def load(args: argparse.Namespace) -> LoadedMap:
-    """The map as the options ask: loaded, inflated by the robot's radius, then coarsened."""
-    origin: Optional[List[float]] = None
-    if args.origin is not None:
-        try:
-            origin = [float(v) for v in args.origin.split(",")]
-        except ValueError:
-            raise ValueError(f"--origin {args.origin!r}: expected X,Y or X,Y,YAW") from None
-        if len(origin) not in (2, 3) or not all(math.isfinite(v) for v in origin):
-            raise ValueError(f"--origin {args.origin!r}: expected X,Y or X,Y,YAW")
-    m = load_map(
+def _origin(args: argparse.Namespace) -> Optional[List[float]]:
+    """``--origin X,Y[,YAW]`` as numbers, or None."""
+    if args.origin is None:
+        return None
+    try:
+        origin = [float(v) for v in args.origin.split(",")]
+    except ValueError:
+        raise ValueError(f"--origin {args.origin!r}: expected X,Y or X,Y,YAW") from None
+    if len(origin) not in (2, 3) or not all(math.isfinite(v) for v in origin):
+        raise ValueError(f"--origin {args.origin!r}: expected X,Y or X,Y,YAW")
+    return origin
+
+
+def read(args: argparse.Namespace) -> LoadedMap:
+    """The map file as the loading options read it (before --robot-radius and --coarsen)."""
+    return load_map(
         args.map,
         unknown=args.unknown,
         threshold=args.threshold,
         resolution=args.resolution,
-        origin=origin,
+        origin=_origin(args),
     )
+
+
+def prepare(args: argparse.Namespace, m: LoadedMap) -> LoadedMap:
+    """The map as planned: inflated by the robot's radius, then coarsened, as the options ask."""
     if args.robot_radius is not None:
         if not (math.isfinite(args.robot_radius) and args.robot_radius >= 0):
             raise ValueError(f"--robot-radius {args.robot_radius}: must be a non-negative length in metres")
@@ -72,6 +83,29 @@ def load(args: argparse.Namespace) -> LoadedMap:
     if args.coarsen is not None:
         m = m.coarsened(args.coarsen)
     return m
+
+
+def load(args: argparse.Namespace) -> LoadedMap:
+    """The map as the options ask: loaded, inflated by the robot's radius, then coarsened."""
+    return prepare(args, read(args))
+
+
+def plot_occupancy(args: argparse.Namespace, raw: LoadedMap) -> Optional[np.ndarray]:
+    """What a figure of the planned map needs of the file's occupancy: its unknown cells (-1),
+    which inflating and coarsening drop. Inflating keeps the cells, so the file's occupancy
+    fits as it is; a coarse cell is unknown when every fine cell it covers is (the part past
+    the map's edge counting as unknown), and known (0) otherwise."""
+    occ = raw.occupancy
+    if occ is None or args.coarsen is None:
+        return occ
+    f = int(args.coarsen)  # checked by prepare() already
+    unknown = occ[::-1] < 0  # bottom row first, as coarsen() groups cells
+    h, w = unknown.shape
+    hc, wc = -(-h // f), -(-w // f)
+    padded = np.ones((hc * f, wc * f), dtype=bool)
+    padded[:h, :w] = unknown
+    coarse = np.asarray(padded.reshape(hc, f, wc, f).all(axis=(1, 3)))[::-1]
+    return np.where(coarse, -1, 0).astype(np.int8)
 
 
 def endpoint(m: LoadedMap, text: Optional[str], option: str) -> Optional[int]:
