@@ -343,7 +343,7 @@ def _parser() -> argparse.ArgumentParser:
                     "CHUNK seeds, on local threads or on a Dask cluster (--scheduler). Runs are appended to "
                     "DIR/runs.jsonl as tasks finish, one run a line; an interrupted campaign resumes with the "
                     "same command and redoes no finished run. At the end it writes DIR/summary.md, "
-                    "DIR/indexes.csv and DIR/plots/. The TOML format is in the README (Campaigns).",
+                    "DIR/indexes.csv and DIR/plots/. The TOML format is in docs/campaigns.md.",
     )
     camp.add_argument("file", help="campaign file (TOML), e.g. bench/campaigns/smoke.toml")
     camp.add_argument("--out", metavar="DIR", help="output directory; resumes what it holds")
@@ -358,7 +358,7 @@ def _parser() -> argparse.ArgumentParser:
 
     params = sub.add_parser("params", help="list the planner parameters",
                             description="Every planner parameter: range, default, thesis value, meaning.")
-    params.add_argument("--markdown", action="store_true", help="as the Markdown table of the README")
+    params.add_argument("--markdown", action="store_true", help="as the Markdown table of docs/parameters.md")
     params.set_defaults(run=_cmd_params)
     return p
 
@@ -374,7 +374,7 @@ def _cmd_params(args: argparse.Namespace) -> int:
 
 
 def params_markdown() -> str:
-    """The parameter table of the README, which tests/python/test_cli.py holds to this."""
+    """The parameter table of docs/parameters.md, which tests/python/test_cli.py holds to this."""
     def cell(v: object) -> str:
         return str(v).replace("|", "\\|")
 
