@@ -16,6 +16,7 @@ adds to it), results in bench/results/large_maps/. `report` prints the tables of
     python3 bench/large_maps.py report
     python3 bench/large_maps.py figure      # bench/results/large_maps/gap_vs_cstar.png
     python3 bench/large_maps.py ablation    # the defaults before issue 13, then each change added
+    python3 bench/large_maps.py probe       # settings tried on random512-40-5's long buckets
 
 A named option is measured apart, in its own folder: `--param NAME=VALUE` (repeatable) on every
 task writes and reads bench/results/large_maps-NAME=VALUE/ instead, e.g.
@@ -102,6 +103,35 @@ def task_ablation(_args) -> None:
             print(f"| {label} | {name}, {bucket} | {runs[0]['optimal_length']:.0f} | "
                   f"{statistics.median(100 * x['gap'] for x in runs):.2f} % | "
                   f"{statistics.median(x['cpu_seconds'] for x in runs) * 1e3:.0f} | {astar * 1e3:.1f} | {walk:.1f} |", flush=True)
+
+
+# Settings tried on random512-40-5's long buckets, where the defaults miss (bench/README.md).
+PROBE_BUCKETS = "110,220,330,440,523"
+PROBE = [(), ("stall=0", "iterations=100"), ("q0=0.5",), ("q0=0.7", "stall=30"), ("beta=2",), ("beta=10",),
+         ("ants=40",), ("walk_limit=0",), ("dead_end=backtrack",), ("pheromone=mmas",),
+         ("pheromone=mmas", "stall=30"), ("pheromone=mmas", "q0=0.7"), ("pheromone=mmas", "ants=40")]
+
+
+def task_probe(_args) -> None:
+    """ACA on random512-40-5, buckets PROBE_BUCKETS x 2 scenarios x 2 seeds, for each PROBE setting."""
+    mapfile = "maps/benchmarks/movingai/random512-40-5.map"
+    print("| setting | runs | median gap | within 3 % | median CPU / A* | walk / c* an iteration | iterations, median |")
+    print("|---|---|---|---|---|---|---|")
+    for setting in PROBE:
+        cmd = [str(BENCH), "--map", mapfile, "--scen", mapfile + ".scen", "--bucket", PROBE_BUCKETS, "--per-bucket", "2",
+               "--algorithm", "aca,astar", "--runs", "2", "--threads", "1", "--no-progress", "--diagonal", RULE]
+        for o in setting:
+            cmd += ["--param", o]
+        r = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.exit(f"acoga-bench failed: {r.stderr.strip()}")
+        recs = [json.loads(x) for x in r.stdout.splitlines()]
+        rs = [x for x in recs if x["algorithm"] == "aca"]
+        gaps = [gap_pct(x) for x in rs]
+        walks = [x["ant_steps"] / (x["ants"] * x["iterations"]) / x["optimal_length"] for x in rs]
+        print(f"| {', '.join(setting) or 'the defaults'} | {len(rs)} | {statistics.median(gaps):.2f} % | "
+              f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {statistics.median(ratios(recs, 'aca')):.1f} | "
+              f"{statistics.median(walks):.1f} | {statistics.median(x['iterations'] for x in rs):.0f} |", flush=True)
 
 
 def task_movingai(args) -> None:
@@ -263,18 +293,20 @@ def task_figure(_args) -> None:
 
 
 def main() -> int:
+    global PARAMS, RESULTS, PLANNERS
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "summary", "figure", "ablation"))
+    ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "summary", "figure", "ablation", "probe"))
     ap.add_argument("--maps", default="", help="movingai: only these maps (comma-separated names)")
+    ap.add_argument("--planners", default=",".join(PLANNERS), help="only these planners (comma-separated)")
     ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                     help="over the default preset, for every run; results in bench/results/large_maps-NAME=VALUE/")
     args = ap.parse_args()
-    global PARAMS, RESULTS
     PARAMS = tuple(args.param)
+    PLANNERS = tuple(p for p in PLANNERS if p in args.planners.split(","))
     if PARAMS:
         RESULTS = RESULTS.with_name("-".join((RESULTS.name, *PARAMS)))
     tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": task_report,
-             "figure": task_figure, "ablation": task_ablation, "summary": task_summary}
+             "figure": task_figure, "ablation": task_ablation, "summary": task_summary, "probe": task_probe}
     tasks[args.task](args)
     return 0
 
