@@ -44,7 +44,7 @@ _EXTERNAL = [
     "np.ndarray", "numpy.ndarray", "np.float64", "np.int64", "np.uint8", "np.int8",
     "npt.ArrayLike", "numpy.typing.ArrayLike", "numpy.typing.NDArray", "npt.NDArray", "ArrayLike",
     "os.PathLike", "pathlib.Path", "Path",
-    "matplotlib.figure.Figure", "Figure", "matplotlib.axes.Axes",
+    "matplotlib.figure.Figure", "Figure", "matplotlib.axes.Axes", "matplotlib.patches.Patch",
     "collections.abc.Mapping", "collections.abc.Iterable", "collections.abc.Iterator",
     "collections.abc.Sequence",
     "typing.Any", "typing.Optional", "typing.Union", "typing.Tuple", "typing.List", "typing.Dict",

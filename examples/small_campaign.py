@@ -1,7 +1,7 @@
 """Run and summarise a small campaign.
 
 Writes a campaign file (TOML: cases x algorithms x parameter settings x seeds; the format is in
-the README, "Campaigns", and bench/campaigns/smoke.toml is a fuller example), runs it with the
+docs/campaigns.md, and bench/campaigns/smoke.toml is a fuller example), runs it with the
 ``acoga campaign`` command, and prints the summary it writes. Run it again with the same
 ``--out`` and it resumes: finished runs are read back, not redone.
 

@@ -23,6 +23,7 @@ from .paths import (
 )
 from .planning import (
     ALGORITHMS,
+    DEFAULT_SNAPSHOT_MAX_BYTES,
     HISTORY_COLUMNS,
     PRESETS,
     History,
@@ -57,6 +58,7 @@ __all__ = [
     "Result",
     "History",
     "Snapshot",
+    "DEFAULT_SNAPSHOT_MAX_BYTES",
     "animate",
     "write_animation",
     "Animation",

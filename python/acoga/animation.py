@@ -43,13 +43,19 @@ FORMATS = (".gif", ".mp4")
 
 @dataclass(frozen=True)
 class Animation:
-    """What ``animate`` / ``write_animation`` wrote: the ``file``, its ``frames`` and the history
-    row each shows (``iterations``), the resolution it was drawn at (``dpi``) and its ``bytes``."""
+    """What :func:`acoga.animate` or :func:`acoga.write_animation` wrote: the file, its frames,
+    the resolution they were drawn at and the file's size."""
 
+    #: The file written (.gif or .mp4).
     file: Path
+    #: How many frames it holds.
     frames: int
+    #: The 1-based history row each frame shows, in order (as :attr:`Snapshot.iteration`).
     iterations: Tuple[int, ...]
+    #: The resolution the frames were drawn at, in dots per inch (lower than asked when the
+    #: size limit made it so).
     dpi: float
+    #: The file's size, in bytes.
     bytes: int
 
 
@@ -216,12 +222,49 @@ def write_animation(
     fps: float = DEFAULT_FPS,
     dpi: float = DEFAULT_DPI,
 ) -> Animation:
-    """Writes the snapshots of ``result`` (a run on ``grid`` with ``snapshot_every`` set) to
-    ``file`` (.gif; .mp4 needs ffmpeg, and rounds ``fps`` to whole frames), at most ``max_frames`` of them (an even stride that
-    keeps the last), ``fps`` frames a second. A file over ``max_bytes`` is drawn again at a
-    lower dpi (down to ``MIN_DPI``), then with half the frames, until it fits; ValueError when
-    even two frames at ``MIN_DPI`` do not, when the result has no snapshots, or for a bad
-    option. Lengths are written in metres when ``grid`` is a LoadedMap whose resolution is not 1."""
+    """Write the snapshots of a run as an animation, one frame a snapshot.
+
+    Each frame shows the pheromone field (each cell's largest outgoing pheromone, log colour
+    scale, obstacles grey), the row's best path (dashed) and the best so far, with the
+    iteration and both lengths in its title; a GA row shows the population's paths instead of
+    a field. The file is kept under ``max_bytes``: one over it is drawn again at a lower
+    resolution (down to ``MIN_DPI``, 40 dpi), then with half the frames, until it fits.
+
+    Parameters
+    ----------
+    result : Result
+        A run planned with ``snapshot_every`` > 0 (:func:`acoga.plan`), on ``grid``.
+    grid : Grid or LoadedMap
+        The run's map. With a :class:`~acoga.LoadedMap` whose resolution is not 1 the lengths
+        are written in metres, otherwise in cells.
+    file : PathLike
+        The file to write: ``.gif``, or ``.mp4`` where ffmpeg is on ``PATH``. Its directory
+        must exist; an existing file is replaced.
+    max_frames : int, optional
+        At most this many frames (2 or more): an even stride over the snapshots, the last kept.
+    max_bytes : float, optional
+        The file's size limit, in bytes (2 MB by default).
+    fps : float, optional
+        Frames a second (MP4 rounds it to a whole number).
+    dpi : float, optional
+        The resolution to draw at first, in dots per inch (80 by default).
+
+    Returns
+    -------
+    Animation
+        What was written: the file, its frames and the rows they show, the dpi, the bytes.
+
+    Raises
+    ------
+    ValueError
+        When the result has no snapshots (planned without ``snapshot_every``, or unreachable),
+        the snapshots are of another map's size, the file's suffix is neither ``.gif`` nor
+        ``.mp4``, its directory does not exist, ``.mp4`` is asked without ffmpeg, an option is
+        out of range, or even two frames at ``MIN_DPI`` exceed ``max_bytes`` (the file is then
+        removed).
+    TypeError
+        When ``max_frames`` is not an integer.
+    """
     out = _check_file(file)
     loaded = grid if isinstance(grid, LoadedMap) else None
     g = loaded.grid if loaded is not None else grid
@@ -273,11 +316,65 @@ def animate(
     snapshot_max_bytes: float = DEFAULT_SNAPSHOT_MAX_BYTES,
     **params: ParamValue,
 ) -> Tuple[Animation, Result]:
-    """Plans one run (as ``plan`` does, with ``params`` over ``preset``) with snapshots and
-    writes it as an animation to ``file`` (see ``write_animation``). ``every`` is the snapshot
-    interval in history rows; by default the smallest that gives at most ``max_frames`` frames
-    over the run's iterations (and GA-ACA's generations). ``snapshot_max_bytes`` bounds the
-    snapshots held in memory (``plan``). Returns what was written and the run."""
+    """Plan one run with snapshots and write it as an animation (``acoga animate``).
+
+    The run is :func:`acoga.plan`'s, with ``params`` over ``preset`` and the same seed giving
+    the same result: the snapshots are a recording, not a parameter. The file is then written
+    by :func:`write_animation`. The file's name and the options are checked before the run.
+
+    Parameters
+    ----------
+    source : Grid or LoadedMap
+        The map (a loaded map with a resolution writes its lengths in metres).
+    start : int
+        The start cell's serial.
+    goal : int
+        The goal cell's serial.
+    file : PathLike
+        The file to write, ``.gif`` or ``.mp4`` (ffmpeg); its directory must exist.
+    algorithm : str, optional
+        One of :data:`acoga.ALGORITHMS`.
+    seed : int, optional
+        The run's seed, 0 to 2^64 - 1.
+    diagonal : str, optional
+        The diagonal rule, one of :data:`acoga.DIAGONAL_RULES`.
+    preset : str, optional
+        ``"default"`` or ``"thesis"`` (:data:`acoga.PRESETS`).
+    every : int, optional
+        The snapshot interval, in history rows (1 or more). By default the smallest that gives
+        at most ``max_frames`` frames over the run's iterations (and GA-ACA's generations),
+        each phase's last row included.
+    max_frames : int, optional
+        At most this many frames (more than the run's phases, and 2 or more).
+    max_bytes : float, optional
+        The file's size limit, in bytes (see :func:`write_animation`).
+    fps : float, optional
+        Frames a second.
+    dpi : float, optional
+        The resolution to draw at first, in dots per inch.
+    snapshot_max_bytes : float, optional
+        The limit on the snapshots held in memory during the run, in bytes (``plan``'s).
+    **params : int, float or str
+        Planner parameters by name (``iterations=40``, ``ants=5``); see
+        :func:`acoga.parameters`.
+
+    Returns
+    -------
+    written : Animation
+        What was written.
+    run : Result
+        The run, with its snapshots.
+
+    Raises
+    ------
+    ValueError
+        For a bad file name or option (as :func:`write_animation`), an ``every`` below 1, an
+        unknown algorithm, rule, preset or parameter, a value out of its range, a start or goal
+        off the map or blocked, an unreachable goal (nothing to animate), or snapshots whose
+        estimate exceeds ``snapshot_max_bytes``.
+    TypeError
+        When start, goal, seed, every or max_frames is not an integer.
+    """
     out = _check_file(file)  # before the run: a bad name should not cost one
     grid = source.grid if isinstance(source, LoadedMap) else source
     max_frames = as_int(max_frames, "max_frames")

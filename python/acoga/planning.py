@@ -168,27 +168,34 @@ class History(Mapping[str, np.ndarray]):
 
 
 # What a run's snapshots may hold unless the caller says otherwise (C++ SnapshotOptions).
-DEFAULT_SNAPSHOT_MAX_BYTES = 256e6
+DEFAULT_SNAPSHOT_MAX_BYTES: float = 256e6
 
 
 @dataclass(frozen=True)
 class Snapshot:
-    """The run at one history row, taken after the row's updates (``plan(snapshot_every=N)``):
+    """The run at one history row, taken after the row's updates, as
+    :attr:`Result.snapshots` holds it (``plan(..., snapshot_every=N)``); what
+    :func:`acoga.write_animation` draws. A colony row has a pheromone field and no population, a
+    GA row the reverse. Paths are cell serials (see :doc:`grid`)."""
 
-    ``iteration`` (1-based history row), ``phase`` (0 = GA, 1 = ACA, as the history's), the
-    row's best path ``iteration_best`` and the ``best`` so far (serials; empty when none), for
-    colony rows ``pheromone``, one float per cell (row = serial - 1): the largest pheromone on
-    the cell's outgoing moves, and for GA rows ``population``, the individuals' paths."""
-
+    #: The 1-based history row it was taken at (a GA generation counts as a row).
     iteration: int
+    #: 0 for a GA row, 1 for a colony row, as the history's ``phase`` column.
     phase: int
+    #: The row's best path, as serials (``int64``); empty when no ant or individual arrived.
     iteration_best: np.ndarray
+    #: The best path so far, as serials (``int64``); empty when none has been found yet.
     best: np.ndarray
+    #: The pheromone field of a colony row, one ``float32`` a cell (index = serial - 1), the
+    #: largest pheromone on the cell's outgoing moves (unitless, as the planner's ``tau``
+    #: parameters). None for GA rows.
     pheromone: Optional[np.ndarray]
+    #: The population of a GA row, one serial array an individual. None for colony rows.
     population: Optional[Tuple[np.ndarray, ...]]
 
     @property
     def phase_name(self) -> str:
+        """The phase by name, ``"ga"`` or ``"aca"``."""
         return PHASES[self.phase]
 
 
@@ -261,8 +268,12 @@ class Result:
 
     @property
     def snapshots(self) -> Tuple[Snapshot, ...]:
-        """The run's snapshots, in row order: every ``snapshot_every`` history rows and the last
-        row of each phase (empty unless ``plan`` was asked for them). Not part of ``to_dict``."""
+        """The run's :class:`Snapshot` records in row order, taken every ``snapshot_every``
+        history rows and at the last row of each phase.
+
+        Empty unless :func:`plan` was asked for them (``snapshot_every`` > 0), and short of the
+        run's end when :attr:`snapshots_truncated`. Built on first access; not part of
+        :meth:`to_dict`."""
         if self._snapshots is None:
             self._snapshots = tuple(
                 Snapshot(**{**d, "population": None if d["population"] is None else tuple(d["population"])})
@@ -378,7 +389,7 @@ def plan(
         (0: none). A recording option, not a parameter: the run computes the same with or
         without them.
     snapshot_max_bytes : float, optional
-        The snapshots' byte limit (default :data:`DEFAULT_SNAPSHOT_MAX_BYTES`). Their bytes are
+        The snapshots' byte limit (default :data:`acoga.DEFAULT_SNAPSHOT_MAX_BYTES`, 256 MB). Their bytes are
         estimated first (4 a cell a frame for the field, 4 a path cell) and a run over the limit
         is refused; a run whose paths outgrow the estimate stops recording at the limit
         (:attr:`Result.snapshots_truncated`).

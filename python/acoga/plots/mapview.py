@@ -49,11 +49,18 @@ def is_world(info: Optional[MapInfo]) -> bool:
 
 @dataclass(frozen=True)
 class MapView:
-    """A grid with what a figure needs to place it: its :class:`MapInfo` (``None``: cells) and
-    map_server's occupancy ((H, W), row 0 the top row, -1 unknown; ``None``: no unknowns)."""
+    """A grid with what a figure needs to place it in the world and to show its unknown cells,
+    as :func:`map_view` builds it; the figures draw through it.
 
+    Lengths it takes are in cells (1 a straight move, √2 a diagonal one); coordinates it gives
+    are the figure's, in metres when :attr:`world`, in cells otherwise."""
+
+    #: The map, as the planners see it (unknown cells blocked or not, as it was loaded).
     grid: Grid
+    #: Where the map lies in the world (:class:`acoga.MapInfo`); None: drawn in cells.
     info: Optional[MapInfo] = None
+    #: map_server's occupancy, (H, W) ``int8``, row 0 the top row, -1 unknown, 0 to 100 the
+    #: cell's occupancy in per cent; None: no cell is unknown.
     occupancy: Optional[np.ndarray] = None
 
     # units ------------------------------------------------------------------------------------
@@ -65,7 +72,7 @@ class MapView:
 
     @property
     def resolution(self) -> float:
-        """Figure units per cell: the map's metres per cell, or 1 in cells."""
+        """The figure's units per cell, the map's metres per cell (1 when drawn in cells)."""
         return self.info.resolution if self.world and self.info is not None else 1.0
 
     @property
@@ -75,7 +82,7 @@ class MapView:
 
     @property
     def unit(self) -> str:
-        """``"m"`` or ``"cells"``: the unit of the axes and of the lengths shown."""
+        """The unit of the axes and of the lengths shown, ``"m"`` or ``"cells"``."""
         return "m" if self.world else "cells"
 
     def length_text(self, cells: float) -> str:
@@ -172,12 +179,32 @@ class MapView:
 
 def map_view(m: Union[Grid, LoadedMap], info: Optional[MapInfo] = None,
              occupancy: Optional[np.ndarray] = None) -> MapView:
-    """A :class:`MapView` of a grid or a loaded map; ``info`` and ``occupancy`` given here win over
-    the loaded map's (pass the occupancy of the map before :meth:`LoadedMap.inflated`, which
-    drops it, to show its unknown cells).
+    """The view a figure draws a map through: in metres when the map has a place in the world.
 
-    Raises ``ValueError`` when the info's or the occupancy's size is not the grid's, and
-    ``TypeError`` for anything but a Grid or a LoadedMap."""
+    Parameters
+    ----------
+    m : acoga.Grid or acoga.LoadedMap
+        The map. A :class:`~acoga.LoadedMap` brings its :class:`~acoga.MapInfo` and occupancy.
+    info : acoga.MapInfo, optional
+        Where the map lies; wins over the loaded map's. A map is drawn in metres when its info
+        came from a ROS yaml, or its resolution is not 1 or its origin not 0.
+    occupancy : numpy.ndarray, optional
+        map_server's occupancy, (H, W), row 0 the top row, -1 unknown; wins over the loaded
+        map's. :meth:`acoga.LoadedMap.inflated` drops it: pass the map's before inflation
+        (``occupancy=raw.occupancy``) to show the unknown cells.
+
+    Returns
+    -------
+    MapView
+        The grid with its info and occupancy.
+
+    Raises
+    ------
+    ValueError
+        When the info's size or the occupancy's shape is not the grid's.
+    TypeError
+        When ``m`` is neither a Grid nor a LoadedMap.
+    """
     if isinstance(m, LoadedMap):
         grid = m.grid
         info = m.info if info is None else info

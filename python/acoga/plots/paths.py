@@ -32,7 +32,21 @@ PATH_COLOR = "tab:orange"
 
 
 def gap_percent(length: float, optimum: float) -> float:
-    """How much longer than the optimum a path is, in per cent (0 for an optimal path)."""
+    """How much longer than the optimum a path is, in per cent: ``100 (length - optimum) / optimum``.
+
+    Parameters
+    ----------
+    length : float
+        The path's length (any unit, the optimum's).
+    optimum : float
+        The optimum's length c*, in the same unit.
+
+    Returns
+    -------
+    float
+        The gap in per cent, 0 for an optimal path, and 0 when the optimum is not positive
+        (start = goal).
+    """
     return 100.0 * (length - optimum) / optimum if optimum > 0 else 0.0
 
 
@@ -92,20 +106,59 @@ def plot_path(grid: MapLike, path: Sequence[int], file: Optional[PathLike] = Non
               serials: bool = False, start: Optional[int] = None, goal: Optional[int] = None, *,
               info: Optional[MapInfo] = None, occupancy: Optional[np.ndarray] = None,
               diagonal: str = DEFAULT_DIAGONAL_RULE, label: str = "path", optimum: bool = True) -> Figure:
-    """One path on its map, beside the optimum.
+    """One path on its map, beside the optimum (A* under the same diagonal rule, dashed).
 
-    - ``grid``: a :class:`~acoga.Grid`, or a :class:`~acoga.LoadedMap` whose info and occupancy
-      place it in the world; ``info`` / ``occupancy`` override them (see
-      :func:`acoga.plots.mapview.map_view`).
-    - ``path``: serials; ``start`` / ``goal`` default to its ends (give them when the path is
-      empty, to mark them and draw the optimum).
-    - ``diagonal``: the rule the path was planned under, for the optimum (A*).
-    - ``label``: the planner's name in the legend; ``optimum=False`` leaves the optimum out.
-    - ``serials``: write each cell's serial number (maps up to 400 cells).
+    A map with a place in the world is drawn in metres as ROS draws it, cropped to its known
+    cells plus a margin, free, obstacle and unknown cells in three colours; any other map in
+    cells. The legend gives both lengths (metres or cells, as the axes) and the gap,
+    ``100 (L - c*) / c*`` per cent.
 
-    Lengths in the legend are in metres for maps drawn in metres, in cells otherwise; the gap
-    is ``100 (L - c*) / c*``. Returns the figure, written to ``file`` (and closed) when given.
-    Raises ``ValueError`` for a start or goal off the map or blocked, or sizes that disagree."""
+    Parameters
+    ----------
+    grid : MapLike
+        A :class:`~acoga.Grid`, or a :class:`~acoga.LoadedMap` whose info and occupancy place
+        it in the world.
+    path : sequence of int
+        The path, as serials from start to goal; may be empty (no path found).
+    file : PathLike, optional
+        Where to write the figure (format from the suffix: ``.png``, ``.pdf``, ``.svg``); it
+        is then closed. None: only returned.
+    title : str, optional
+        The figure's title.
+    serials : bool, optional
+        Write each cell's serial number (maps up to 400 cells).
+    start : int, optional
+        The start's serial; by default the path's first cell. Give it with ``goal`` when the
+        path is empty, to mark both and draw the optimum.
+    goal : int, optional
+        The goal's serial; by default the path's last cell.
+    info : acoga.MapInfo, optional
+        Where the map lies; overrides the loaded map's (see :func:`acoga.plots.map_view`).
+    occupancy : numpy.ndarray, optional
+        map_server's occupancy, (H, W), row 0 the top row, -1 unknown; overrides the loaded
+        map's. After :meth:`acoga.LoadedMap.inflated`, which drops it, pass the raw map's to
+        keep the unknown cells.
+    diagonal : str, optional
+        The rule the paths were planned under (one of :data:`acoga.DIAGONAL_RULES`), for the
+        optimum.
+    label : str, optional
+        The planner's name in the legend.
+    optimum : bool, optional
+        Draw the optimum (False leaves it and the gap out).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (closed when written to ``file``).
+
+    Raises
+    ------
+    ValueError
+        When start or goal is off the map or blocked, the rule is unknown, or the info's or
+        occupancy's size is not the grid's.
+    TypeError
+        When ``grid`` is neither a Grid nor a LoadedMap.
+    """
     view = map_view(grid, info, occupancy)
     width = 6.0
     fig, ax = plt.subplots(figsize=(width, _figure_size(view, width, [path])))
@@ -119,9 +172,50 @@ def plot_paths_grid(grid: MapLike, paths: Dict[str, Sequence[int]], file: Option
                     occupancy: Optional[np.ndarray] = None, diagonal: str = DEFAULT_DIAGONAL_RULE,
                     start: Optional[int] = None, goal: Optional[int] = None,
                     optimum: bool = True) -> Figure:
-    """Several paths (``{algorithm: serials}``) side by side on one map, one panel each as the
-    thesis's paired figures, each with the optimum and a legend of both lengths and the gap.
-    The other arguments are those of :func:`plot_path`; every panel shows the same crop."""
+    """Several paths side by side on one map, one panel each as the thesis's paired figures,
+    each with the optimum and a legend of both lengths and the gap (see :func:`plot_path`);
+    every panel shows the same crop, so that the paths compare by eye.
+
+    Parameters
+    ----------
+    grid : MapLike
+        A :class:`~acoga.Grid` or a :class:`~acoga.LoadedMap` (metres when it has a place in
+        the world).
+    paths : dict of str to sequence of int
+        The paths by algorithm (``{"aca": serials, ...}``), one panel each in order; an
+        algorithm's name picks its colour.
+    file : PathLike, optional
+        Where to write the figure (format from the suffix); it is then closed.
+    title : str, optional
+        The figure's title.
+    info : acoga.MapInfo, optional
+        Where the map lies; overrides the loaded map's (see :func:`acoga.plots.map_view`).
+    occupancy : numpy.ndarray, optional
+        map_server's occupancy, (H, W), row 0 the top row, -1 unknown; overrides the loaded
+        map's. After :meth:`acoga.LoadedMap.inflated`, which drops it, pass the raw map's to
+        keep the unknown cells.
+    diagonal : str, optional
+        The rule the paths were planned under (one of :data:`acoga.DIAGONAL_RULES`), for the
+        optimum.
+    start : int, optional
+        The start's serial, for a panel whose path is empty; otherwise the path's first cell.
+    goal : int, optional
+        The goal's serial, likewise.
+    optimum : bool, optional
+        Draw the optimum in each panel.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (closed when written to ``file``).
+
+    Raises
+    ------
+    ValueError
+        As :func:`plot_path`.
+    TypeError
+        As :func:`plot_path`.
+    """
     view = map_view(grid, info, occupancy)
     n = max(1, len(paths))
     everything = [list(p) for p in paths.values()]
@@ -145,7 +239,30 @@ def plot_pheromone(grid: Grid, pheromone: np.ndarray, file: Optional[PathLike] =
     """A heat map of the final pheromone field: each cell coloured by the largest pheromone on
     its outgoing moves (log scale), obstacles grey, an optional path on top. In cells.
 
-    Raises ``ValueError`` when the field's shape is not (cells, 8)."""
+    Parameters
+    ----------
+    grid : acoga.Grid
+        The run's map.
+    pheromone : numpy.ndarray
+        The field, (cells, 8), row = serial - 1, as :attr:`acoga.Result.pheromone` gives it
+        (a run with ``keep_pheromone=True``); its values must be positive.
+    file : PathLike, optional
+        Where to write the figure (format from the suffix); it is then closed.
+    title : str, optional
+        The figure's title.
+    path : sequence of int, optional
+        A path to draw on top, as serials.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (closed when written to ``file``).
+
+    Raises
+    ------
+    ValueError
+        When the field's shape is not (cells, 8).
+    """
     tau = np.asarray(pheromone, dtype=float)
     if tau.shape != (grid.size, 8):
         raise ValueError(f"a pheromone field for this map has shape ({grid.size}, 8), got {tau.shape}")

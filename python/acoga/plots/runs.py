@@ -31,8 +31,34 @@ def _bands(histories: List[List[float]]) -> Optional[np.ndarray]:
 def plot_evolution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]]],
                    file: Optional[PathLike] = None, title: str = "",
                    optimum: Optional[float] = None) -> Figure:
-    """(a) best-so-far length and (b) iteration-mean length against iteration: the median over
-    the runs with a band between the quartiles, one line per algorithm."""
+    """The evolution of the runs' lengths: (a) the best length so far and (b) the iteration's
+    mean length against the iteration, the median over the runs with a band between the
+    quartiles, one line per algorithm. Lengths in cells; runs of unequal length are cut to
+    the shortest.
+
+    Parameters
+    ----------
+    records_by_algorithm : mapping of str to sequence of mapping
+        The runs' records (:meth:`acoga.Result.to_dict`, or the lines of ``runs.jsonl``) by
+        algorithm; an algorithm's name picks its colour.
+    file : PathLike, optional
+        Where to write the figure (format from the suffix); it is then closed.
+    title : str, optional
+        The figure's title.
+    optimum : float, optional
+        The optimum c*, in cells, drawn as a dotted line (left out when None or not finite).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (closed when written to ``file``).
+
+    Raises
+    ------
+    KeyError
+        When a record has no ``history`` with ``best`` and ``mean`` columns (a record written
+        with ``to_dict(history=False)``).
+    """
     fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
     for column, ax, label in ((("best"), axes[0], "(a) best length so far"),
                               (("mean"), axes[1], "(b) mean length of the iteration")):
@@ -58,7 +84,26 @@ def plot_evolution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]
 def plot_distribution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]]],
                       file: Optional[PathLike] = None, title: str = "",
                       optimum: Optional[float] = None) -> Figure:
-    """A box per algorithm of the runs' best lengths, with c* drawn."""
+    """The spread of the runs' best lengths: a box per algorithm (quartiles, whiskers at 1.5
+    IQR), in cells, with c* drawn; runs without a length are left out.
+
+    Parameters
+    ----------
+    records_by_algorithm : mapping of str to sequence of mapping
+        The runs' records (:meth:`acoga.Result.to_dict`, or the lines of ``runs.jsonl``) by
+        algorithm; an algorithm's name picks its colour.
+    file : PathLike, optional
+        Where to write the figure (format from the suffix); it is then closed.
+    title : str, optional
+        The figure's title.
+    optimum : float, optional
+        The optimum c*, in cells, drawn as a dotted line (left out when None or not finite).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (closed when written to ``file``).
+    """
     fig, ax = plt.subplots(figsize=(6, 4))
     names = list(records_by_algorithm)
     data = [[r["length"] for r in records_by_algorithm[a] if r.get("length") is not None] for a in names]
