@@ -241,11 +241,12 @@ def write_animation(
         The file to write: ``.gif``, or ``.mp4`` where ffmpeg is on ``PATH``. Its directory
         must exist; an existing file is replaced.
     max_frames : int, optional
-        At most this many frames (2 or more): an even stride over the snapshots, the last kept.
+        At most this many frames (2 or more; 60 by default): an even stride over the
+        snapshots, the last kept.
     max_bytes : float, optional
         The file's size limit, in bytes (2 MB by default).
     fps : float, optional
-        Frames a second (MP4 rounds it to a whole number).
+        Frames a second (5 by default; MP4 rounds it to a whole number).
     dpi : float, optional
         The resolution to draw at first, in dots per inch (80 by default).
 
@@ -345,15 +346,16 @@ def animate(
         at most ``max_frames`` frames over the run's iterations (and GA-ACA's generations),
         each phase's last row included.
     max_frames : int, optional
-        At most this many frames (more than the run's phases, and 2 or more).
+        At most this many frames (60 by default; more than the run's phases, and 2 or more).
     max_bytes : float, optional
-        The file's size limit, in bytes (see :func:`write_animation`).
+        The file's size limit, in bytes (2 MB by default; see :func:`write_animation`).
     fps : float, optional
-        Frames a second.
+        Frames a second (5 by default).
     dpi : float, optional
-        The resolution to draw at first, in dots per inch.
+        The resolution to draw at first, in dots per inch (80 by default).
     snapshot_max_bytes : float, optional
-        The limit on the snapshots held in memory during the run, in bytes (``plan``'s).
+        The limit on the snapshots held in memory during the run, in bytes (256 MB by
+        default, :data:`acoga.DEFAULT_SNAPSHOT_MAX_BYTES`; ``plan``'s).
     **params : int, float or str
         Planner parameters by name (``iterations=40``, ``ants=5``); see
         :func:`acoga.parameters`.

@@ -11,12 +11,14 @@ from __future__ import annotations
 import dataclasses
 import inspect
 import pickle
+import re
 import subprocess
 import sys
 from pathlib import Path
 from typing import Any, Dict, Iterator, List
 
 import pytest
+from docutils import nodes
 from sphinx import addnodes
 
 import acoga
@@ -76,6 +78,19 @@ def test_docs_build_with_warnings_as_errors(build: Path) -> None:
         assert (build / "html" / f"{page}.html").is_file(), page
 
 
+def test_the_built_pages_show_their_images(build: Path) -> None:
+    # Sphinx copies a page's images into _images/ when their paths (relative to docs/) resolve:
+    # every <img> of the built site must point at a file there.
+    html = build / "html"
+    shown: Dict[str, List[str]] = {}
+    for page in html.glob("*.html"):
+        for src in re.findall(r'<img\b[^>]*\bsrc="([^"]+)"', page.read_text(encoding="utf-8")):
+            assert (html / src).is_file(), f"{page.name} shows {src}, which the build does not hold"
+            shown.setdefault(page.name, []).append(Path(src).name)
+    assert {"plan_turtlebot3.png", "experiment_turtlebot3_paths.png", "animate_aca.gif"} <= set(
+        shown.get("pictures.html", [])), shown
+
+
 def test_every_public_name_has_a_described_entry(build: Path) -> None:
     entries = _entries(build)
     missing: List[str] = []
@@ -99,6 +114,17 @@ def test_every_public_name_has_a_described_entry(build: Path) -> None:
         if not entries.get(full):
             missing.append(full)
     assert not missing, f"no entry, or an empty one, in the API reference for: {', '.join(missing)}"
+
+
+def test_no_description_is_misread_as_a_type(build: Path) -> None:
+    # Types come from the annotations (autodoc_typehints = "signature"), so a "Type" field in
+    # an entry is napoleon reading the first line of a property's or a field's description,
+    # up to a colon, as its type ("Figure units per cell: ..."): words shown as a type.
+    with open(build / "doctrees" / "api.doctree", "rb") as f:
+        doctree = pickle.load(f)
+    misread = [field.children[1].astext() for field in doctree.findall(nodes.field)
+               if field.children[0].astext().strip().lower() == "type"]
+    assert not misread, f"descriptions read as types (a colon in their first line?): {misread}"
 
 
 def test_the_check_sees_what_it_should(build: Path) -> None:

@@ -57,7 +57,7 @@ class MapView:
 
     #: The map, as the planners see it (unknown cells blocked or not, as it was loaded).
     grid: Grid
-    #: Where the map lies in the world (:class:`acoga.MapInfo`); None: drawn in cells.
+    #: Where the map lies in the world (:class:`acoga.MapInfo`), or None to draw it in cells.
     info: Optional[MapInfo] = None
     #: map_server's occupancy, (H, W) ``int8``, row 0 the top row, -1 unknown, 0 to 100 the
     #: cell's occupancy in per cent; None: no cell is unknown.
