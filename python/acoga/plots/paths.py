@@ -245,7 +245,7 @@ def plot_pheromone(grid: Grid, pheromone: np.ndarray, file: Optional[PathLike] =
         The run's map.
     pheromone : numpy.ndarray
         The field, (cells, 8), row = serial - 1, as :attr:`acoga.Result.pheromone` gives it
-        (a run with ``keep_pheromone=True``); its values must be positive.
+        (a run with ``keep_pheromone=True``), whose values are positive.
     file : PathLike, optional
         Where to write the figure (format from the suffix); it is then closed.
     title : str, optional
