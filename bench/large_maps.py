@@ -32,7 +32,7 @@ import statistics
 import subprocess
 import sys
 from pathlib import Path
-from typing import Dict, List
+from typing import Dict, List, Optional, Sequence
 
 from run_benchmarks import read_jsonl_gz as read, write_jsonl_gz as write  # the same records
 
@@ -50,12 +50,16 @@ PARAMS: tuple = ()  # --param NAME=VALUE over the default preset (main sets it, 
 PLANNERS = ("aca", "aca-ga", "ga-aca", "ga")
 
 
-def bench(mapfile: str, selection: List[str], runs: int) -> List[dict]:
-    cmd = [str(BENCH), "--map", mapfile, *selection, "--algorithm", ",".join(PLANNERS + ("astar",)),
+def bench(mapfile: str, selection: List[str], runs: int, planners: Optional[Sequence[str]] = None,
+          params: Optional[Sequence[str]] = None, echo: bool = True) -> List[dict]:
+    """The records of acoga-bench's runs of the planners (PLANNERS unless given) and A* on the
+    selected queries, one thread, with params (PARAMS unless given) over the default preset."""
+    cmd = [str(BENCH), "--map", mapfile, *selection, "--algorithm", ",".join((*(planners or PLANNERS), "astar")),
            "--runs", str(runs), "--threads", "1", "--no-progress", "--diagonal", RULE]
-    for o in PARAMS:
+    for o in PARAMS if params is None else params:
         cmd += ["--param", o]
-    print("  $", os.path.relpath(cmd[0], REPO), " ".join(cmd[1:]), flush=True)
+    if echo:
+        print("  $", os.path.relpath(cmd[0], REPO), " ".join(cmd[1:]), flush=True)
     r = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit(f"acoga-bench failed: {r.stderr.strip()}")
@@ -89,14 +93,8 @@ def task_ablation(_args) -> None:
     for label, params in ABLATION:
         for name, bucket in ABLATION_QUERIES:
             mapfile = f"maps/benchmarks/movingai/{name}.map"
-            cmd = [str(BENCH), "--map", mapfile, "--scen", mapfile + ".scen", "--bucket", str(bucket), "--per-bucket", "1",
-                   "--algorithm", "aca-ga,astar", "--runs", "2", "--threads", "1", "--no-progress", "--diagonal", RULE]
-            for o in params:
-                cmd += ["--param", o]
-            r = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
-            if r.returncode != 0:
-                sys.exit(f"acoga-bench failed: {r.stderr.strip()}")
-            recs = [json.loads(x) for x in r.stdout.splitlines()]
+            recs = bench(mapfile, ["--scen", mapfile + ".scen", "--bucket", str(bucket), "--per-bucket", "1"], 2,
+                         ["aca-ga"], params, echo=False)
             runs = [x for x in recs if x["algorithm"] == "aca-ga"]
             astar = statistics.median(x["cpu_seconds"] for x in recs if x["algorithm"] == "astar")
             walk = statistics.median(x["ant_steps"] / (x["ants"] * x["iterations"]) / x["optimal_length"] for x in runs)
@@ -118,14 +116,8 @@ def task_probe(_args) -> None:
     print("| setting | runs | median gap | within 3 % | median CPU / A* | walk / c* an iteration | iterations, median |")
     print("|---|---|---|---|---|---|---|")
     for setting in PROBE:
-        cmd = [str(BENCH), "--map", mapfile, "--scen", mapfile + ".scen", "--bucket", PROBE_BUCKETS, "--per-bucket", "2",
-               "--algorithm", "aca,astar", "--runs", "2", "--threads", "1", "--no-progress", "--diagonal", RULE]
-        for o in setting:
-            cmd += ["--param", o]
-        r = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
-        if r.returncode != 0:
-            sys.exit(f"acoga-bench failed: {r.stderr.strip()}")
-        recs = [json.loads(x) for x in r.stdout.splitlines()]
+        recs = bench(mapfile, ["--scen", mapfile + ".scen", "--bucket", PROBE_BUCKETS, "--per-bucket", "2"], 2,
+                     ["aca"], setting, echo=False)
         rs = [x for x in recs if x["algorithm"] == "aca"]
         gaps = [gap_pct(x) for x in rs]
         walks = [x["ant_steps"] / (x["ants"] * x["iterations"]) / x["optimal_length"] for x in rs]
