@@ -94,7 +94,7 @@ def evaluate(cases: Sequence[Case], algorithms: Sequence[str], runs: int, preset
                 "map": name, "rule": rule, "algorithm": algorithm, "runs": runs,
                 "success_rate": 100 * float(np.mean([r.gap < 1e-9 for r in rs])),
                 "mean_gap_pct": 100 * float(np.mean([r.gap for r in rs])),
-                "arrival_rate": 100 * float(np.mean([r.history["arrived"].mean() / r.ants for r in rs])),
+                "arrival_rate": 100 * float(np.mean([acoga.indexes.arrival_share(r.to_dict()) for r in rs])),
                 "mean_ms": 1000 * float(np.mean([r.seconds for r in rs])),
             })
     return rows

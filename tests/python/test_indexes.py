@@ -1,11 +1,12 @@
 """The performance indexes on hand-made histories with known answers."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
-from acoga.experiments.indexes import convergence_iteration, optimum_found_iteration, smoothed, summarize
+from acoga.experiments.indexes import arrival_share, convergence_iteration, optimum_found_iteration, smoothed, summarize
 
 NAN = float("nan")
 
@@ -115,3 +116,21 @@ def test_a_run_that_stabilises_away_from_the_optimum_never_converges_to_it():
     s = summarize([rec], window=1)
     assert s["convergence_iteration"]["median"] == 2  # the mean stopped moving at 13 ...
     assert s["optimum_convergence_iteration"]["median"] is None and s["converged_to_optimum_rate"] == 0  # ... not at 10
+
+
+def test_arrival_share_counts_each_phase_over_its_own_walkers():
+    """GA-ACA's GA rows arrive with the population (40), its colony rows with the ants (20): each
+    row is a share of its own phase's walkers, never 40 of 20."""
+    import acoga
+
+    grid = acoga.Grid.from_file(str(Path(__file__).resolve().parents[2] / "maps" / "map04.map"))
+    record = acoga.plan(grid, 1, 100, "ga-aca", seed=0, diagonal="always", ants=20, population=40).to_dict()
+    h = record["history"]
+    assert 0 in h["phase"] and 1 in h["phase"]  # both phases ran
+    expected = np.mean([a / (40 if ph == 0 else 20) for a, ph in zip(h["arrived"], h["phase"])])
+    assert arrival_share(record) == pytest.approx(expected)
+    assert 0 < arrival_share(record) <= 1
+    assert summarize([record])["arrival_rate"] <= 100
+    # Without the phase column, the first ga_generations rows are the GA's.
+    old = {**record, "history": {k: v for k, v in h.items() if k != "phase"}}
+    assert arrival_share(old) == pytest.approx(expected)

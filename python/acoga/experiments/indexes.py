@@ -42,7 +42,7 @@ from .._internal import floats
 __all__ = [
     "CONVERGENCE_TOL", "CONVERGENCE_WINDOW", "OPTIMUM_TOL",
     "summarize", "run_measures", "timing_index", "convergence_iteration", "optimum_found_iteration",
-    "optimum_convergence_iteration", "colony_start", "smoothed",
+    "optimum_convergence_iteration", "colony_start", "smoothed", "arrival_share",
 ]
 
 #: The band, relative, within which a smoothed mean has stabilised (5 %).
@@ -272,6 +272,20 @@ def timing_index(stable: Sequence[Optional[int]], iterations: Sequence[int], sec
     return i_a * float(np.nanmean(seconds_per_iteration)) / i_max
 
 
+def arrival_share(record: Mapping[str, Any]) -> Optional[float]:
+    """The mean share of a run's walkers that arrived, per history row: a colony row's over the
+    run's ``ants``, a GA row's (``phase`` 0; without that column, the first ``ga_generations``
+    rows) over the ``param_population`` individuals, so that GA-ACA's GA generations do not count
+    40 of 20; ``None`` for a run without rows or walkers."""
+    h = record["history"]
+    arrived = h["arrived"]
+    ga_rows = int(record.get("ga_generations") or 0)
+    phases = h.get("phase") or [0] * ga_rows + [1] * (len(arrived) - ga_rows)
+    population = record.get("param_population") or record["ants"]
+    shares = [a / (population if ph == 0 else record["ants"]) for a, ph in zip(arrived, phases)]
+    return statistics.mean(shares) if shares and record["ants"] else None
+
+
 def _quartiles(values: List[float]) -> Dict[str, Optional[float]]:
     if not values:
         return {"median": None, "q1": None, "q3": None}
@@ -328,7 +342,7 @@ def summarize(records: Iterable[Mapping[str, Any]], tol: float = CONVERGENCE_TOL
     optimum = float(recs[0]["optimal_length"])
     m = [run_measures(r, optimum, tol, window) for r in recs]
     lengths = [x["length"] for x in m if math.isfinite(x["length"])]
-    arrival = [statistics.mean(r["history"]["arrived"]) / r["ants"] for r in recs if r["history"]["arrived"] and r["ants"]]
+    arrival = [a for a in map(arrival_share, recs) if a is not None]
     c_b = min(lengths) if lengths else math.inf
     c_a = statistics.mean(lengths) if lengths else math.inf
 
