@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "acoga/astar.hpp"
 #include "acoga/io/movingai.hpp"
@@ -49,6 +50,26 @@ TEST(Crossover, ThesisExampleAtSixtySix) {
   const auto [c1, c2] = ops::cross_at(a, b, at66);
   EXPECT_EQ(c1, test::serials({1, 4, 14, 25, 45, 56, 66, 76, 80, 100}));
   EXPECT_EQ(c2, test::serials({1, 4, 14, 15, 65, 66, 99, 100}));
+}
+
+TEST(Crossover, SharedCellsMatchTheirDefinitionOnLongRandomPaths) {
+  // Every interior cell of a that b's interior also holds, in a's order, with b's first visit.
+  Rng rng(11);
+  for (int round = 0; round < 100; ++round) {
+    const auto span = static_cast<std::uint64_t>(round % 2 ? 40 : 3'000'000);
+    Path a(2 + rng.below(2000)), b(2 + rng.below(2000));
+    for (Cell& c : a) c = static_cast<Cell>(rng.below(span));
+    for (Cell& c : b) c = static_cast<Cell>(rng.below(span));
+    std::vector<std::tuple<Cell, std::size_t, std::size_t>> expected, got;
+    for (std::size_t i = 1; i + 1 < a.size(); ++i)
+      for (std::size_t j = 1; j + 1 < b.size(); ++j)
+        if (a[i] == b[j]) {
+          expected.emplace_back(a[i], i, j);
+          break;
+        }
+    for (const auto& s : ops::shared_cells(a, b)) got.emplace_back(s.cell, s.in_a, s.in_b);
+    EXPECT_EQ(got, expected) << "round " << round;
+  }
 }
 
 TEST(Crossover, AcaGaExampleInThesisSection432) {

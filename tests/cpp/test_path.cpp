@@ -5,6 +5,7 @@
 #include "acoga/astar.hpp"
 #include "acoga/path.hpp"
 #include "acoga/problem.hpp"
+#include "acoga/rng.hpp"
 #include "acoga/distance_matrix.hpp"
 #include "test_support.hpp"
 
@@ -61,6 +62,30 @@ TEST(Path, EraseLoopsCutsTheSegmentBetweenVisits) {
   EXPECT_EQ(erase_loops(Path{7, 7, 7}), (Path{7}));
   EXPECT_EQ(erase_loops(Path{}), (Path{}));
   EXPECT_EQ(erase_loops(Path{1, 2, 3}), (Path{1, 2, 3}));
+}
+
+// The definition itself, quadratically: from each kept cell jump past its last visit.
+static Path erase_loops_by_definition(const Path& path) {
+  Path out;
+  for (std::size_t i = 0; i < path.size();) {
+    out.push_back(path[i]);
+    std::size_t last = i;
+    for (std::size_t j = i; j < path.size(); ++j)
+      if (path[j] == path[i]) last = j;
+    i = last + 1;
+  }
+  return out;
+}
+
+TEST(Path, EraseLoopsMatchesItsDefinitionOnLongRandomWalks) {
+  // Cells from small and large ranges: many repeats, and cells far apart (the table hashes them).
+  Rng rng(7);
+  for (int round = 0; round < 200; ++round) {
+    const auto span = static_cast<std::uint64_t>(round % 2 ? 50 : 5'000'000);
+    Path p(1 + rng.below(3000));
+    for (Cell& c : p) c = static_cast<Cell>(rng.below(span));
+    EXPECT_EQ(erase_loops(p), erase_loops_by_definition(p)) << "round " << round;
+  }
 }
 
 TEST(Problem, RefusesAStartOnAnObstacle) {

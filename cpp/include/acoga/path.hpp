@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "acoga/detail/cell_positions.hpp"
 #include "acoga/grid.hpp"
 #include "acoga/moves.hpp"
 
@@ -87,18 +88,15 @@ inline PathCheck check_path(const Grid& grid, const MoveTable& moves, Cell start
 // out (the thesis's deletion of repeated cells). The result visits each cell once.
 //
 // Computed the equivalent way (Lawler): keep the first cell, jump past its last visit, keep the
-// cell there, and so on. The last visits come from one sort of (cell, position) pairs, 8 bytes
-// an entry: on a large map the GA's walks run to tens of thousands of cells, where a hash map
-// costs six times the memory and more time.
+// cell there, and so on. The last visits come from an open-addressing table of the path's
+// cells (detail/cell_positions.hpp, 16 bytes a path cell): on a large map the GA's walks run to
+// tens of thousands of cells, where sorting them took a quarter of a GA run and a node-based hash
+// map costs several times the memory.
 inline Path erase_loops(const Path& path) {
-  std::vector<std::pair<Cell, std::uint32_t>> last(path.size());
-  for (std::size_t i = 0; i < path.size(); ++i) last[i] = {path[i], static_cast<std::uint32_t>(i)};
-  std::sort(last.begin(), last.end());
-  const auto last_visit = [&](Cell c) {  // the pair after the last one of c holds a larger cell
-    return std::prev(std::upper_bound(last.begin(), last.end(), std::make_pair(c, ~std::uint32_t{0})))->second;
-  };
+  detail::CellPositions last(path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) last.last(path[i], static_cast<std::uint32_t>(i));
   Path out;
-  for (std::size_t i = 0; i < path.size(); i = last_visit(path[i]) + std::size_t{1}) out.push_back(path[i]);
+  for (std::size_t i = 0; i < path.size(); i = last.find(path[i]) + std::size_t{1}) out.push_back(path[i]);
   return out;
 }
 

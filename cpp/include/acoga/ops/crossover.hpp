@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "acoga/detail/cell_positions.hpp"
 #include "acoga/path.hpp"
 #include "acoga/rng.hpp"
 
@@ -21,18 +22,16 @@ struct SharedCell {
   std::size_t in_a, in_b;
 };
 
-// b's interior cells are looked up in a sorted copy (8 bytes an entry, no hashing): the paths of
-// a large map run to tens of thousands of cells. A cell b passes twice is found at its first visit.
+// b's interior cells are looked up in a table of their positions (detail/cell_positions.hpp).
+// A cell b passes twice is found at its first visit.
 inline std::vector<SharedCell> shared_cells(const Path& a, const Path& b) {
   std::vector<SharedCell> out;
   if (a.size() < 3 || b.size() < 3) return out;
-  std::vector<std::pair<Cell, std::uint32_t>> in_b;
-  in_b.reserve(b.size() - 2);
-  for (std::size_t j = 1; j + 1 < b.size(); ++j) in_b.emplace_back(b[j], static_cast<std::uint32_t>(j));
-  std::sort(in_b.begin(), in_b.end());
+  detail::CellPositions in_b(b.size() - 2);
+  for (std::size_t j = 1; j + 1 < b.size(); ++j) in_b.first(b[j], static_cast<std::uint32_t>(j));
   for (std::size_t i = 1; i + 1 < a.size(); ++i) {
-    const auto it = std::lower_bound(in_b.begin(), in_b.end(), std::make_pair(a[i], std::uint32_t{0}));
-    if (it != in_b.end() && it->first == a[i]) out.push_back({a[i], i, it->second});
+    const std::uint32_t j = in_b.find(a[i]);
+    if (j != detail::CellPositions::none) out.push_back({a[i], i, j});
   }
   return out;
 }
