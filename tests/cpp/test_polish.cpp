@@ -6,6 +6,7 @@
 #include "acoga/astar.hpp"
 #include "acoga/ops/polish.hpp"
 #include "acoga/ops/population.hpp"
+#include "acoga/ops/tighten.hpp"
 #include "test_support.hpp"
 
 using namespace acoga;
@@ -90,4 +91,31 @@ TEST(Polish, LeavesAnExactPathAsItIs) {
   polish.window = 16;
   EXPECT_FALSE(polish(problem, p, rng));
   EXPECT_EQ(p, before);
+}
+
+// Tighten remembers the last path it left unchanged and returns at once when handed it again;
+// that must be what tightening it afresh would do: the same path, the same answer, the same
+// random state afterwards. Random walks, each given four times in a row (tightened each time),
+// against a fresh Tighten with a copy of the same generator.
+TEST(Tighten, ItsMemoAnswersAsTighteningAfreshWould) {
+  const Grid& g = cluttered();
+  for (DiagonalRule rule : all_diagonal_rules) {
+    const Problem problem(g, 0, 99, rule);
+    Params params;
+    params.taut_window = 4;  // small windows: paths stay improvable after one pass, so both branches run
+    const ops::Tighten memo(params);
+    Rng rng(5), walks(6);
+    int remembered = 0;
+    for (Path p : ops::initial_population(problem, 40, walks))
+      for (int again = 0; again < 4; ++again) {
+        Path fresh_path = p;
+        Rng fresh_rng = rng;
+        const bool fresh = ops::Tighten(params)(problem, fresh_path, fresh_rng);
+        remembered += !fresh;
+        EXPECT_EQ(memo(problem, p, rng), fresh) << to_string(rule);
+        EXPECT_EQ(p, fresh_path);
+        EXPECT_EQ(rng.below(1u << 30), fresh_rng.below(1u << 30)) << "the same draws";
+      }
+    EXPECT_GT(remembered, 40) << "many paths reach a fixed point and are handed to the memo again";
+  }
 }

@@ -47,7 +47,6 @@ struct GeneticAlgorithm {
     std::vector<std::size_t> picks, uses;
     std::vector<Path> next;
     std::size_t best_i = 0;  // the last generation's best, for its snapshot
-    Path tight;              // the last best that tightening left unchanged
     rec.begin_phase();
     for (int g = 0; g < generations && !rec.budget_spent(); ++g) {
       lengths.resize(pop.size());
@@ -88,16 +87,10 @@ struct GeneticAlgorithm {
         total += len;
         if (len < best) best = len, best_i = i;
       }
-      // A path tightening left as it was is a fixed point (no change, no random draw), so the
-      // elite that stays best generation after generation is tightened once, not every time.
-      if (p.taut == TautOn::best && pop[best_i] != tight) {
-        if (tighten(problem, pop[best_i], rng)) {
-          const double pulled = path_length(grid, pop[best_i]);
-          total -= best - pulled;
-          best = pulled;
-        } else {
-          tight = pop[best_i];
-        }
+      if (p.taut == TautOn::best && tighten(problem, pop[best_i], rng)) {
+        const double pulled = path_length(grid, pop[best_i]);
+        total -= best - pulled;
+        best = pulled;
       }
       rec.offer(pop[best_i], best);
       rec.end_iteration(best, total / double(pop.size()), static_cast<int>(pop.size()), phase);

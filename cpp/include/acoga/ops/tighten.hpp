@@ -17,10 +17,18 @@ struct Tighten {
 
   // True when the path changed (it is then strictly shorter).
   bool operator()(const Problem& problem, Path& path, Rng& rng) const {
+    // A path this left unchanged is a fixed point (nothing changed, nothing drawn): the best
+    // path an iteration or a generation brings back again and again is tightened once.
+    if (path == fixed_) return false;
     const bool pulled = taut(problem, path);
     const bool polished = polish.window >= 2 && polish(problem, path, rng);
+    if (!pulled && !polished) fixed_ = path;
     return pulled || polished;
   }
+
+ private:
+  // The last fixed point; a Tighten belongs to one run, so it is never shared between threads.
+  mutable Path fixed_;
 };
 
 }  // namespace acoga::ops
