@@ -43,18 +43,15 @@ struct GeneticAlgorithm {
     const ops::Tighten tighten(p);
     if (cut)
       for (Path& x : pop) shortcut(problem, x);
-    std::vector<double> lengths, fit;
+    // lengths[i] is pop[i]'s length, measured once a generation after the operators.
+    std::vector<double> lengths(pop.size()), fit(pop.size());
+    for (std::size_t i = 0; i < pop.size(); ++i) lengths[i] = path_length(grid, pop[i]);
     std::vector<std::size_t> picks, uses;
     std::vector<Path> next;
     std::size_t best_i = 0;  // the last generation's best, for its snapshot
     rec.begin_phase();
     for (int g = 0; g < generations && !rec.budget_spent(); ++g) {
-      lengths.resize(pop.size());
-      fit.resize(pop.size());
-      for (std::size_t i = 0; i < pop.size(); ++i) {
-        lengths[i] = path_length(grid, pop[i]);
-        fit[i] = ops::fitness(lengths[i], pop[i].size());
-      }
+      for (std::size_t i = 0; i < pop.size(); ++i) fit[i] = ops::fitness(lengths[i], pop[i].size());
       // Selection: the elite first, unchanged, then roulette draws for the rest. Each chosen
       // individual is copied except at its last use, where it is moved: on large maps the walks
       // are long, and a second full population would double the memory.
@@ -83,12 +80,12 @@ struct GeneticAlgorithm {
       double best = std::numeric_limits<double>::infinity(), total = 0;
       best_i = 0;
       for (std::size_t i = 0; i < pop.size(); ++i) {
-        const double len = path_length(grid, pop[i]);
+        const double len = lengths[i] = path_length(grid, pop[i]);
         total += len;
         if (len < best) best = len, best_i = i;
       }
       if (p.taut == TautOn::best && tighten(problem, pop[best_i], rng)) {
-        const double pulled = path_length(grid, pop[best_i]);
+        const double pulled = lengths[best_i] = path_length(grid, pop[best_i]);
         total -= best - pulled;
         best = pulled;
       }
