@@ -213,7 +213,6 @@ void register_planners(py::module_& m) {
         PlanOptions options{keep_pheromone};
         options.snapshots.every = snapshot_every;
         options.snapshots.max_bytes = snapshot_max_bytes;
-        require_snapshot_memory(q.grid, a, p, options.snapshots);  // before the GIL is let go: no run to wait for
         py::gil_scoped_release release;
         const Problem problem(q.grid, q.start, q.goal, q.rule);
         return plan_with(problem, a, p, seed, options);
