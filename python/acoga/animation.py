@@ -21,7 +21,6 @@ from pathlib import Path
 from typing import TYPE_CHECKING, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
-import numpy.typing as npt
 
 from ._internal import PathLike, as_int
 from .grid import Grid
@@ -101,12 +100,6 @@ def _positive(value: float, what: str) -> float:
     return v
 
 
-def _xy(grid: Grid, serials: "npt.ArrayLike") -> np.ndarray:
-    """Cell centres of serials, as an (n, 2) array."""
-    s = np.asarray(serials, dtype=np.int64) - 1
-    return np.column_stack(((s % grid.width) + 0.5, (s // grid.width) + 0.5)).astype(float)
-
-
 class _Frames:
     """One figure whose artists each frame updates: the field, the population, two paths, text."""
 
@@ -116,7 +109,10 @@ class _Frames:
         from matplotlib.colors import ListedColormap
         from matplotlib.figure import Figure
 
+        from .plots.mapview import MapView
+
         self.result, self.grid, self.resolution = result, grid, resolution
+        self.centres = MapView(grid).points  # drawn in cells: a cell's centre is (x + 0.5, y + 0.5)
         self.blocked = grid.to_array().astype(bool)
         self.rows = result.history.iterations
         fields = [s.pheromone[~self.blocked[::-1].reshape(-1)] for s in shown if s.pheromone is not None]
@@ -144,7 +140,7 @@ class _Frames:
         (self.iteration_best,) = ax.plot([], [], color="magenta", linewidth=1.3, linestyle=(0, (3, 2)),
                                          label="iteration best")
         for serial, mark, colour in ((result.start, "s", "tab:green"), (result.goal, "*", "tab:red")):
-            x, y = _xy(grid, [serial])[0]
+            x, y = self.centres([serial])[0]
             ax.plot([x], [y], marker=mark, markersize=9, color=colour, markeredgecolor="black")
         ax.legend(loc="upper left", bbox_to_anchor=(0, -0.005), ncol=3, fontsize=7, frameon=False)
         ax.set_xlim(0, w)
@@ -165,13 +161,13 @@ class _Frames:
         grid, ga = self.grid, s.pheromone is None
         if ga:
             self.field.set_data(np.ma.masked_all((grid.height, grid.width)))
-            self.population.set_segments([_xy(grid, p) for p in (s.population or ())])
+            self.population.set_segments([self.centres(p) for p in (s.population or ())])
         else:
             level = np.log10(np.asarray(s.pheromone, dtype=float)).reshape(grid.height, grid.width)[::-1]
             self.field.set_data(np.ma.masked_array(level, mask=self.blocked))
             self.population.set_segments([])
         for line, path in ((self.iteration_best, s.iteration_best), (self.best, s.best)):
-            xy = _xy(grid, path) if len(path) else np.empty((0, 2))
+            xy = self.centres(path)
             line.set_data(xy[:, 0], xy[:, 1])
         h = self.result.history
         row = s.iteration - 1

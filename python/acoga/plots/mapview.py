@@ -103,8 +103,8 @@ class MapView:
         c, s = math.cos(yaw), math.sin(yaw)
         return ox + c * x - s * y, oy + s * x + c * y
 
-    def points(self, path: Sequence[int]) -> np.ndarray:
-        """The (n, 2) figure coordinates of the centres of a path's cells."""
+    def points(self, path: Union[Sequence[int], np.ndarray]) -> np.ndarray:
+        """The (n, 2) figure coordinates of the centres of a path's cells (serials)."""
         if not len(path):
             return np.zeros((0, 2))
         s = np.asarray(path, dtype=np.int64) - 1
