@@ -12,6 +12,7 @@ from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 
+from ..io.configspace import coarse_cells
 from ..io.maps import LoadedMap, load_map
 from ..io.ros import UNKNOWN_POLICIES
 from ..io.world import format_points, parse_point
@@ -98,14 +99,8 @@ def plot_occupancy(args: argparse.Namespace, raw: LoadedMap) -> Optional[np.ndar
     occ = raw.occupancy
     if occ is None or args.coarsen is None:
         return occ
-    f = int(args.coarsen)  # checked by prepare() already
-    unknown = occ[::-1] < 0  # bottom row first, as coarsen() groups cells
-    h, w = unknown.shape
-    hc, wc = -(-h // f), -(-w // f)
-    padded = np.ones((hc * f, wc * f), dtype=bool)
-    padded[:h, :w] = unknown
-    coarse = np.asarray(padded.reshape(hc, f, wc, f).all(axis=(1, 3)))[::-1]
-    return np.where(coarse, -1, 0).astype(np.int8)
+    unknown = coarse_cells(occ < 0, int(args.coarsen), every=True)  # the factor: checked by prepare() already
+    return np.where(unknown, -1, 0).astype(np.int8)
 
 
 def endpoint(m: LoadedMap, text: Optional[str], option: str) -> Optional[int]:

@@ -134,11 +134,20 @@ def coarsen(grid: Grid, factor: int) -> Grid:
     ValueError
         When the factor is not a positive integer.
     """
-    f = check_factor(factor)
-    bottom_first = grid.to_array()[::-1].astype(bool)
+    return Grid.from_array(coarse_cells(grid.to_array().astype(bool), check_factor(factor), every=False))
+
+
+def coarse_cells(mask: np.ndarray, factor: int, *, every: bool) -> np.ndarray:
+    """A cell mask (H, W), row 0 the top row, ``factor`` times coarser, grouped as
+    :func:`coarsen` groups cells (from the lower-left corner; the part of a coarse cell past the
+    map's edge counting as set): a coarse cell is set when any of its fine cells is, or, with
+    ``every``, when all of them are."""
+    bottom_first = mask[::-1]
     h, w = bottom_first.shape
+    f = factor
     hc, wc = -(-h // f), -(-w // f)
     padded = np.ones((hc * f, wc * f), dtype=bool)
     padded[:h, :w] = bottom_first
-    coarse = np.asarray(padded.reshape(hc, f, wc, f).any(axis=(1, 3)))
-    return Grid.from_array(coarse[::-1])
+    blocks = padded.reshape(hc, f, wc, f)
+    coarse = blocks.all(axis=(1, 3)) if every else blocks.any(axis=(1, 3))
+    return np.asarray(coarse)[::-1]
