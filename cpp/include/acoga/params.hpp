@@ -58,6 +58,10 @@ struct Params {
   GaInit ga_init = GaInit::colony;
   TautOn taut = TautOn::best;
   int taut_window = 16;  // cells a side; 0: string pulling only
+  int relay = 256;        // moves a leg spans; 0: off
+  int relay_ants = 10;
+  int relay_stall = 3;
+  int relay_passes = 8;
   double time_limit = 0;  // seconds; 0: none
   int stall = 10;         // iterations without a better path; 0: none
 
@@ -180,6 +184,17 @@ inline const std::vector<ParamSpec>& param_specs() {
                                     "with taut: after string pulling, each stretch of the path that fits in a "
                                     "window this many cells a side is replaced by a shortest path within the "
                                     "window (windows overlap by half); 0 or 1 = string pulling only"),
+      integer<&Params::relay>("relay", 0, 1e6,
+                              "the colonies' new best paths: legs of this many moves (overlapping by half) "
+                              "planned again, each by a colony of its own, and spliced in where shorter (beyond "
+                              "the thesis); 0 = off"),
+      integer<&Params::relay_ants>("relay_ants", 1, 1e6, "with relay: the ants of a leg's colony"),
+      integer<&Params::relay_stall>("relay_stall", 0, 1e7,
+                                    "with relay: a leg's colony stops after this many iterations without a "
+                                    "shorter path (0 = never: it runs `iterations`)"),
+      integer<&Params::relay_passes>("relay_passes", 1, 1000,
+                                     "with relay: passes over the path at most, each after one that shortened "
+                                     "it by 1 % or more, its legs shifted by a quarter span"),
       real<&Params::time_limit>("time_limit", 0, 1e9, false,
                                 "stop after this many seconds of wall time, at the end of an iteration; 0 = no "
                                 "limit (a run so bounded depends on the machine, not on its seed alone)"),
@@ -333,6 +348,7 @@ inline Params preset(std::string_view name) {
     p.ga_init = GaInit::walk;
     p.taut = TautOn::off;
     p.taut_window = 0;
+    p.relay = 0;
     p.stall = 0;
     return p;
   }

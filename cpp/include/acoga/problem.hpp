@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <memory>
 
 #include "acoga/grid.hpp"
 #include "acoga/moves.hpp"
@@ -14,21 +15,28 @@ class Problem {
  public:
   // The grid must outlive the problem; it is not copied.
   Problem(const Grid& grid, Cell start, Cell goal, DiagonalRule rule = default_diagonal_rule)
-      : grid_(&grid), start_(start), goal_(goal), moves_(grid, rule) {
+      : grid_(&grid), start_(start), goal_(goal), moves_(std::make_shared<const MoveTable>(grid, rule)) {
     grid.require_free(start, "start");
     grid.require_free(goal, "goal");
+  }
+  // Another query on the same grid and rule, sharing the move table: a planner that plans legs
+  // of a path as queries of their own (ops/relay.hpp) does not rebuild it for each.
+  Problem(const Problem& base, Cell start, Cell goal) : Problem(base) {
+    start_ = start, goal_ = goal;
+    grid_->require_free(start, "start");
+    grid_->require_free(goal, "goal");
   }
 
   const Grid& grid() const noexcept { return *grid_; }
   Cell start() const noexcept { return start_; }
   Cell goal() const noexcept { return goal_; }
-  DiagonalRule rule() const noexcept { return moves_.rule(); }
-  const MoveTable& moves() const noexcept { return moves_; }
+  DiagonalRule rule() const noexcept { return moves_->rule(); }
+  const MoveTable& moves() const noexcept { return *moves_; }
 
  private:
   const Grid* grid_;
   Cell start_, goal_;
-  MoveTable moves_;
+  std::shared_ptr<const MoveTable> moves_;
 };
 
 }  // namespace acoga

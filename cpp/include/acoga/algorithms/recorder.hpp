@@ -110,6 +110,12 @@ class Recorder {
 
   double best_length() const noexcept { return r_.length; }
   const Path& best_path() const noexcept { return r_.path; }
+  // The time the run has left under its time_limit, in seconds (at most 0 once spent); infinite
+  // when it has none.
+  double seconds_left() const {
+    if (!timed_) return std::numeric_limits<double>::infinity();
+    return std::chrono::duration<double>(deadline_ - std::chrono::steady_clock::now()).count();
+  }
 
  private:
   Snapshot frame(const Path* iteration_best) const {
