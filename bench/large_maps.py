@@ -15,8 +15,9 @@ adds to it), results in bench/results/large_maps/. `report` prints the tables of
     python3 bench/large_maps.py ros
     python3 bench/large_maps.py report
     python3 bench/large_maps.py figure      # bench/results/large_maps/gap_vs_cstar.png
-    python3 bench/large_maps.py ablation    # the defaults before issue 13, then each change added
+    python3 bench/large_maps.py ablation    # the defaults before issue 13, then each change added [--last N]
     python3 bench/large_maps.py probe       # settings tried on random512-40-5's long buckets
+    python3 bench/large_maps.py probe-relay # relay's settings there, one at a time
 
 A named option is measured apart, in its own folder: `--param NAME=VALUE` (repeatable) on every
 task writes and reads bench/results/large_maps-NAME=VALUE/ instead, e.g.
@@ -79,18 +80,19 @@ def buckets(scen: Path) -> List[int]:
 ABLATION_QUERIES = [("Berlin_0_256", 60), ("Boston_0_256", 90), ("Paris_1_256", 90), ("64room_005", 150),
                     ("maze512-32-9", 400), ("maze512-8-4", 800), ("random512-40-5", 300)]
 BEFORE_13 = ("ants=40", "q0=0.5", "dead_end=backtrack", "walk_limit=0", "taut=off", "taut_window=0", "stall=0",
-             "ga_init=walk")
+             "ga_init=walk", "relay=0")
 ABLATION = [("defaults before issue 13", BEFORE_13),
             ("+ dead_end=share", BEFORE_13[:2] + BEFORE_13[3:]),
             ("+ walk_limit=6, q0=0.9", BEFORE_13[:1] + BEFORE_13[4:]),
             ("+ taut=best, taut_window=16", BEFORE_13[:1] + BEFORE_13[6:]),
-            ("+ ants=20, stall=10: today's defaults", ())]
+            ("+ ants=20, stall=10", ("relay=0",)),
+            ("+ relay=256: today's defaults", ())]
 
 
-def task_ablation(_args) -> None:
+def task_ablation(args) -> None:
     print("| setting | map, bucket | c* | median gap | median CPU ms | A* ms | walk / c* an iteration |")
     print("|---|---|---|---|---|---|---|")
-    for label, params in ABLATION:
+    for label, params in ABLATION[-args.last:] if args.last else ABLATION:
         for name, bucket in ABLATION_QUERIES:
             mapfile = f"maps/benchmarks/movingai/{name}.map"
             recs = bench(mapfile, ["--scen", mapfile + ".scen", "--bucket", str(bucket), "--per-bucket", "1"], 2,
@@ -105,17 +107,22 @@ def task_ablation(_args) -> None:
 
 # Settings tried on random512-40-5's long buckets, where the defaults miss (bench/README.md).
 PROBE_BUCKETS = "110,220,330,440,523"
-PROBE = [(), ("stall=0", "iterations=100"), ("q0=0.5",), ("q0=0.7", "stall=30"), ("beta=2",), ("beta=10",),
-         ("ants=40",), ("walk_limit=0",), ("dead_end=backtrack",), ("pheromone=mmas",),
-         ("pheromone=mmas", "stall=30"), ("pheromone=mmas", "q0=0.7"), ("pheromone=mmas", "ants=40")]
+# What was tried before relay, so each without it (relay=0).
+PROBE = [tuple(("relay=0",) + s) for s in (
+    (), ("stall=0", "iterations=100"), ("q0=0.5",), ("q0=0.7", "stall=30"), ("beta=2",), ("beta=10",),
+    ("ants=40",), ("walk_limit=0",), ("dead_end=backtrack",), ("pheromone=mmas",),
+    ("pheromone=mmas", "stall=30"), ("pheromone=mmas", "q0=0.7"), ("pheromone=mmas", "ants=40"))]
+# Relay's settings, one at a time from the defaults.
+PROBE_RELAY = [("relay=0",), (), ("relay_passes=1",), ("relay_passes=3",), ("relay=128",), ("relay=512",),
+               ("relay_ants=20",), ("relay_stall=10",), ("relay_ants=20", "relay_stall=10")]
 
 
-def task_probe(_args) -> None:
+def task_probe(_args, settings=PROBE) -> None:
     """ACA on random512-40-5, buckets PROBE_BUCKETS x 2 scenarios x 2 seeds, for each PROBE setting."""
     mapfile = "maps/benchmarks/movingai/random512-40-5.map"
     print("| setting | runs | median gap | within 3 % | median CPU / A* | walk / c* an iteration | iterations, median |")
     print("|---|---|---|---|---|---|---|")
-    for setting in PROBE:
+    for setting in settings:
         recs = bench(mapfile, ["--scen", mapfile + ".scen", "--bucket", PROBE_BUCKETS, "--per-bucket", "2"], 2,
                      ["aca"], setting, echo=False)
         rs = [x for x in recs if x["algorithm"] == "aca"]
@@ -287,8 +294,10 @@ def task_figure(_args) -> None:
 def main() -> int:
     global PARAMS, RESULTS, PLANNERS
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "summary", "figure", "ablation", "probe"))
+    ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "summary", "figure", "ablation", "probe",
+                                       "probe-relay"))
     ap.add_argument("--maps", default="", help="movingai: only these maps (comma-separated names)")
+    ap.add_argument("--last", type=int, default=0, metavar="N", help="ablation: only its last N settings")
     ap.add_argument("--planners", default=",".join(PLANNERS), help="only these planners (comma-separated)")
     ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                     help="over the default preset, for every run; results in bench/results/large_maps-NAME=VALUE/")
@@ -298,7 +307,8 @@ def main() -> int:
     if PARAMS:
         RESULTS = RESULTS.with_name("-".join((RESULTS.name, *PARAMS)))
     tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": task_report,
-             "figure": task_figure, "ablation": task_ablation, "summary": task_summary, "probe": task_probe}
+             "figure": task_figure, "ablation": task_ablation, "summary": task_summary, "probe": task_probe,
+             "probe-relay": lambda args: task_probe(args, PROBE_RELAY)}
     tasks[args.task](args)
     return 0
 

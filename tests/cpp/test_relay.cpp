@@ -102,15 +102,22 @@ TEST(Relay, ALegThatMeetsThePathElsewhereLeavesNoLoop) {
   EXPECT_EQ(p, expected);
 }
 
-TEST(Relay, TheColoniesRelayTheirBestPathOnAMazeOfSingleCells) {
-  // 48 x 48 cells, 38 % blocked at random: a long query, legs of 16 moves.
+namespace {
+// 48 x 48 cells, 38 % blocked at random, free corners: a maze of single cells with a long query.
+Grid maze() {
   Rng maker(7);
   Grid g(48, 48);
   for (Cell c = 0; c < g.size(); ++c)
     if (maker.uniform() < 0.38) g.set_blocked(c, true);
+  g.set_blocked(g.index(1, 1), false);
+  g.set_blocked(g.index(46, 46), false);
+  return g;
+}
+}  // namespace
+
+TEST(Relay, TheColoniesRelayTheirBestPathOnAMazeOfSingleCells) {
+  const Grid g = maze();  // legs of 16 moves
   const Cell start = g.index(1, 1), goal = g.index(46, 46);
-  g.set_blocked(start, false);
-  g.set_blocked(goal, false);
   const Problem problem(g, start, goal, DiagonalRule::only_when_no_obstacle);
   const double optimum = shortest_path(g, problem.moves(), start, goal).length;
   ASSERT_TRUE(std::isfinite(optimum));
@@ -163,4 +170,23 @@ TEST(Relay, APassThatGainsEnoughIsFollowedByOneWithItsLegsShifted) {
   }));
   EXPECT_LT(path_length(wide, long_path) - path_length(wide, p), ops::Relay::min_gain * path_length(wide, long_path));
   EXPECT_EQ(asked, 99) << "legs from cells 0, 4, ..., 392: one pass";
+}
+
+TEST(Relay, TheLegsColoniesKeepToTheRunsTimeLimit) {
+  // Legs that would run ten million iterations each (relay_stall = 0): only the run's time limit,
+  // which each leg's colony is given what is left of, can stop them.
+  const Grid g = maze();
+  const Cell start = g.index(1, 1), goal = g.index(46, 46);
+  const Problem problem(g, start, goal, DiagonalRule::only_when_no_obstacle);
+  Params p;
+  p.relay = 16;
+  p.relay_stall = 0;
+  p.iterations = 10000000;
+  p.time_limit = 0.05;
+  for (Algorithm a : {Algorithm::aca, Algorithm::aca_ga}) {
+    const RunResult r = plan(problem, a, p, 1);
+    EXPECT_EQ(r.status, Status::solved) << to_string(a);
+    EXPECT_EQ(r.stopped_by, StopReason::time_limit) << to_string(a);
+    EXPECT_LT(r.seconds, 30.0) << to_string(a);  // a bound, not a timing: the legs did stop
+  }
 }

@@ -30,12 +30,13 @@ def problems(draw):
 
 @settings(max_examples=60, deadline=5000, suppress_health_check=[HealthCheck.too_slow])
 @given(problem=problems(), algorithm=st.sampled_from(acoga.ALGORITHMS), seed=st.integers(0, 2**64 - 1),
-       dead_end=st.sampled_from(["drop", "backtrack"]), pheromone=st.sampled_from(["acs", "as", "mmas"]))
-def test_every_returned_path_is_valid_and_no_shorter_than_astar(problem, algorithm, seed, dead_end, pheromone):
+       dead_end=st.sampled_from(["drop", "backtrack"]), pheromone=st.sampled_from(["acs", "as", "mmas"]),
+       relay=st.sampled_from([0, 2, 4]))
+def test_every_returned_path_is_valid_and_no_shorter_than_astar(problem, algorithm, seed, dead_end, pheromone, relay):
     grid, start, goal, rule = problem
     optimum, _ = shortest_path(grid, start, goal, rule)
     r = plan(grid, start, goal, algorithm, seed=seed, diagonal=rule, ants=8, iterations=8, population=8,
-             generations=3, dead_end=dead_end, pheromone=pheromone)
+             generations=3, dead_end=dead_end, pheromone=pheromone, relay=relay, relay_ants=3)
     if math.isinf(optimum):
         assert r.status == "unreachable" and r.path == [] and math.isinf(r.length)
         return

@@ -52,14 +52,15 @@ def lengths(results):
     return [r.length if r.path else np.inf for r in results]
 
 
-def comparisons():
-    """(label, p) for every planner, case, preset and symmetry."""
+def comparisons(problems, presets=("default", "thesis"), algorithms=acoga.ALGORITHMS, extra=None):
+    """(label, p) for every planner, case, preset and symmetry; `extra` parameters on top of each rung's."""
     out = []
-    for name, grid, start, goal, rule in cases():
-        for preset in ("default", "thesis"):
-            for algorithm in acoga.ALGORITHMS:
+    for name, grid, start, goal, rule in problems:
+        for preset in presets:
+            for algorithm in algorithms:
                 def runs(g, s, t, params):
-                    return acoga.plan_many(g, s, t, algorithm, N, workers=2, diagonal=rule, preset=preset, **params)
+                    return acoga.plan_many(g, s, t, algorithm, N, workers=2, diagonal=rule, preset=preset,
+                                           **params, **(extra or {}))
 
                 for rung in RUNGS:
                     params = rung_params(rung)
@@ -82,11 +83,25 @@ def comparisons():
     return out
 
 
+def rejected(results):
+    return [f"{label} (p = {p:.2g})" for (label, p), r in zip(results, holm([p for _, p in results], ALPHA)) if r]
+
+
 def test_no_planner_depends_on_the_maps_orientation():
-    results = comparisons()
+    results = comparisons(cases())
     assert len(results) == 7 * 2 * 4 * 7
-    rejected = [f"{label} (p = {p:.2g})" for (label, p), r in zip(results, holm([p for _, p in results], ALPHA)) if r]
-    assert not rejected, "orientation changes the results:\n" + "\n".join(rejected)
+    assert not rejected(results), "orientation changes the results:\n" + "\n".join(rejected(results))
+
+
+def test_relay_does_not_depend_on_the_maps_orientation():
+    """Relay cuts a path into legs by their places along it and plans each again; by default only
+    paths of more than 256 moves are relayed, none on the maps above. With legs of 6 moves every
+    colony's best path on the 20 x 20 map is: 3 colonies x 7 symmetries = 21 tests, the same
+    rungs and tests as above, Holm-corrected to 1 %."""
+    aco20 = [c for c in cases() if c[0] == "aco20_classic"]
+    results = comparisons(aco20, presets=("default",), algorithms=("aca", "aca-ga", "ga-aca"), extra={"relay": 6})
+    assert len(results) == 3 * 7
+    assert not rejected(results), "orientation changes relayed results:\n" + "\n".join(rejected(results))
 
 
 def test_the_symmetries_carry_start_and_goal_along():
