@@ -126,6 +126,39 @@ TEST(Mutation, MutantsAreValidPathsOrNothing) {
   EXPECT_GT(changed, 50);
 }
 
+TEST(Mutation, ReconnectingAtTheCellReplacedIsReconnectingTheWholePath) {
+  // reconnect_replaced against its definition, on loop-free random walks and every replacement
+  // next to each of their interior cells: the same path or the same failure, and the generator
+  // left in the same state.
+  const Grid g = test::drawn({"..........", "..##......", "..#....##.", ".......#..", "....##....",
+                              "...###....", "..........", ".#.....##.", ".#......#.", ".........."});
+  int fallbacks = 0, total = 0;
+  for (DiagonalRule rule : all_diagonal_rules) {
+    const Problem problem(g, 0, 99, rule);
+    Rng walks(9);
+    const ops::Insertion insert;
+    for (Path p : ops::initial_population(problem, 30, walks)) {
+      ASSERT_EQ(erase_loops(p), p);
+      for (std::size_t i = 1; i + 1 < p.size(); ++i)
+        for (int d = 0; d < 8; ++d) {
+          const int x = g.x_of(p[i]) + direction_dx[static_cast<std::size_t>(d)];
+          const int y = g.y_of(p[i]) + direction_dy[static_cast<std::size_t>(d)];
+          if (g.blocked_at(x, y)) continue;
+          const Cell c = g.index(x, y);
+          Rng a(1000 + i), b(1000 + i);
+          const auto local = ops::reconnect_replaced(problem, p, i, c, insert, a);
+          const auto whole = ops::reconnect(problem, ops::replace_cell(p, i, c), insert, b);
+          ASSERT_EQ(local, whole) << to_string(rule) << " cell " << i << " -> " << c;
+          ASSERT_EQ(a(), b()) << "the same draws";
+          fallbacks += std::find(p.begin(), p.end(), c) != p.end();
+          ++total;
+        }
+    }
+  }
+  EXPECT_GT(fallbacks, 100) << "replacements already on the path, the route through deletion";
+  EXPECT_GT(total - fallbacks, 1000) << "replacements off the path, the route that copies once";
+}
+
 TEST(Deletion, RemovesObstacleCellsAndLoops) {
   const Grid g = test::drawn({"...", ".#.", "..."});
   // 5 is the obstacle; 2 comes back after 3.

@@ -1,6 +1,7 @@
 // Mutation (thesis 4.1.2): one interior cell of a path is replaced by another free cell next to
 // it, and the path is reconnected through it with the insertion operator. A mutation that cannot
-// be reconnected leaves the path as it was.
+// be reconnected leaves the path as it was. The path must be valid with no cell twice, as every
+// GA individual is (every operator that makes one erases loops).
 #pragma once
 
 #include <optional>
@@ -35,7 +36,7 @@ struct Mutation {
     }
     if (n == 0) return std::nullopt;
     const Cell replacement = options[rng.below(static_cast<std::uint64_t>(n))];
-    return reconnect(problem, replace_cell(path, i, replacement), insert, rng);
+    return reconnect_replaced(problem, path, i, replacement, insert, rng);
   }
 };
 
