@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <queue>
 #include <utility>
@@ -88,64 +89,85 @@ class Polish {
   bool shortest_in_box(const Problem& problem, const Box& box, Cell a, Cell b, std::int64_t bound, Rng& rng) const {
     const Grid& grid = problem.grid();
     const MoveTable& moves = problem.moves();
+    // The search runs on the box's own indices (row by row, as the map's: the queue's order is
+    // the same), each neighbour's found from its direction with no division.
     const int w = box.x1 - box.x0 + 1, h = box.y1 - box.y0 + 1;
-    const auto local = [&](Cell c) { return (grid.x_of(c) - box.x0) + (grid.y_of(c) - box.y0) * w; };
-    const auto inside = [&](Cell c) {
-      const int x = grid.x_of(c), y = grid.y_of(c);
-      return x >= box.x0 && x <= box.x1 && y >= box.y0 && y <= box.y1;
+    const Cell origin = grid.index(box.x0, box.y0);
+    const int stride = grid.width();
+    const auto cell_at = [&](int lx, int ly) { return origin + static_cast<Cell>(ly * stride + lx); };
+    const int la = (grid.x_of(a) - box.x0) + (grid.y_of(a) - box.y0) * w;
+    const int lb = (grid.x_of(b) - box.x0) + (grid.y_of(b) - box.y0) * w;
+    // The neighbour of the cell at (lx, ly) in direction d as a local index, or -1 outside the box.
+    const auto step = [&](int lx, int ly, int d) {
+      const int x = lx + direction_dx[static_cast<std::size_t>(d)], y = ly + direction_dy[static_cast<std::size_t>(d)];
+      return x >= 0 && x < w && y >= 0 && y < h ? x + y * w : -1;
     };
+    // Octile distance to b in these costs: a lower bound of every way there, under every rule.
+    const int bx = lb % w, by = lb / w;
+    const auto to_b = [&](int x, int y) {
+      const std::int64_t dx = std::abs(x - bx), dy = std::abs(y - by);
+      return std::min(dx, dy) * diagonal + (std::max(dx, dy) - std::min(dx, dy)) * orthogonal;
+    };
+    // A stretch as short as that cannot be bettered; and a cell from which b cannot be reached
+    // under the bound lies on no way shorter than it, so it is not searched from. Neither changes
+    // what is found (the cells left are searched in the same order) nor draws anything.
+    if (to_b(la % w, la / w) >= bound) return false;
     dist_.assign(static_cast<std::size_t>(w * h), unreached);
     count_.assign(static_cast<std::size_t>(w * h), 0);
-    using Entry = std::pair<std::int64_t, Cell>;
+    using Entry = std::pair<std::int64_t, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    dist_[static_cast<std::size_t>(local(a))] = 0;
-    count_[static_cast<std::size_t>(local(a))] = 1;
-    open.push({0, a});
+    dist_[static_cast<std::size_t>(la)] = 0;
+    count_[static_cast<std::size_t>(la)] = 1;
+    open.push({0, la});
     while (!open.empty()) {
-      const auto [g, u] = open.top();
+      const auto [g, lu] = open.top();
       open.pop();
-      const auto lu = static_cast<std::size_t>(local(u));
-      if (g > dist_[lu]) continue;
-      if (u == b || g >= bound) break;
-      for (unsigned m = moves.mask(u); m; m &= m - 1) {
+      const auto iu = static_cast<std::size_t>(lu);
+      if (g > dist_[iu]) continue;
+      if (lu == lb || g >= bound) break;
+      const int ux = lu % w, uy = lu / w;
+      for (unsigned m = moves.mask(cell_at(ux, uy)); m; m &= m - 1) {
         const int d = lowest_direction(m);
-        const Cell v = moves.neighbor(u, d);
-        if (!inside(v)) continue;
-        const auto lv = static_cast<std::size_t>(local(v));
+        const int x = ux + direction_dx[static_cast<std::size_t>(d)], y = uy + direction_dy[static_cast<std::size_t>(d)];
+        if (x < 0 || x >= w || y < 0 || y >= h) continue;
         const std::int64_t nd = g + move_cost(d);
-        if (nd < dist_[lv]) {
-          dist_[lv] = nd;
-          count_[lv] = count_[lu];
-          open.push({nd, v});
-        } else if (nd == dist_[lv]) {
-          count_[lv] = std::min(count_[lv] + count_[lu], count_cap);
+        if (nd + to_b(x, y) >= bound) continue;
+        const int lv = x + y * w;
+        const auto iv = static_cast<std::size_t>(lv);
+        if (nd < dist_[iv]) {
+          dist_[iv] = nd;
+          count_[iv] = count_[iu];
+          open.push({nd, lv});
+        } else if (nd == dist_[iv]) {
+          count_[iv] = std::min(count_[iv] + count_[iu], count_cap);
         }
       }
     }
-    const std::int64_t length = dist_[static_cast<std::size_t>(local(b))];
+    const std::int64_t length = dist_[static_cast<std::size_t>(lb)];
     if (length >= bound) return false;  // unreached too
     // Back from b: each predecessor on a shortest path, in proportion to the shortest paths
     // reaching it, which makes every shortest path from a to b equally likely.
     found_.clear();
-    for (Cell v = b;;) {
-      found_.push_back(v);
-      if (v == a) break;
-      const std::int64_t dv = dist_[static_cast<std::size_t>(local(v))];
-      Cell preds[8];
+    for (int lv = lb;;) {
+      const int vx = lv % w, vy = lv / w;
+      found_.push_back(cell_at(vx, vy));
+      if (lv == la) break;
+      const std::int64_t dv = dist_[static_cast<std::size_t>(lv)];
+      int preds[8];
       std::uint64_t weights[8], total = 0;
       int k = 0;
-      for (unsigned m = moves.mask(v); m; m &= m - 1) {  // legal moves are symmetric: v -> u legal iff u -> v
+      for (unsigned m = moves.mask(cell_at(vx, vy)); m; m &= m - 1) {  // legal moves are symmetric: v -> u legal iff u -> v
         const int d = lowest_direction(m);
-        const Cell u = moves.neighbor(v, d);
-        if (!inside(u)) continue;
-        const auto lu = static_cast<std::size_t>(local(u));
-        if (dist_[lu] == unreached || dist_[lu] + move_cost(d) != dv) continue;
-        preds[k] = u, weights[k] = count_[lu], total += count_[lu], ++k;
+        const int lu = step(vx, vy, d);
+        if (lu < 0) continue;
+        const auto iu = static_cast<std::size_t>(lu);
+        if (dist_[iu] == unreached || dist_[iu] + move_cost(d) != dv) continue;
+        preds[k] = lu, weights[k] = count_[iu], total += count_[iu], ++k;
       }
       std::uint64_t r = rng.below(total);
       int pick = 0;
       while (r >= weights[pick]) r -= weights[pick++];
-      v = preds[pick];
+      lv = preds[pick];
     }
     std::reverse(found_.begin(), found_.end());
     return true;
