@@ -14,6 +14,7 @@ adds to it), results in bench/results/large_maps/. `report` prints the tables of
     python3 bench/large_maps.py ros-queries
     python3 bench/large_maps.py ros
     python3 bench/large_maps.py report
+    python3 bench/large_maps.py buckets     # per planner: buckets meeting the targets
     python3 bench/large_maps.py figure      # bench/results/large_maps/gap_vs_cstar.png
     python3 bench/large_maps.py ablation    # the defaults before issue 13, then each change added [--last N]
     python3 bench/large_maps.py probe       # settings tried on random512-40-5's long buckets
@@ -45,6 +46,8 @@ ROS_MAPS = {"turtlebot3": "maps/benchmarks/ros/turtlebot3_navigation2/map.yaml",
             "willow-full": "maps/benchmarks/ros/navigation_stage_willow/willow-full.pgm",
             "lse_arena": "maps/benchmarks/ros/roomba_stage/lse_arena.yaml"}
 ROS_QUERIES = REPO / "bench" / "large_maps_ros.json"
+# The protocol's records at 84a245f, before relay (issue 13), for the figure's second row.
+BEFORE_RELAY = REPO / "bench" / "results" / "large_maps-84a245f"
 ROS_MOVINGAI = REPO / "build" / "large_maps"  # the ROS maps as Moving AI text, for acoga-bench
 RULE = "only_when_no_obstacle"
 PARAMS: tuple = ()  # --param NAME=VALUE over the default preset (main sets it, and RESULTS with it)
@@ -188,14 +191,35 @@ def task_ros(_args) -> None:
         print(f"    {name}: {len(records)} runs")
 
 
-def runs_by_map() -> Dict[str, List[dict]]:
-    return {p.name[:-len(".jsonl.gz")]: read(p) for p in sorted(RESULTS.glob("*.jsonl.gz"))}
+def runs_by_map(results: Path = None) -> Dict[str, List[dict]]:
+    return {p.name[:-len(".jsonl.gz")]: read(p) for p in sorted((results or RESULTS).glob("*.jsonl.gz"))}
 
 
 def ratios(recs: List[dict], planner: str) -> List[float]:
     astar = {(r["case"], r["seed"]): r["cpu_seconds"] for r in recs if r["algorithm"] == "astar"}
     return [r["cpu_seconds"] / astar[(r["case"], r["seed"])] for r in recs
             if r["algorithm"] == planner and astar.get((r["case"], r["seed"]), 0) > 0]
+
+
+def task_buckets(_args) -> None:
+    """Per planner, over the maps of 256 x 256 cells and more: buckets (a ROS map's queries one
+    bucket), those whose median gap is at most 1 %, and those with at least 90 % of runs within 3 %."""
+    print("| planner | buckets | median gap at most 1 % | at least 90 % within 3 % |")
+    print("|---|---|---|---|")
+    for planner in PLANNERS:
+        n = median_ok = share_ok = 0
+        for name, recs in runs_by_map().items():
+            if cells_of(recs) < 256 * 256:
+                continue
+            buckets: Dict[int, List[float]] = {}
+            for r in recs:
+                if r["algorithm"] == planner and reachable(r):
+                    buckets.setdefault(r.get("bucket", 0) if not name.startswith("ros-") else 0, []).append(gap_pct(r))
+            for gaps in buckets.values():
+                n += 1
+                median_ok += statistics.median(gaps) <= 1
+                share_ok += sum(g <= 3 for g in gaps) >= 0.9 * len(gaps)
+        print(f"| {planner} | {n} | {median_ok} | {share_ok} |")
 
 
 def task_report(_args) -> None:
@@ -266,25 +290,34 @@ def size_of(recs: List[dict]) -> str:
 
 
 def task_figure(_args) -> None:
+    """Gap against c*, a panel a planner; below, the same protocol's runs before relay (BEFORE_RELAY),
+    when they are there."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    data = runs_by_map()
-    fig, axes = plt.subplots(1, len(PLANNERS), figsize=(4.2 * len(PLANNERS), 4.2), sharey=True)
-    for ax, planner in zip(axes, PLANNERS):
-        for i, (name, recs) in enumerate(data.items()):
-            pts = [(r["optimal_length"], gap_pct(r)) for r in recs
-                   if r["algorithm"] == planner and reachable(r) and r["optimal_length"] > 0 and r["gap"] is not None]
-            if pts:
-                ax.scatter(*zip(*pts), s=7, alpha=0.6, label=name, color=plt.cm.tab20(i % 20), marker="os^D"[i // 20 % 4])
-        ax.set_xscale("log")
-        ax.set_yscale("symlog", linthresh=1)
-        ax.axhline(1, color="grey", lw=0.6, ls="--")
-        ax.axhline(3, color="grey", lw=0.6, ls=":")
-        ax.set_title(planner)
-        ax.set_xlabel("c* (cells)")
-    axes[0].set_ylabel("gap to c* (%)")
-    axes[-1].legend(fontsize=6, markerscale=2, loc="upper left", bbox_to_anchor=(1.02, 1))
+    rows = [("", runs_by_map())]
+    if BEFORE_RELAY.is_dir() and not PARAMS:
+        rows.append((", before relay (84a245f)", runs_by_map(BEFORE_RELAY)))
+    names = sorted({name for _, data in rows for name in data})
+    fig, axes = plt.subplots(len(rows), len(PLANNERS), figsize=(4.2 * len(PLANNERS), 4.2 * len(rows)), sharey=True,
+                             squeeze=False)
+    for (suffix, data), row in zip(rows, axes):
+        for ax, planner in zip(row, PLANNERS):
+            for name, recs in data.items():
+                i = names.index(name)
+                pts = [(r["optimal_length"], gap_pct(r)) for r in recs
+                       if r["algorithm"] == planner and reachable(r) and r["optimal_length"] > 0 and r["gap"] is not None]
+                if pts:
+                    ax.scatter(*zip(*pts), s=7, alpha=0.6, label=name, color=plt.cm.tab20(i % 20),
+                               marker="os^D"[i // 20 % 4])
+            ax.set_xscale("log")
+            ax.set_yscale("symlog", linthresh=1)
+            ax.axhline(1, color="grey", lw=0.6, ls="--")
+            ax.axhline(3, color="grey", lw=0.6, ls=":")
+            ax.set_title(planner + suffix)
+            ax.set_xlabel("c* (cells)")
+        row[0].set_ylabel("gap to c* (%)")
+    axes[0][-1].legend(fontsize=6, markerscale=2, loc="upper left", bbox_to_anchor=(1.02, 1))
     fig.tight_layout()
     out = RESULTS / "gap_vs_cstar.png"
     fig.savefig(out, dpi=110)
@@ -295,7 +328,7 @@ def main() -> int:
     global PARAMS, RESULTS, PLANNERS
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "summary", "figure", "ablation", "probe",
-                                       "probe-relay"))
+                                       "probe-relay", "buckets"))
     ap.add_argument("--maps", default="", help="movingai: only these maps (comma-separated names)")
     ap.add_argument("--last", type=int, default=0, metavar="N", help="ablation: only its last N settings")
     ap.add_argument("--planners", default=",".join(PLANNERS), help="only these planners (comma-separated)")
@@ -308,7 +341,7 @@ def main() -> int:
         RESULTS = RESULTS.with_name("-".join((RESULTS.name, *PARAMS)))
     tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": task_report,
              "figure": task_figure, "ablation": task_ablation, "summary": task_summary, "probe": task_probe,
-             "probe-relay": lambda args: task_probe(args, PROBE_RELAY)}
+             "probe-relay": lambda args: task_probe(args, PROBE_RELAY), "buckets": task_buckets}
     tasks[args.task](args)
     return 0
 
