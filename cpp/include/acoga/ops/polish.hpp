@@ -97,10 +97,10 @@ class Polish {
     const auto cell_at = [&](int lx, int ly) { return origin + static_cast<Cell>(ly * stride + lx); };
     const int la = (grid.x_of(a) - box.x0) + (grid.y_of(a) - box.y0) * w;
     const int lb = (grid.x_of(b) - box.x0) + (grid.y_of(b) - box.y0) * w;
-    // The neighbour of the cell at (lx, ly) in direction d as a local index, or -1 outside the box.
-    const auto step = [&](int lx, int ly, int d) {
-      const int x = lx + direction_dx[static_cast<std::size_t>(d)], y = ly + direction_dy[static_cast<std::size_t>(d)];
-      return x >= 0 && x < w && y >= 0 && y < h ? x + y * w : -1;
+    // The cell beside (lx, ly) in direction d, at (x, y) in the box's coordinates: whether it is in the box.
+    const auto beside = [&](int lx, int ly, int d, int& x, int& y) {
+      x = lx + direction_dx[static_cast<std::size_t>(d)], y = ly + direction_dy[static_cast<std::size_t>(d)];
+      return x >= 0 && x < w && y >= 0 && y < h;
     };
     // Octile distance to b in these costs: a lower bound of every way there, under every rule.
     const int bx = lb % w, by = lb / w;
@@ -128,8 +128,8 @@ class Polish {
       const int ux = lu % w, uy = lu / w;
       for (unsigned m = moves.mask(cell_at(ux, uy)); m; m &= m - 1) {
         const int d = lowest_direction(m);
-        const int x = ux + direction_dx[static_cast<std::size_t>(d)], y = uy + direction_dy[static_cast<std::size_t>(d)];
-        if (x < 0 || x >= w || y < 0 || y >= h) continue;
+        int x, y;
+        if (!beside(ux, uy, d, x, y)) continue;
         const std::int64_t nd = g + move_cost(d);
         if (nd + to_b(x, y) >= bound) continue;
         const int lv = x + y * w;
@@ -158,8 +158,9 @@ class Polish {
       int k = 0;
       for (unsigned m = moves.mask(cell_at(vx, vy)); m; m &= m - 1) {  // legal moves are symmetric: v -> u legal iff u -> v
         const int d = lowest_direction(m);
-        const int lu = step(vx, vy, d);
-        if (lu < 0) continue;
+        int x, y;
+        if (!beside(vx, vy, d, x, y)) continue;
+        const int lu = x + y * w;
         const auto iu = static_cast<std::size_t>(lu);
         if (dist_[iu] == unreached || dist_[iu] + move_cost(d) != dv) continue;
         preds[k] = lu, weights[k] = count_[iu], total += count_[iu], ++k;

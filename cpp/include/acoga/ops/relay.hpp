@@ -36,11 +36,13 @@ struct Relay {
     if (span < 2) return false;
     const std::size_t stride = static_cast<std::size_t>(span / 2), shift = std::max<std::size_t>(1, stride / 2);
     bool changed = false;
+    double length = path_length(problem.grid(), path);
     for (int k = 0; k < passes; ++k) {
-      const double before = path_length(problem.grid(), path);
       if (!pass(problem, path, static_cast<std::size_t>(k) * shift % stride, plan_leg)) break;
       changed = true;
-      if (path_length(problem.grid(), path) > (1 - min_gain) * before) break;
+      const double now = path_length(problem.grid(), path);
+      if (now > (1 - min_gain) * length) break;
+      length = now;
     }
     return changed;
   }
