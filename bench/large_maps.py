@@ -191,7 +191,7 @@ def task_ros(_args) -> None:
         print(f"    {name}: {len(records)} runs")
 
 
-def runs_by_map(results: Path = None) -> Dict[str, List[dict]]:
+def runs_by_map(results: Optional[Path] = None) -> Dict[str, List[dict]]:
     return {p.name[:-len(".jsonl.gz")]: read(p) for p in sorted((results or RESULTS).glob("*.jsonl.gz"))}
 
 

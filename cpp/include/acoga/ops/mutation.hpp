@@ -19,6 +19,46 @@ inline Path replace_cell(Path path, std::size_t position, Cell cell) {
   return path;
 }
 
+// reconnect(problem, path with its cell at `i` replaced by `cell`, ...), the same path and the
+// same draws, for a valid `path` with no cell twice (every GA individual) and 0 < i < size - 1.
+// A mutation changes one cell, so only the two moves beside it can need insertion, and only
+// the cells inserted can repeat another: when none does, nothing is erased, and the whole path
+// is copied once instead of going through deletion, insertion and loop erasure.
+inline std::optional<Path> reconnect_replaced(const Problem& problem, const Path& path, std::size_t i, Cell cell,
+                                              const Insertion& insert, Rng& rng) {
+  const std::size_t n = path.size();
+  for (std::size_t k = 0; k < n; ++k)
+    if (k != i && path[k] == cell) {  // deletion would cut a loop first
+      return reconnect(problem, replace_cell(path, i, cell), insert, rng);
+    }
+  const MoveTable& moves = problem.moves();
+  Path out;
+  out.reserve(n + 16);
+  out.assign(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(i));
+  const std::size_t first_new = out.size();
+  const auto join = [&](Cell to) {
+    if (moves.direction_between(out.back(), to) >= 0) return true;
+    auto bridge = insert(problem, out.back(), to, rng);
+    if (!bridge) return false;
+    out.insert(out.end(), bridge->begin(), bridge->end());
+    return true;
+  };
+  if (!join(cell)) return std::nullopt;
+  out.push_back(cell);
+  if (!join(path[i + 1])) return std::nullopt;
+  const std::size_t end_new = out.size();
+  out.insert(out.end(), path.begin() + static_cast<std::ptrdiff_t>(i) + 1, path.end());
+  // A cell inserted may be one of the path's or another inserted one (an insertion's walk may
+  // end on its target): then loops are erased as reconnect would.
+  for (std::size_t a = first_new; a < end_new; ++a) {
+    for (std::size_t b = a + 1; b < end_new; ++b)
+      if (out[a] == out[b]) return erase_loops(out);
+    for (std::size_t k = 0; k < n; ++k)
+      if (k != i && path[k] == out[a]) return erase_loops(out);
+  }
+  return out;
+}
+
 struct Mutation {
   Insertion insert;
 
