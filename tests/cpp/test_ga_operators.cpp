@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -102,6 +103,48 @@ TEST(Crossover, NoSharedInteriorCellMeansNoCrossoverAndChildrenLoseLoops) {
       EXPECT_EQ(k->back(), 4);
     }
   }
+}
+
+TEST(Crossover, ChildrenEqualCrossingThenLoopErasureForParentsWithNoCellTwice) {
+  // The crossover skips loop erasure where the shared cells show there is no loop: against the
+  // definition (cross_at, then erase_loops), the same draw, on parents that share many cells in
+  // every order (cells drawn from a small span, each at most once a path).
+  Rng rng(23);
+  int erased = 0, kept = 0;
+  const ops::SinglePointCrossover cross;
+  for (int round = 0; round < 400; ++round) {
+    const int span = 8 + static_cast<int>(rng.below(200));
+    const auto draw = [&] {
+      std::vector<Cell> interior;
+      for (Cell c = 1; c + 1 < span; ++c)
+        if (rng.chance(0.5)) interior.push_back(c);
+      for (std::size_t i = interior.size(); i > 1; --i) std::swap(interior[i - 1], interior[rng.below(i)]);
+      // Runs of a path in a corridor: sort some stretches, so that parents also share order.
+      if (rng.chance(0.5)) std::sort(interior.begin(), interior.begin() + static_cast<std::ptrdiff_t>(interior.size() / 2));
+      Path p{0};
+      p.insert(p.end(), interior.begin(), interior.end());
+      p.push_back(span - 1);
+      return p;
+    };
+    const Path a = draw(), b = draw();
+    Rng mine = rng, theirs = rng;
+    const auto got = cross(a, b, mine);
+    const auto shared = ops::shared_cells(a, b);
+    if (shared.empty()) {
+      EXPECT_FALSE(got);
+      continue;
+    }
+    auto want = ops::cross_at(a, b, shared[static_cast<std::size_t>(theirs.below(shared.size()))]);
+    erased += erase_loops(want.first) != want.first;
+    kept += erase_loops(want.first) == want.first;
+    want = {erase_loops(want.first), erase_loops(want.second)};
+    ASSERT_TRUE(got);
+    EXPECT_EQ(got->first, want.first) << "round " << round;
+    EXPECT_EQ(got->second, want.second) << "round " << round;
+    rng = mine;
+  }
+  EXPECT_GT(erased, 50);  // both cases are exercised
+  EXPECT_GT(kept, 50);
 }
 
 TEST(Mutation, ThesisExampleReplacesOneCell) {

@@ -48,14 +48,24 @@ inline std::pair<Path, Path> cross_at(const Path& a, const Path& b, const Shared
 }
 
 // Crossover at a shared interior cell drawn uniformly, loops erased; nothing when the parents
-// share no interior cell.
+// share no interior cell. The parents have no cell twice: GA individuals and ants' paths never
+// do (every operator that makes one erases loops; an ant's tabu set keeps it off its own way).
 struct SinglePointCrossover {
   std::optional<std::pair<Path, Path>> operator()(const Path& a, const Path& b, Rng& rng) const {
     const auto shared = shared_cells(a, b);
     if (shared.empty()) return std::nullopt;
-    auto children = cross_at(a, b, shared[static_cast<std::size_t>(rng.below(shared.size()))]);
-    children.first = erase_loops(children.first);
-    children.second = erase_loops(children.second);
+    const SharedCell& at = shared[static_cast<std::size_t>(rng.below(shared.size()))];
+    auto children = cross_at(a, b, at);
+    // Parents with no cell twice (every GA individual) give a child a loop only through a cell
+    // they share in the opposite order about the crossing; paths along one corridor rarely do,
+    // and then loop erasure, a table of the whole child, is skipped.
+    bool first_loops = false, second_loops = false;
+    for (const SharedCell& s : shared) {
+      first_loops |= s.in_a < at.in_a && s.in_b > at.in_b;
+      second_loops |= s.in_b < at.in_b && s.in_a > at.in_a;
+    }
+    if (first_loops) children.first = erase_loops(children.first);
+    if (second_loops) children.second = erase_loops(children.second);
     return children;
   }
 };
