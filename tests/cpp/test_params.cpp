@@ -82,7 +82,7 @@ TEST(Params, ValidateChecksRangesNaNAndCrossRules) {
   EXPECT_EQ(error_of([] { Params p; p.tau_min = 2; p.tau_max = 1; validate(p); }),
             "parameter 'tau_min' = 2 is above 'tau_max' = 1");
   EXPECT_EQ(error_of([] { Params p; p.elitism = 40; validate(p); }),
-            "parameter 'elitism' = 40 must be smaller than 'population' = 40");
+            "parameter 'elitism' = 40 must be smaller than 'population' = 20");
 }
 
 TEST(Params, ParseParamGivesTheTypedValueOfText) {

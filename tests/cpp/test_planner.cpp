@@ -162,26 +162,34 @@ TEST(Planner, AStallLimitEndsEachPhaseAfterThatManyIterationsWithoutABetterPath)
   const Problem problem(g, 0, 99, DiagonalRule::always);
   Params p = quick();
   p.iterations = 400;
-  p.generations = 300;
   p.stall = 7;
-  for (Algorithm a : all_algorithms) {
-    const RunResult r = plan(problem, a, p, 3);
-    EXPECT_EQ(r.stopped_by, StopReason::stall) << to_string(a);
-    const int rows = static_cast<int>(r.history.size());
-    // The last phase ended 7 iterations after its last improvement (or its start).
-    std::vector<int> improved;
-    for (int i = 0; i < rows; ++i)
-      if (i == 0 || r.history.best[static_cast<std::size_t>(i)] < r.history.best[static_cast<std::size_t>(i - 1)] - 1e-9)
-        improved.push_back(i);
-    const int phase_start = a == Algorithm::ga_aca ? r.ga_generations : 0;
-    int last = phase_start - 1;
-    for (int i : improved) last = std::max(last, i);
-    EXPECT_EQ(rows - 1 - last, 7) << to_string(a);
-    if (a == Algorithm::ga_aca) EXPECT_LT(r.ga_generations, 300);
-    EXPECT_LT(rows, 400 + 300);
-    // Bounded by iterations and a stall alone, the run is still a function of its seed.
-    EXPECT_EQ(plan(problem, a, p, 3).history, r.history);
-  }
+  // GA-ACA with a GA phase that stalls (300 generations asked) and one shorter than the limit.
+  for (const int generations : {300, 3})
+    for (Algorithm a : all_algorithms) {
+      if (generations == 3 && a != Algorithm::ga_aca) continue;
+      p.generations = generations;
+      const RunResult r = plan(problem, a, p, 3);
+      EXPECT_EQ(r.stopped_by, StopReason::stall) << to_string(a);
+      const int rows = static_cast<int>(r.history.size());
+      int last = 0;  // the run's last row with a shorter path
+      for (int i = 1; i < rows; ++i)
+        if (r.history.best[static_cast<std::size_t>(i)] < r.history.best[static_cast<std::size_t>(i - 1)] - 1e-9) last = i;
+      // The run ended 7 iterations after its last improvement. GA-ACA's colony phase counts on
+      // from its GA phase's rows, and runs one iteration at least.
+      const int colony_start = a == Algorithm::ga_aca ? r.ga_generations : 0;
+      EXPECT_EQ(rows, std::max(last + 1 + 7, colony_start + 1)) << to_string(a) << " " << generations;
+      if (a == Algorithm::ga_aca && generations == 3) EXPECT_EQ(r.ga_generations, 3);
+      if (a == Algorithm::ga_aca && generations == 300) {
+        EXPECT_LT(r.ga_generations, 300);  // the GA phase stopped on its own stall
+        int ga_last = 0;
+        for (int i = 1; i < r.ga_generations; ++i)
+          if (r.history.best[static_cast<std::size_t>(i)] < r.history.best[static_cast<std::size_t>(i - 1)] - 1e-9) ga_last = i;
+        EXPECT_EQ(r.ga_generations, ga_last + 1 + 7);
+      }
+      EXPECT_LT(rows, 400 + 300);
+      // Bounded by iterations and a stall alone, the run is still a function of its seed.
+      EXPECT_EQ(plan(problem, a, p, 3).history, r.history);
+    }
 }
 
 TEST(Planner, ATimeLimitStopsARunBetweenIterations) {

@@ -44,8 +44,8 @@ struct Params {
   double tau_max = 0.0;  // 0: automatic, Q / (rho * lower bound of the path length)
   double crossover_rate = 0.8;
   double mutation_rate = 0.5;
-  int population = 40;
-  int generations = 20;
+  int population = 20;
+  int generations = 5;
   int elitism = 1;
   int max_steps = 0;  // 0: no limit
   double walk_limit = 6;  // times the best path's moves; 0: no limit
@@ -199,7 +199,8 @@ inline const std::vector<ParamSpec>& param_specs() {
                                 "stop after this many seconds of wall time, at the end of an iteration; 0 = no "
                                 "limit (a run so bounded depends on the machine, not on its seed alone)"),
       integer<&Params::stall>("stall", 0, 1e7,
-                              "stop after this many iterations of a phase without a shorter path; 0 = never"),
+                              "stop after this many iterations of a phase without a shorter path (GA-ACA's colony "
+                              "phase counts on from its GA phase, and runs one iteration at least); 0 = never"),
   };
   return specs;
 }
@@ -350,6 +351,8 @@ inline Params preset(std::string_view name) {
     p.taut_window = 0;
     p.relay = 0;
     p.stall = 0;
+    p.population = 40;
+    p.generations = 20;
     return p;
   }
   throw InvalidArgument("unknown preset '" + std::string(name) + "' (known: default, thesis)");

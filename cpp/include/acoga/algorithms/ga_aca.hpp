@@ -39,6 +39,9 @@ struct GaAca {
     ops::CompactPheromoneField tau(problem.grid().size(), levels);
     lay_pheromone(tau, problem, std::move(population), p.Q, p.ga_seeding);
     result.ga_generations = static_cast<int>(result.history.size());  // fewer than asked when stopped early
+    // One search in two phases: the GA's generations without a shorter path count towards the
+    // colony's stall limit, so a colony seeded with a path that it cannot better stops as soon.
+    rec.carry_stall();
     colony.iterate(problem, p, rng, tau, rec);
     result.ants = p.ants;
     if (final_pheromone) *final_pheromone = tau.values();

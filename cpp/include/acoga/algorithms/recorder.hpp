@@ -24,16 +24,26 @@ class Recorder {
                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                       std::chrono::duration<double>(timed_ ? p.time_limit : 0))) {}
 
-  // A phase (the GA's, the colony's) begins: its stall counts from here.
+  // A phase (the GA's, the colony's) begins: its stall counts from here, or, after
+  // carry_stall(), on from the run's last improvement, leaving the phase one iteration at least.
   void begin_phase() noexcept {
     phase_start_ = r_.history.size();
+    stall_from_ = phase_start_;
+    if (carry_ && stall_ > 0) {
+      const std::size_t one_left = phase_start_ + 1 > std::size_t(stall_) ? phase_start_ + 1 - std::size_t(stall_) : 0;
+      stall_from_ = std::max(last_improvement_, one_left);
+    }
+    carry_ = false;
     r_.stopped_by = StopReason::iterations;
   }
+  // The next phase continues the search of this one (GA-ACA's colony after its GA): the rows
+  // of this one without a shorter path count towards the next one's stall.
+  void carry_stall() noexcept { carry_ = true; }
 
   // Whether the phase should stop before its next iteration, and if so why (kept in the result).
   // Checked between iterations only, so a run bounded by iterations alone never reads the clock.
   bool budget_spent() {
-    if (stall_ > 0 && r_.history.size() - std::max(last_improvement_, phase_start_) >= std::size_t(stall_)) {
+    if (stall_ > 0 && r_.history.size() - std::max(last_improvement_, stall_from_) >= std::size_t(stall_)) {
       r_.stopped_by = StopReason::stall;
       return true;
     }
@@ -141,7 +151,8 @@ class Recorder {
   int stall_;
   bool timed_;
   std::chrono::steady_clock::time_point deadline_;
-  std::size_t phase_start_ = 0, last_improvement_ = 0;  // history rows
+  std::size_t phase_start_ = 0, stall_from_ = 0, last_improvement_ = 0;  // history rows
+  bool carry_ = false;
 };
 
 }  // namespace acoga::algorithms
