@@ -45,7 +45,7 @@ struct Params {
   double crossover_rate = 0.8;
   double mutation_rate = 0.5;
   int population = 20;
-  int generations = 5;
+  int generations = 8;
   int elitism = 1;
   int max_steps = 0;  // 0: no limit
   double walk_limit = 6;  // times the best path's moves; 0: no limit
