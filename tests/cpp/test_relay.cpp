@@ -115,13 +115,13 @@ Grid maze() {
 }
 }  // namespace
 
-TEST(Relay, TheColoniesRelayTheirBestPathOnAMazeOfSingleCells) {
+TEST(Relay, ThePlannersRelayTheirBestPathOnAMazeOfSingleCells) {
   const Grid g = maze();  // legs of 16 moves
   const Cell start = g.index(1, 1), goal = g.index(46, 46);
   const Problem problem(g, start, goal, DiagonalRule::only_when_no_obstacle);
   const double optimum = shortest_path(g, problem.moves(), start, goal).length;
   ASSERT_TRUE(std::isfinite(optimum));
-  for (Algorithm algorithm : {Algorithm::aca, Algorithm::aca_ga, Algorithm::ga_aca}) {
+  for (Algorithm algorithm : {Algorithm::aca, Algorithm::aca_ga, Algorithm::ga_aca, Algorithm::ga}) {
     Params p;
     p.relay = 16;
     Params off = p;
@@ -133,8 +133,10 @@ TEST(Relay, TheColoniesRelayTheirBestPathOnAMazeOfSingleCells) {
     EXPECT_EQ(a.path, b.path) << to_string(algorithm) << ": the same seed, the same run";
     EXPECT_EQ(a.history.best, b.history.best) << to_string(algorithm);
     EXPECT_EQ(a.ant_steps, b.ant_steps) << to_string(algorithm);
-    // GA-ACA's colony relays a path only when it beats the GA's best, which here it may not.
+    // GA-ACA's colony relays a path only when it beats the GA's best, which here it may not; its
+    // GA phase, a seeding phase, relays nothing. The GA relays its new best individuals.
     if (algorithm != Algorithm::ga_aca) EXPECT_GT(a.ant_steps, c.ant_steps) << to_string(algorithm) << ": the legs' ant steps are the run's";
+    if (algorithm == Algorithm::ga) EXPECT_LT(a.length, c.length) << "relay shortened the GA's path here";
   }
 }
 

@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "acoga/algorithms/aca.hpp"
 #include "acoga/algorithms/recorder.hpp"
 #include "acoga/ops/colony_population.hpp"
 #include "acoga/ops/crossover.hpp"
@@ -30,9 +31,10 @@ struct GeneticAlgorithm {
   ops::Shortcut shortcut;
 
   // Evolves `population` for `generations` generations, recording each as one history row of
-  // phase `phase`. Returns the final population.
+  // phase `phase`. Returns the final population. With `relay`, a generation's best that is
+  // shorter than any before is relayed (ops/relay.hpp) as the colonies relay theirs.
   std::vector<Path> evolve(const Problem& problem, const Params& p, int generations, Phase phase, Rng& rng,
-                           Recorder& rec) const {
+                           Recorder& rec, bool relay = false) const {
     const Grid& grid = problem.grid();
     long long steps = 0;
     std::vector<Path> pop = p.ga_init == GaInit::colony ? ops::ColonyPopulation{}(problem, p, p.population, rng, steps)
@@ -89,6 +91,12 @@ struct GeneticAlgorithm {
         total -= best - pulled;
         best = pulled;
       }
+      if (relay && p.relay > 0 && best < rec.best_length() && AntColony<>{}.relay_legs(problem, p, pop[best_i], rng, rec)) {
+        tighten(problem, pop[best_i], rng);
+        const double relayed = lengths[best_i] = path_length(grid, pop[best_i]);
+        total -= best - relayed;
+        best = relayed;
+      }
       rec.offer(pop[best_i], best);
       rec.end_iteration(best, total / double(pop.size()), static_cast<int>(pop.size()), phase);
       if (rec.snapshot_due()) rec.snapshot_population(pop, &pop[best_i]);
@@ -100,7 +108,7 @@ struct GeneticAlgorithm {
   // The GA has no pheromone: `final_pheromone` is left as it is (empty).
   void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, ops::PheromoneArray*) const {
     Recorder rec(result, p);
-    evolve(problem, p, p.iterations, Phase::ga, rng, rec);
+    evolve(problem, p, p.iterations, Phase::ga, rng, rec, /*relay=*/true);
     result.ga_generations = static_cast<int>(result.history.size());
     result.ants = p.population;
   }
