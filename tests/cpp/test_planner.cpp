@@ -171,9 +171,14 @@ TEST(Planner, AStallLimitEndsEachPhaseAfterThatManyIterationsWithoutABetterPath)
       const RunResult r = plan(problem, a, p, 3);
       EXPECT_EQ(r.stopped_by, StopReason::stall) << to_string(a);
       const int rows = static_cast<int>(r.history.size());
-      int last = 0;  // the run's last row with a shorter path
-      for (int i = 1; i < rows; ++i)
-        if (r.history.best[static_cast<std::size_t>(i)] < r.history.best[static_cast<std::size_t>(i - 1)] - 1e-9) last = i;
+      // The last row with a shorter path among the first n.
+      const auto last_improvement = [&](int n) {
+        int last = 0;
+        for (int i = 1; i < n; ++i)
+          if (r.history.best[static_cast<std::size_t>(i)] < r.history.best[static_cast<std::size_t>(i - 1)] - 1e-9) last = i;
+        return last;
+      };
+      const int last = last_improvement(rows);
       // The run ended 7 iterations after its last improvement. GA-ACA's colony phase counts on
       // from its GA phase's rows, and runs one iteration at least.
       const int colony_start = a == Algorithm::ga_aca ? r.ga_generations : 0;
@@ -181,10 +186,7 @@ TEST(Planner, AStallLimitEndsEachPhaseAfterThatManyIterationsWithoutABetterPath)
       if (a == Algorithm::ga_aca && generations == 3) EXPECT_EQ(r.ga_generations, 3);
       if (a == Algorithm::ga_aca && generations == 300) {
         EXPECT_LT(r.ga_generations, 300);  // the GA phase stopped on its own stall
-        int ga_last = 0;
-        for (int i = 1; i < r.ga_generations; ++i)
-          if (r.history.best[static_cast<std::size_t>(i)] < r.history.best[static_cast<std::size_t>(i - 1)] - 1e-9) ga_last = i;
-        EXPECT_EQ(r.ga_generations, ga_last + 1 + 7);
+        EXPECT_EQ(r.ga_generations, last_improvement(r.ga_generations) + 1 + 7);
       }
       EXPECT_LT(rows, 400 + 300);
       // Bounded by iterations and a stall alone, the run is still a function of its seed.
