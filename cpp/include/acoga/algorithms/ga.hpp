@@ -86,16 +86,16 @@ struct GeneticAlgorithm {
         total += len;
         if (len < best) best = len, best_i = i;
       }
-      if (p.taut == TautOn::best && tighten(problem, pop[best_i], rng)) {
-        const double pulled = lengths[best_i] = path_length(grid, pop[best_i]);
-        total -= best - pulled;
-        best = pulled;
-      }
+      // The best individual changed in place: its length measured again, the mean's total with it.
+      const auto remeasure_best = [&] {
+        const double now = lengths[best_i] = path_length(grid, pop[best_i]);
+        total -= best - now;
+        best = now;
+      };
+      if (p.taut == TautOn::best && tighten(problem, pop[best_i], rng)) remeasure_best();
       if (relay && p.relay > 0 && best < rec.best_length() && AntColony<>{}.relay_legs(problem, p, pop[best_i], rng, rec)) {
         tighten(problem, pop[best_i], rng);
-        const double relayed = lengths[best_i] = path_length(grid, pop[best_i]);
-        total -= best - relayed;
-        best = relayed;
+        remeasure_best();
       }
       rec.offer(pop[best_i], best);
       rec.end_iteration(best, total / double(pop.size()), static_cast<int>(pop.size()), phase);

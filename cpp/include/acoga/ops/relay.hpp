@@ -38,7 +38,7 @@ struct Relay {
     bool changed = false;
     double length = path_length(problem.grid(), path);
     for (int k = 0; k < passes; ++k) {
-      if (!pass(problem, path, static_cast<std::size_t>(k) * shift % stride, plan_leg)) break;
+      if (!pass(problem, path, static_cast<std::size_t>(k) * shift % stride, stride, plan_leg)) break;
       changed = true;
       const double now = path_length(problem.grid(), path);
       if (now > (1 - min_gain) * length) break;
@@ -48,11 +48,10 @@ struct Relay {
   }
 
  private:
-  // Legs from path[offset] on, every span / 2 moves.
+  // Legs from path[offset] on, every `stride` (span / 2) moves.
   template <class PlanLeg>
-  bool pass(const Problem& problem, Path& path, std::size_t offset, PlanLeg& plan_leg) const {
+  bool pass(const Problem& problem, Path& path, std::size_t offset, std::size_t stride, PlanLeg& plan_leg) const {
     const Grid& grid = problem.grid();
-    const std::size_t stride = static_cast<std::size_t>(span / 2);
     bool changed = false;
     for (std::size_t i = offset; i + 1 < path.size(); i += stride) {
       const std::size_t j = std::min(path.size() - 1, i + static_cast<std::size_t>(span));
