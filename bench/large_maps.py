@@ -201,6 +201,15 @@ def ratios(recs: List[dict], planner: str) -> List[float]:
             if r["algorithm"] == planner and astar.get((r["case"], r["seed"]), 0) > 0]
 
 
+def gaps_by_bucket(recs: List[dict]) -> Dict[int, List[float]]:
+    """The runs' gaps (%) by the bucket of their scenario; a ROS map's queries have none and are
+    one bucket."""
+    out: Dict[int, List[float]] = {}
+    for r in recs:
+        out.setdefault(r["bucket"] if r.get("bucket") is not None else 0, []).append(gap_pct(r))
+    return out
+
+
 def task_buckets(_args) -> None:
     """Per planner, over the maps of 256 x 256 cells and more: buckets (a ROS map's queries one
     bucket), those whose median gap is at most 1 %, and those with at least 90 % of runs within 3 %."""
@@ -211,11 +220,7 @@ def task_buckets(_args) -> None:
         for name, recs in runs_by_map().items():
             if cells_of(recs) < 256 * 256:
                 continue
-            buckets: Dict[int, List[float]] = {}
-            for r in recs:
-                if r["algorithm"] == planner and reachable(r):
-                    buckets.setdefault(r.get("bucket", 0) if not name.startswith("ros-") else 0, []).append(gap_pct(r))
-            for gaps in buckets.values():
+            for gaps in gaps_by_bucket([r for r in recs if r["algorithm"] == planner and reachable(r)]).values():
                 n += 1
                 median_ok += statistics.median(gaps) <= 1
                 share_ok += sum(g <= 3 for g in gaps) >= 0.9 * len(gaps)
@@ -232,10 +237,7 @@ def task_report(_args) -> None:
             if not rs:
                 continue
             gaps = [gap_pct(r) for r in rs]
-            per_bucket: Dict[object, List[float]] = {}
-            for r, g in zip(rs, gaps):
-                per_bucket.setdefault(r["bucket"] if r["bucket"] is not None else r["case"], []).append(g)
-            worst = max(statistics.median(v) for v in per_bucket.values())
+            worst = max(statistics.median(v) for v in gaps_by_bucket(rs).values())
             walks = [r["ant_steps"] / (r["ants"] * r["iterations"]) / r["optimal_length"]
                      for r in rs if r["ant_steps"] and r["optimal_length"]]  # c* 0: no walk to compare
             print(f"| {name} | {size_of(recs)} | {planner} | {len(rs)} | {statistics.median(gaps):.2f} % | "
