@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
   try {
     const Options o = parse_options(argc, argv);
     switch (o.action) {
-      case Action::help: std::cout << usage; return 0;
+      case Action::help: std::cout << usage(); return 0;
       case Action::list_params: list_params(std::cout); return 0;
       case Action::run: break;
     }

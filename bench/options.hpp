@@ -3,6 +3,7 @@
 // prints or exits, so that tests can call it.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <ostream>
@@ -14,7 +15,7 @@
 
 namespace acoga::bench {
 
-inline const char* usage = R"(usage: acoga-bench --map FILE (--start S --goal G | --scen FILE [--scenarios RANGE] [--bucket LIST]
+inline const char* usage_head = R"(usage: acoga-bench --map FILE (--start S --goal G | --scen FILE [--scenarios RANGE] [--bucket LIST]
                    [--per-bucket K]) [--algorithm LIST] [--runs N] [--seed BASE] [--threads T]
                    [--diagonal RULE] [--preset NAME] [--param NAME=VALUE]... [--format jsonl|csv]
                    [--output FILE] [--history] [--path] [--progress | --no-progress] [--list-params]
@@ -32,8 +33,8 @@ Input
   --bucket LIST       only these buckets: numbers and ranges (A:B, A:B:S) separated by commas
   --per-bucket K      at most the first K selected scenarios of each bucket
 Planners
-  --algorithm LIST    comma-separated: ga, aca, ga-aca, aca-ga, astar, or all (the four
-                      planners); default aca-ga
+  --algorithm LIST    comma-separated planners (below), astar, or all (every planner);
+                      default aca-ga
   --runs N            seeded runs per case and algorithm (default 10)
   --seed BASE         run r uses seed BASE + r (default 0)
   --threads T         worker threads (default 0: all cores); results do not depend on it
@@ -52,7 +53,20 @@ Output
 
 Exit status: 0 when every returned path passed the validity check, 1 when one did not, 2 for
 bad input.
+
+Planners
 )";
+
+// The help: the fixed text, then a line for each planner of the registry.
+inline std::string usage() {
+  std::string out = usage_head;
+  for (const AlgorithmSpec& s : registry()) {
+    std::string name(s.name);
+    name.resize(std::max<std::size_t>(name.size() + 2, 10), ' ');
+    out += "  " + name + std::string(s.summary) + "\n";
+  }
+  return out;
+}
 
 enum class Action { run, help, list_params };
 
@@ -124,7 +138,7 @@ inline constexpr long long open_end = 1LL << 60;
 inline const std::vector<std::string>& planner_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v;
-    for (Algorithm a : all_algorithms) v.emplace_back(to_string(a));
+    for (const AlgorithmSpec& s : registry()) v.emplace_back(s.name);
     return v;
   }();
   return names;
@@ -196,7 +210,7 @@ inline Options parse_options(const std::vector<std::string>& args) {
   if (o.runs < 1 || o.runs > 1000000) fail("--runs must be between 1 and 1000000");
   if (o.threads > 1024) fail("--threads must be at most 1024");
   if (o.format != "jsonl" && o.format != "csv") fail("unknown format '" + o.format + "' (jsonl or csv)");
-  std::vector<std::string> names;  // "all" stands for the four planners
+  std::vector<std::string> names;  // "all" stands for every planner
   for (const auto& name : o.algorithms) {
     if (name == "all") names.insert(names.end(), planner_names().begin(), planner_names().end());
     else names.push_back(name);
@@ -207,7 +221,7 @@ inline Options parse_options(const std::vector<std::string>& args) {
     try {
       parse_algorithm(name);
     } catch (const InvalidArgument&) {
-      fail("unknown algorithm '" + name + "' (expected one of: ga, aca, ga-aca, aca-ga, astar, or all)");
+      fail("unknown algorithm '" + name + "' (expected one of: " + algorithm_names() + ", astar, or all)");
     }
   }
   if (!o.scenarios.empty()) parse_range(o.scenarios, open_end, "--scenarios");

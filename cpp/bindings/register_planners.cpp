@@ -124,8 +124,37 @@ Query query(const Grid& g, long long start, long long goal, const std::string& d
 
 void register_planners(py::module_& m) {
   py::list algorithms;
-  for (Algorithm a : all_algorithms) algorithms.append(std::string(to_string(a)));
+  for (const AlgorithmSpec& a : registry()) algorithms.append(std::string(a.name));
   m.attr("ALGORITHMS") = py::tuple(algorithms);
+  m.def("algorithm_specs", [] {
+    py::list out;
+    for (const AlgorithmSpec& a : registry()) {
+      py::dict d;
+      d["name"] = std::string(a.name);
+      d["label"] = std::string(a.label);
+      d["thesis"] = a.thesis;
+      d["pheromone"] = a.pheromone;
+      d["population"] = a.population;
+      py::list phases;
+      for (int i = 0; i < a.phase_count; ++i) {
+        const PhaseSpec& ph = a.phases[static_cast<std::size_t>(i)];
+        py::dict p;
+        p["kind"] = static_cast<int>(ph.kind);
+        p["rows"] = std::string(ph.rows);
+        p["paths"] = std::string(ph.paths);
+        phases.append(p);
+      }
+      d["phases"] = py::tuple(phases);
+      py::list params;
+      for (const ParamSpec& s : param_specs())
+        if (reads_param(a, s.name)) params.append(std::string(s.name));
+      d["params"] = py::tuple(params);
+      d["color"] = std::string(a.color);
+      d["summary"] = std::string(a.summary);
+      out.append(d);
+    }
+    return out;
+  }, "The planners' registry (registry.hpp), one dict a planner, in its order.");
   py::list presets;
   for (auto name : preset_names) presets.append(std::string(name));
   m.attr("PRESETS") = py::tuple(presets);

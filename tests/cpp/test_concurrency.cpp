@@ -43,7 +43,7 @@ void on_threads(int n, F f) {
 TEST(Concurrency, PlanManyOnSeveralThreadsEqualsOneThreadForEveryAlgorithm) {
   const Grid g = io::read_map(test::repo_path("maps/map04.map"));
   const Problem problem(g, 0, 99, DiagonalRule::always);
-  for (Algorithm a : all_algorithms) {
+  for (Algorithm a : all_algorithms()) {
     const auto one = plan_many(problem, a, small(), seeds(6), 1);
     for (int threads : {2, 4}) {
       const auto many = plan_many(problem, a, small(), seeds(6), threads);
@@ -84,17 +84,17 @@ TEST(Concurrency, ThreadsSharingOneGridEachWithItsOwnProblem) {
   const Grid g = io::read_map(test::repo_path("maps/benchmarks/movingai/random-32-32-10.map"));
   const Cell start = g.index(1, 1), goal = g.index(28, 27);
   ASSERT_TRUE(g.free(start) && g.free(goal));
-  const int n = 4;
+  const int n = static_cast<int>(all_algorithms().size());
   std::vector<RunResult> got(n);
   std::vector<ShortestPath> astar(n);
   on_threads(n, [&](int i) {
     const Problem own(g, start, goal, all_diagonal_rules[static_cast<std::size_t>(i) % all_diagonal_rules.size()]);
-    got[static_cast<std::size_t>(i)] = plan(own, all_algorithms[static_cast<std::size_t>(i)], small(), 7);
+    got[static_cast<std::size_t>(i)] = plan(own, all_algorithms()[static_cast<std::size_t>(i)], small(), 7);
     astar[static_cast<std::size_t>(i)] = shortest_path(g, own.moves(), start, goal);
   });
   for (int i = 0; i < n; ++i) {
     const Problem own(g, start, goal, all_diagonal_rules[static_cast<std::size_t>(i) % all_diagonal_rules.size()]);
-    EXPECT_TRUE(same(got[static_cast<std::size_t>(i)], plan(own, all_algorithms[static_cast<std::size_t>(i)], small(), 7)));
+    EXPECT_TRUE(same(got[static_cast<std::size_t>(i)], plan(own, all_algorithms()[static_cast<std::size_t>(i)], small(), 7)));
     EXPECT_EQ(astar[static_cast<std::size_t>(i)].length, shortest_path(g, own.moves(), start, goal).length);
   }
 }
@@ -103,18 +103,18 @@ TEST(Concurrency, ThreadsSharingOneProblemAndReadingOneResult) {
   const Grid g = io::read_map(test::repo_path("maps/map05.map"));
   const Problem problem(g, 5, 95, DiagonalRule::always);
   const RunResult shared = plan(problem, Algorithm::ga_aca, small(), 1);
-  const int n = 4;
+  const int n = static_cast<int>(all_algorithms().size());
   std::vector<RunResult> got(n);
   std::vector<int> checked(n, 0);
   on_threads(n, [&](int i) {
-    got[static_cast<std::size_t>(i)] = plan(problem, all_algorithms[static_cast<std::size_t>(i)], small(), 1);
+    got[static_cast<std::size_t>(i)] = plan(problem, all_algorithms()[static_cast<std::size_t>(i)], small(), 1);
     // Reading one result from several threads: its path, history and record fields.
     checked[static_cast<std::size_t>(i)] =
         bool(check_path(g, problem.moves(), 5, 95, shared.path)) && path_length(g, shared.path) == shared.length &&
         shared.history.size() == 13u;
   });
   for (int i = 0; i < n; ++i) {
-    EXPECT_TRUE(same(got[static_cast<std::size_t>(i)], plan(problem, all_algorithms[static_cast<std::size_t>(i)], small(), 1)));
+    EXPECT_TRUE(same(got[static_cast<std::size_t>(i)], plan(problem, all_algorithms()[static_cast<std::size_t>(i)], small(), 1)));
     EXPECT_TRUE(checked[static_cast<std::size_t>(i)]);
   }
 }

@@ -21,7 +21,7 @@ void expect_same(const RunResult& a, const RunResult& b) {
 }  // namespace
 
 TEST(Planner, AlgorithmNames) {
-  for (Algorithm a : all_algorithms) EXPECT_EQ(parse_algorithm(to_string(a)), a);
+  for (Algorithm a : all_algorithms()) EXPECT_EQ(parse_algorithm(to_string(a)), a);
   EXPECT_THROW(parse_algorithm("pso"), InvalidArgument);
 }
 
@@ -29,7 +29,7 @@ TEST(Planner, EveryAlgorithmReturnsAValidPathNoShorterThanTheOptimum) {
   const Grid g = io::read_map(test::repo_path("maps/map04.map"));
   for (DiagonalRule rule : all_diagonal_rules) {
     const Problem problem(g, 0, 99, rule);
-    for (Algorithm a : all_algorithms) {
+    for (Algorithm a : all_algorithms()) {
       const RunResult r = plan(problem, a, quick(), 1);
       ASSERT_EQ(r.status, Status::solved) << to_string(a);
       EXPECT_TRUE(check_path(g, problem.moves(), 0, 99, r.path));
@@ -62,7 +62,7 @@ TEST(Planner, HistoryHasOneRowPerIterationAndMarksPhases) {
 TEST(Planner, SameSeedSameRunOnAnyThreadCount) {
   const Grid g = io::read_map(test::repo_path("maps/map03.map"));
   const Problem problem(g, 0, 99, DiagonalRule::always);
-  for (Algorithm a : all_algorithms) {
+  for (Algorithm a : all_algorithms()) {
     const auto one = plan_many(problem, a, quick(), seeds(6), 1);
     const auto two = plan_many(problem, a, quick(), seeds(6), 2);
     for (std::size_t i = 0; i < 6; ++i) {
@@ -76,7 +76,7 @@ TEST(Planner, SameSeedSameRunOnAnyThreadCount) {
 TEST(Planner, UnreachableGoalAndStartEqualsGoal) {
   const Grid g = test::drawn({"..#..", "..#..", "..#.."});
   const Problem cut(g, 0, 4, DiagonalRule::always);
-  for (Algorithm a : all_algorithms) {
+  for (Algorithm a : all_algorithms()) {
     const RunResult r = plan(cut, a, quick(), 0);
     EXPECT_EQ(r.status, Status::unreachable);
     EXPECT_TRUE(r.path.empty());
@@ -165,7 +165,7 @@ TEST(Planner, AStallLimitEndsEachPhaseAfterThatManyIterationsWithoutABetterPath)
   p.stall = 7;
   // GA-ACA with a GA phase that stalls (300 generations asked) and one shorter than the limit.
   for (const int generations : {300, 3})
-    for (Algorithm a : all_algorithms) {
+    for (Algorithm a : all_algorithms()) {
       if (generations == 3 && a != Algorithm::ga_aca) continue;
       p.generations = generations;
       const RunResult r = plan(problem, a, p, 3);

@@ -103,14 +103,14 @@ TEST(Tighten, ItsMemoAnswersAsTighteningAfreshWould) {
     const Problem problem(g, 0, 99, rule);
     Params params;
     params.taut_window = 4;  // small windows: paths stay improvable after one pass, so both branches run
-    const ops::Tighten memo(params);
+    ops::Tighten memo(ops::TightenConfig::of(params));
     Rng rng(5), walks(6);
     int remembered = 0;
     for (Path p : ops::initial_population(problem, 40, walks))
       for (int again = 0; again < 4; ++again) {
         Path fresh_path = p;
         Rng fresh_rng = rng;
-        const bool fresh = ops::Tighten(params)(problem, fresh_path, fresh_rng);
+        const bool fresh = ops::Tighten(ops::TightenConfig::of(params))(problem, fresh_path, fresh_rng);
         remembered += !fresh;
         EXPECT_EQ(memo(problem, p, rng), fresh) << to_string(rule);
         EXPECT_EQ(p, fresh_path);

@@ -35,7 +35,7 @@ Grid map04() { return io::read_map(test::repo_path("maps/map04.map")); }
 TEST(Snapshots, NoneUnlessAsked) {
   const Grid g = map04();
   const Problem problem(g, 0, 99, DiagonalRule::always);
-  for (Algorithm a : all_algorithms) {
+  for (Algorithm a : all_algorithms()) {
     const RunResult r = plan(problem, a, quick(), 3);
     EXPECT_TRUE(r.snapshots.frames.empty());
     EXPECT_EQ(r.snapshots.bytes, 0);
@@ -88,7 +88,7 @@ TEST(Snapshots, ChangeNothingTheRunComputes) {
   const Problem problems[] = {Problem(small, 0, 99, DiagonalRule::always),
                               Problem(room, q.start_cell(room), q.goal_cell(room))};
   for (const Problem& problem : problems) {
-    for (Algorithm a : all_algorithms) {
+    for (Algorithm a : all_algorithms()) {
       SCOPED_TRACE(std::string(to_string(a)) + " on " + std::to_string(problem.grid().width()));
       const PlanOutput plain = plan_with(problem, a, quick(), 11, PlanOptions{true});
       const PlanOutput shot = plan_with(problem, a, quick(), 11, snapshot_every(1, true));

@@ -16,5 +16,6 @@
 #include "acoga/params.hpp"
 #include "acoga/planner.hpp"
 #include "acoga/record.hpp"
+#include "acoga/registry.hpp"
 #include "acoga/result.hpp"
 #include "acoga/rng.hpp"

@@ -9,11 +9,11 @@
 #include <algorithm>
 #include <string>
 
-#include "acoga/algorithm.hpp"
 #include "acoga/detail/text.hpp"
 #include "acoga/error.hpp"
 #include "acoga/grid.hpp"
 #include "acoga/params.hpp"
+#include "acoga/registry.hpp"
 #include "acoga/result.hpp"
 
 namespace acoga {
@@ -45,24 +45,25 @@ inline void require_memory(const Grid& grid, const Params& p, long long runs_in_
                           detail::format_number(have / 1e9) + " GB (fewer ants, a smaller population or fewer threads may fit)");
 }
 
-// The bytes a run's snapshots (result.hpp) would hold, estimated before it starts: per frame of
-// a colony phase the field (4 bytes a cell) and two paths, per frame of a GA phase the
-// population and two paths, a path taken as width + height cells (a staircase across the map;
-// the run's paths are shortened, so most are shorter). A phase of n rows has n / every frames
-// and one more at its end.
+// The bytes a run's snapshots (result.hpp) would hold, estimated before it starts from the
+// planner's phases (registry.hpp): per frame of a colony phase the field (4 bytes a cell) and two
+// paths, per frame of a phase of paths its paths and two more, a path taken as width + height
+// cells (a staircase across the map; the run's paths are shortened, so most are shorter). A
+// phase of n rows has n / every frames and one more at its end.
 inline double snapshot_bytes(const Grid& grid, Algorithm a, const Params& p, int every) {
   if (every <= 0) return 0;
   const double path = 4.0 * double(grid.width() + grid.height());
-  const auto frames = [every](int rows) { return rows > 0 ? double(rows / every + 1) : 0.0; };
-  const double colony = frames(p.iterations) * (4.0 * double(grid.size()) + 2 * path);
-  const auto ga = [&](int rows) { return frames(rows) * double(p.population + 2) * path; };
-  switch (a) {
-    case Algorithm::ga: return ga(p.iterations);
-    case Algorithm::aca:
-    case Algorithm::aca_ga: return colony;
-    case Algorithm::ga_aca: return ga(p.generations) + colony;
+  const auto value = [&](std::string_view name) { return param_spec(name).get(p); };
+  const AlgorithmSpec& s = spec(a);
+  double bytes = 0;
+  for (int i = 0; i < s.phase_count; ++i) {
+    const PhaseSpec& phase = s.phases[static_cast<std::size_t>(i)];
+    const int rows = static_cast<int>(value(phase.rows));
+    const double frames = rows > 0 ? double(rows / every + 1) : 0.0;
+    const double paths = phase.paths.empty() ? 1.0 : value(phase.paths);
+    bytes += frames * (phase.kind == Phase::aca ? 4.0 * double(grid.size()) + 2 * path : (paths + 2) * path);
   }
-  return colony;
+  return bytes;
 }
 
 // Refuses snapshots whose estimate exceeds their limit, with what would fit.

@@ -1,5 +1,6 @@
-// One entry point for the four planners: plan(problem, algorithm, params, seed) returns a
-// RunResult with a status; plan_many runs independent seeds on threads, in seed order.
+// One entry point for every planner of the registry (registry.hpp): plan(problem, algorithm,
+// params, seed) returns a RunResult with a status; plan_many runs independent seeds on threads,
+// in seed order.
 #pragma once
 
 #include <algorithm>
@@ -17,15 +18,11 @@
 #include <thread>
 #include <vector>
 
-#include "acoga/algorithm.hpp"
-#include "acoga/algorithms/aca.hpp"
-#include "acoga/algorithms/aca_ga.hpp"
-#include "acoga/algorithms/ga.hpp"
-#include "acoga/algorithms/ga_aca.hpp"
 #include "acoga/astar.hpp"
 #include "acoga/memory.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
+#include "acoga/registry.hpp"
 #include "acoga/result.hpp"
 #include "acoga/rng.hpp"
 
@@ -50,23 +47,6 @@ inline double thread_cpu_seconds() noexcept {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-using RunAlgorithm = void (*)(const Problem&, const Params&, Rng&, RunResult&, ops::PheromoneArray*);
-
-template <class A>
-void run_algorithm(const Problem& problem, const Params& p, Rng& rng, RunResult& r, ops::PheromoneArray* tau) {
-  A{}.run(problem, p, rng, r, tau);
-}
-
-// Which type runs which algorithm; the compiler warns of an enumerator left out (-Wswitch).
-inline constexpr RunAlgorithm algorithm_runner(Algorithm a) noexcept {
-  switch (a) {
-    case Algorithm::ga: return &run_algorithm<algorithms::GeneticAlgorithm>;
-    case Algorithm::aca: return &run_algorithm<algorithms::AntColony<>>;
-    case Algorithm::ga_aca: return &run_algorithm<algorithms::GaAca>;
-    case Algorithm::aca_ga: return &run_algorithm<algorithms::AcaGa>;
-  }
-  return nullptr;
-}
 }  // namespace detail
 
 struct PlanOutput {
@@ -98,9 +78,7 @@ inline PlanOutput plan_with(const Problem& problem, Algorithm algorithm, const P
     r.length = 0;
   } else {
     Rng rng(seed);
-    const detail::RunAlgorithm run = detail::algorithm_runner(algorithm);
-    if (!run) throw InvalidArgument("unknown algorithm " + std::to_string(static_cast<int>(algorithm)));
-    run(problem, params, rng, r, options.keep_pheromone ? &out.pheromone : nullptr);
+    spec(algorithm).run(problem, params, rng, r, options.keep_pheromone ? &out.pheromone : nullptr);
     r.status = r.path.empty() ? Status::no_path : Status::solved;
     if (!r.path.empty()) {
       const PathCheck check = check_path(problem.grid(), problem.moves(), problem.start(), problem.goal(), r.path);

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "acoga/algorithms/aca.hpp"
+#include "acoga/ops/colony.hpp"
 #include "acoga/ops/crossover.hpp"
 
 namespace acoga::algorithms {

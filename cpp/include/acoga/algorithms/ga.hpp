@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "acoga/algorithms/aca.hpp"
+#include "acoga/algorithms/pipeline.hpp"
 #include "acoga/algorithms/recorder.hpp"
 #include "acoga/ops/colony_population.hpp"
 #include "acoga/ops/crossover.hpp"
@@ -17,8 +17,6 @@
 #include "acoga/ops/pheromone.hpp"
 #include "acoga/ops/population.hpp"
 #include "acoga/ops/selection.hpp"
-#include "acoga/ops/shortcut.hpp"
-#include "acoga/ops/tighten.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
 #include "acoga/rng.hpp"
@@ -28,23 +26,21 @@ namespace acoga::algorithms {
 struct GeneticAlgorithm {
   ops::SinglePointCrossover crossover;
   ops::Mutation mutation;
-  ops::Shortcut shortcut;
 
   // Evolves `population` for `generations` generations, recording each as one history row of
   // phase `phase`. Returns the final population. With `relay`, a generation's best that is
-  // shorter than any before is relayed (ops/relay.hpp) as the colonies relay theirs.
+  // shorter than any before is relayed (ops/relay.hpp) as the colonies relay theirs; every
+  // individual goes through the improvement pipeline (pipeline.hpp) as an ant's path does.
   std::vector<Path> evolve(const Problem& problem, const Params& p, int generations, Phase phase, Rng& rng,
-                           Recorder& rec, bool relay = false) const {
+                           Recorder& rec, bool relay) const {
     const Grid& grid = problem.grid();
     long long steps = 0;
     std::vector<Path> pop = p.ga_init == GaInit::colony ? ops::ColonyPopulation{}(problem, p, p.population, rng, steps)
                                                         : ops::initial_population(problem, p.population, rng);
     rec.count_steps(steps);
     if (pop.empty()) return pop;
-    const bool cut = p.shortcut == Switch::on;
-    const ops::Tighten tighten(p);
-    if (cut)
-      for (Path& x : pop) shortcut(problem, x);
+    Pipeline<> pipeline(p, relay);
+    for (Path& x : pop) pipeline.cut(problem, x);
     // lengths[i] is pop[i]'s length, measured once a generation after the operators.
     std::vector<double> lengths(pop.size()), fit(pop.size());
     for (std::size_t i = 0; i < pop.size(); ++i) lengths[i] = path_length(grid, pop[i]);
@@ -75,8 +71,7 @@ struct GeneticAlgorithm {
       for (std::size_t i = first; i < next.size(); ++i) {
         if (rng.chance(p.mutation_rate))
           if (auto mutant = mutation(problem, next[i], rng)) next[i] = std::move(*mutant);
-        if (cut) shortcut(problem, next[i]);
-        if (p.taut == TautOn::all) tighten(problem, next[i], rng);
+        pipeline.each(problem, next[i], rng);
       }
       pop.swap(next);
       double best = std::numeric_limits<double>::infinity(), total = 0;
@@ -86,17 +81,11 @@ struct GeneticAlgorithm {
         total += len;
         if (len < best) best = len, best_i = i;
       }
-      // The best individual changed in place: its length measured again, the mean's total with it.
-      const auto remeasure_best = [&] {
-        const double now = lengths[best_i] = path_length(grid, pop[best_i]);
-        total -= best - now;
-        best = now;
-      };
-      if (p.taut == TautOn::best && tighten(problem, pop[best_i], rng)) remeasure_best();
-      if (relay && p.relay > 0 && best < rec.best_length() && AntColony<>{}.relay_legs(problem, p, pop[best_i], rng, rec)) {
-        tighten(problem, pop[best_i], rng);
-        remeasure_best();
-      }
+      // The best individual changed in place: its length and the mean's total follow it.
+      pipeline.best(problem, pop[best_i], best, rng, rec, [&](double was, double now) {
+        total -= was - now;
+        lengths[best_i] = now;
+      });
       rec.offer(pop[best_i], best);
       rec.end_iteration(best, total / double(pop.size()), static_cast<int>(pop.size()), phase);
       if (rec.snapshot_due()) rec.snapshot_population(pop, &pop[best_i]);

@@ -11,8 +11,9 @@
 #include <algorithm>
 #include <vector>
 
-#include "acoga/algorithms/aca.hpp"
+#include "acoga/algorithms/colony_search.hpp"
 #include "acoga/algorithms/ga.hpp"
+#include "acoga/algorithms/pipeline.hpp"
 
 namespace acoga::algorithms {
 
@@ -26,7 +27,7 @@ void lay_pheromone(Field& tau, const Problem& problem, std::vector<Path> paths, 
 
 struct GaAca {
   GeneticAlgorithm ga;
-  AntColony<> colony;
+  ColonySearch<> colony;
 
   // The field is made after the GA phase, so that the GA's population and the field, both large
   // on a large map, are never held at once. Its levels are resolved first: bad ones are refused
@@ -35,14 +36,16 @@ struct GaAca {
            ops::PheromoneArray* final_pheromone) const {
     const ops::PheromoneLevels levels = ops::resolve_levels(problem, p);
     Recorder rec(result, p);
-    std::vector<Path> population = ga.evolve(problem, p, p.generations, Phase::ga, rng, rec);
+    // The GA phase seeds the colony: it does not relay.
+    std::vector<Path> population = ga.evolve(problem, p, p.generations, Phase::ga, rng, rec, /*relay=*/false);
     ops::CompactPheromoneField tau(problem.grid().size(), levels);
     lay_pheromone(tau, problem, std::move(population), p.Q, p.ga_seeding);
     result.ga_generations = static_cast<int>(result.history.size());  // fewer than asked when stopped early
     // One search in two phases: the GA's generations without a shorter path count towards the
     // colony's stall limit, so a colony seeded with a path that it cannot better stops as soon.
     rec.carry_stall();
-    colony.iterate(problem, p, rng, tau, rec);
+    Pipeline<> pipeline(p);
+    colony.iterate(problem, p, rng, tau, rec, pipeline);
     result.ants = p.ants;
     if (final_pheromone) *final_pheromone = tau.values();
   }

@@ -33,7 +33,7 @@ class Polish {
 
   // Returns true when the path changed; the result is valid under the problem's rule, starts
   // and ends where the path did and is strictly shorter.
-  bool operator()(const Problem& problem, Path& path, Rng& rng) const {
+  bool operator()(const Problem& problem, Path& path, Rng& rng) {
     if (path.size() < 3 || window < 2) return false;
     const Grid& grid = problem.grid();
     bool changed = false;
@@ -86,7 +86,7 @@ class Polish {
 
   // A uniformly drawn shortest path from a to b within the box into found_, when one is shorter
   // than `bound`.
-  bool shortest_in_box(const Problem& problem, const Box& box, Cell a, Cell b, std::int64_t bound, Rng& rng) const {
+  bool shortest_in_box(const Problem& problem, const Box& box, Cell a, Cell b, std::int64_t bound, Rng& rng) {
     const Grid& grid = problem.grid();
     const MoveTable& moves = problem.moves();
     // The search runs on the box's own indices (row by row, as the map's: the queue's order is
@@ -178,9 +178,9 @@ class Polish {
   static constexpr std::uint64_t count_cap = std::uint64_t{1} << 60;
 
   // Scratch kept between calls; a Polish belongs to one run, so it is never shared between threads.
-  mutable std::vector<std::int64_t> dist_;
-  mutable std::vector<std::uint64_t> count_;
-  mutable Path found_;
+  std::vector<std::int64_t> dist_;
+  std::vector<std::uint64_t> count_;
+  Path found_;
 };
 
 }  // namespace acoga::ops

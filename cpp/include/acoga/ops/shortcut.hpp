@@ -16,7 +16,7 @@ namespace acoga::ops {
 class Shortcut {
  public:
   // Returns true when the path changed. A cell that occurs twice counts at its first place.
-  bool operator()(const Problem& problem, Path& path) const {
+  bool operator()(const Problem& problem, Path& path) {
     const std::size_t n = path.size();
     if (n < 3) return false;
     const MoveTable& moves = problem.moves();
@@ -54,8 +54,8 @@ class Shortcut {
  private:
   // Scratch kept between calls. A Shortcut belongs to one run (the planners are made per run),
   // so it is never shared between threads.
-  mutable acoga::detail::ZeroedBuffer<std::uint32_t> place_;  // zero-filled: pages off the paths are never touched
-  mutable Path out_;
+  acoga::detail::ZeroedBuffer<std::uint32_t> place_;  // zero-filled: pages off the paths are never touched
+  Path out_;
 };
 
 }  // namespace acoga::ops

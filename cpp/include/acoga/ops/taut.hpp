@@ -26,7 +26,7 @@ class Taut {
 
   // Returns true when the path changed; the result is valid under the problem's rule, starts
   // and ends where the path did and is strictly shorter.
-  bool operator()(const Problem& problem, Path& path) const {
+  bool operator()(const Problem& problem, Path& path) {
     const std::size_t n = path.size();
     if (n < 3) return false;
     const Grid& grid = problem.grid();
@@ -98,8 +98,8 @@ class Taut {
   }
 
   // Scratch kept between calls; a Taut belongs to one run, so it is never shared between threads.
-  mutable std::vector<double> cost_;
-  mutable Path out_;
+  std::vector<double> cost_;
+  Path out_;
 };
 
 }  // namespace acoga::ops
