@@ -1,4 +1,4 @@
-"""Compare the four planners on a Moving AI scenario file: the gap to c* against c*.
+"""Compare every planner on a Moving AI scenario file: the gap to c* against c*.
 
 Reads a ``.map.scen`` (its map beside it), takes every ``--every``-th scenario, runs GA, ACA,
 GA-ACA and ACA-GA on each (one seed each), and measures each path against the optimum the
@@ -31,11 +31,11 @@ from acoga.plots import COLORS  # noqa: E402
 
 SCEN = Path(__file__).resolve().parents[1] / "maps/benchmarks/movingai/random-32-32-10-random-1.scen"
 DIAGONAL = "only_when_no_obstacle"  # Moving AI's rule, under which its optima hold
-MARKERS = {"ga": "o", "aca": "s", "ga-aca": "^", "aca-ga": "D"}
+MARKERS = dict(zip(acoga.ALGORITHMS, "osD^vph"))  # a shape a planner, in the registry's order
 
 
 def main(argv: list[str] | None = None) -> None:
-    p = argparse.ArgumentParser(description="The four planners on a Moving AI scenario file.")
+    p = argparse.ArgumentParser(description="Every planner on a Moving AI scenario file.")
     p.add_argument("--scen", type=Path, default=SCEN, help="a Moving AI .scen file")
     p.add_argument("--map", type=Path, help="its map (default: the scenario's map, beside the .scen)")
     p.add_argument("--every", type=int, default=5, help="take every N-th scenario (default 5)")
@@ -76,9 +76,9 @@ def main(argv: list[str] | None = None) -> None:
         gaps = [r["gap_pct"] for r in solved]
         mean = sum(gaps) / len(gaps) if gaps else math.nan
         print(f"{algorithm:8} {len(solved):>3}/{len(mine):<3} {mean:11.2f} {max(gaps, default=math.nan):12.2f}")
-        # Hollow markers of four shapes: where planners find the same path, all of them show.
+        # Hollow markers, a shape a planner: where planners find the same path, all of them show.
         ax.scatter([r["c_star"] for r in solved], gaps, s=30, facecolors="none", edgecolors=COLORS[algorithm],
-                   marker=MARKERS[algorithm], label=algorithm.upper())
+                   marker=MARKERS[algorithm], label=acoga.planner(algorithm).label)
     ax.set_xlabel("c* (cells)")
     ax.set_ylabel("gap to c* (%)")
     ax.set_title(f"{args.scen.name}: gap against c*", fontsize=10)

@@ -24,7 +24,6 @@ MAPS = Path(__file__).resolve().parents[1] / "maps"
 CAMPAIGN = """\
 name = "small"
 description = "Two thesis maps and two Moving AI scenarios, two values of beta."
-algorithms = ["ga", "aca", "ga-aca", "aca-ga"]
 preset = "default"
 seeds = {seeds}
 chunk = 2

@@ -21,6 +21,7 @@ from .paths import (
     path_length,
     shortest_path,
 )
+from .planners import PLANNERS, THESIS_ALGORITHMS, Planner, PlannerPhase, planner
 from .planning import (
     ALGORITHMS,
     DEFAULT_SNAPSHOT_MAX_BYTES,
@@ -47,6 +48,11 @@ __all__ = [
     "path_length",
     "erase_loops",
     "ALGORITHMS",
+    "THESIS_ALGORITHMS",
+    "PLANNERS",
+    "Planner",
+    "PlannerPhase",
+    "planner",
     "PRESETS",
     "HISTORY_COLUMNS",
     "plan",

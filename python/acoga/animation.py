@@ -26,6 +26,7 @@ from ._internal import PathLike, as_int
 from .grid import Grid
 from .io.maps import LoadedMap
 from .paths import DEFAULT_DIAGONAL_RULE
+from .planners import planner
 from .planning import DEFAULT_SNAPSHOT_MAX_BYTES, ParamValue, Result, Snapshot, plan, resolve_params
 
 if TYPE_CHECKING:
@@ -380,10 +381,9 @@ def animate(
     for value, what in ((max_bytes, "max_bytes"), (fps, "fps"), (dpi, "dpi")):
         _positive(value, what)
     resolved = resolve_params(preset, **params)
-    ga_aca = algorithm == "ga-aca"
-    rows = int(resolved["iterations"]) + (int(resolved["generations"]) if ga_aca else 0)
+    spec = planner(algorithm)
     if every is None:
-        every = snapshot_stride(rows, 2 if ga_aca else 1, max_frames)
+        every = snapshot_stride(spec.rows(resolved), len(spec.phases), max_frames)
     elif as_int(every, "every") < 1:
         raise ValueError(f"every {every}: the snapshot interval must be 1 or more rows")
     result = plan(grid, start, goal, algorithm, seed, diagonal, preset=preset, snapshot_every=every,

@@ -14,11 +14,10 @@ from . import _core
 from ._internal import as_int, finite_or_none
 from .grid import Grid
 from .paths import DEFAULT_DIAGONAL_RULE
+from .planners import ALGORITHMS, PHASES
 
-ALGORITHMS: Tuple[str, ...] = tuple(_core.ALGORITHMS)
 PRESETS: Tuple[str, ...] = tuple(_core.PRESETS)
 HISTORY_COLUMNS: Tuple[str, ...] = ("iteration", "best", "iteration_best", "mean", "arrived", "phase")
-PHASES: Tuple[str, ...] = ("ga", "aca")
 
 ParamValue = Union[int, float, str]
 

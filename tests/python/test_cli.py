@@ -6,6 +6,7 @@ import sys
 
 import pytest
 
+from acoga import ALGORITHMS
 from conftest import REPO
 
 MAP01 = str(REPO / "maps" / "map01.map")
@@ -40,7 +41,7 @@ def test_plan_draws_small_maps_as_text_and_says_so_for_large_ones(tmp_path):
 
 
 def test_plan_json_for_every_algorithm():
-    for algorithm in ("astar", "ga", "aca", "ga-aca", "aca-ga"):
+    for algorithm in ("astar",) + ALGORITHMS:
         out = acoga("plan", MAP01, "--algorithm", algorithm, "--json", "--param", "iterations=10"
                     if algorithm != "astar" else "ants=40", "--seed", "3")
         assert out.returncode == 0, out.stderr

@@ -9,6 +9,7 @@ import sys
 
 import pytest
 
+import acoga
 from acoga import load_map, shortest_path
 
 from conftest import BENCHMARKS, REPO
@@ -47,12 +48,13 @@ def check_compare_planners_on_scenarios(tmp_path):
     stdout, out = run("compare_planners_on_scenarios.py", tmp_path)
     with open(out / "gaps.csv") as f:
         rows = list(csv.DictReader(f))
-    assert len(rows) == 4 * 4 and {r["algorithm"] for r in rows} == {"ga", "aca", "ga-aca", "aca-ga"}
+    assert len(rows) == 4 * len(acoga.ALGORITHMS) and {r["algorithm"] for r in rows} == set(acoga.ALGORITHMS)
     for r in rows:
         assert float(r["c_star"]) > 0 and float(r["gap_pct"]) >= -1e-6
         assert float(r["length"]) == pytest.approx(float(r["c_star"]) * (1 + float(r["gap_pct"]) / 100))
-    table = re.findall(r"^(ga|aca|ga-aca|aca-ga) +(\d+)/(\d+) +([\d.-]+) +([\d.-]+)$", stdout, re.M)
-    assert len(table) == 4
+    names = "|".join(re.escape(a) for a in acoga.ALGORITHMS)
+    table = re.findall(rf"^({names}) +(\d+)/(\d+) +([\d.-]+) +([\d.-]+)$", stdout, re.M)
+    assert len(table) == len(acoga.ALGORITHMS)
     for algorithm, solved, total, mean, worst in table:
         gaps = [float(r["gap_pct"]) for r in rows if r["algorithm"] == algorithm]
         assert (int(solved), int(total)) == (4, 4)

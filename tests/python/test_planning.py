@@ -17,7 +17,8 @@ def map04(request):
 
 
 def test_surface():
-    assert acoga.ALGORITHMS == ("ga", "aca", "ga-aca", "aca-ga")
+    assert acoga.ALGORITHMS == tuple(p.name for p in acoga.PLANNERS) == tuple(acoga._core.ALGORITHMS)
+    assert acoga.THESIS_ALGORITHMS == ("ga", "aca", "ga-aca", "aca-ga")
     assert acoga.PRESETS == ("default", "thesis")
     names = [p.name for p in acoga.parameters()]
     for n in ["ants", "iterations", "alpha", "beta", "rho", "q0", "C", "Q", "tau0", "tau_min",

@@ -311,7 +311,7 @@ def _parser() -> argparse.ArgumentParser:
     exp.add_argument("--start", help="start cell: serial or x,y (default 1)")
     exp.add_argument("--goal", help="goal cell: serial or x,y (default the last serial)")
     exp.add_argument("--algorithms", default=",".join(ALGORITHMS),
-                     help="comma-separated planners (default all four)")
+                     help="comma-separated planners (default: every planner)")
     exp.add_argument("--runs", type=int, default=100, help="seeded runs per algorithm (default 100)")
     exp.add_argument("--seed", type=int, default=0, help="first seed (default 0)")
     exp.add_argument("--workers", type=int, default=None, help="threads (default: every core)")
@@ -322,7 +322,7 @@ def _parser() -> argparse.ArgumentParser:
     rep = sub.add_parser(
         "reproduce",
         help="rerun the thesis's experiments and write a report beside its numbers",
-        description="Runs every thesis case (maps/thesis.toml) with all four algorithms under the thesis "
+        description="Runs every thesis case (maps/thesis.toml) with the thesis's four algorithms under the thesis "
                     "preset and the documented defaults, and writes DIR/report.md with tables beside the "
                     "thesis's, figures, the runs as JSON Lines and the indexes as CSV.",
     )

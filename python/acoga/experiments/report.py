@@ -11,7 +11,8 @@ from pathlib import Path
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 from .. import plots
-from ..planning import ALGORITHMS, resolve_params
+from ..planners import THESIS_ALGORITHMS
+from ..planning import resolve_params
 from .claims import LEVEL, RESAMPLES, Verdict, judge_all
 from .experiment import THESIS_CASES, Case, load_cases, run_experiment
 from .indexes import CONVERGENCE_TOL, CONVERGENCE_WINDOW
@@ -61,7 +62,7 @@ def comparison_table(case: Case, rows: Sequence[Mapping[str, Any]], thesis: Mapp
 
 def _figures(case: Case, records: Sequence[Mapping[str, Any]], results: Sequence[Any], out: Path, tag: str) -> List[Tuple[str, str]]:
     grid = case.grid()
-    by_alg = {a: [r for r in records if r["algorithm"] == a] for a in ALGORITHMS}
+    by_alg = {a: [r for r in records if r["algorithm"] == a] for a in THESIS_ALGORITHMS}
     optimum = records[0]["optimal_length"]
     figs: List[Tuple[str, str]] = []
 
@@ -69,7 +70,7 @@ def _figures(case: Case, records: Sequence[Mapping[str, Any]], results: Sequence
         rs = [x for x in results if x.algorithm == algorithm and x.path]
         return min(rs, key=lambda x: (x.length, x.seed)) if rs else None
 
-    best = {a: best_result(a) for a in ALGORITHMS}
+    best = {a: best_result(a) for a in THESIS_ALGORITHMS}
     name = f"{tag}_{case.id}_paths.png"
     plots.plot_paths_grid(grid, {a: (b.path if b else []) for a, b in best.items()}, out / name,
                           title=f"{case.id}: best path of each algorithm ({tag} preset)",
@@ -110,7 +111,7 @@ def reproduce(out: Path, presets: Sequence[str] = ("thesis", "default"), runs: i
     for preset in presets:
         records: List[Dict[str, Any]] = []
         for case in cases:
-            exp = run_experiment(case, ALGORITHMS, runs=runs, preset=preset, workers=workers, progress=progress,
+            exp = run_experiment(case, THESIS_ALGORITHMS, runs=runs, preset=preset, workers=workers, progress=progress,
                                  keep_pheromone=True)
             records += exp.records
             figures[(preset, case.id)] = _figures(case, exp.records, exp.results, out, preset)

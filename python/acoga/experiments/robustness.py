@@ -7,7 +7,8 @@ from __future__ import annotations
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 from .._internal import progress_bar
-from ..planning import ALGORITHMS, ParamValue, plan_many
+from ..planners import THESIS_ALGORITHMS
+from ..planning import ParamValue, plan_many
 from .claims import CONFIRMED, CONTRADICTED, Verdict, judge_all
 from .experiment import Case, run_record
 from .symmetry import SYMMETRIES, transformed_problem
@@ -31,7 +32,7 @@ def _records(cases: Sequence[Case], runs: int, workers: Optional[int], bar: Any,
     out = []
     for case in cases:
         grid, start, goal = transformed_problem(case.grid(), case.start, case.goal, symmetry)
-        for algorithm in ALGORITHMS:
+        for algorithm in THESIS_ALGORITHMS:
             for r in plan_many(grid, start, goal, algorithm, runs, workers=workers, diagonal=case.diagonal,
                                preset="thesis", **params):  # type: ignore[arg-type]
                 out.append(run_record(case, r, "thesis"))
@@ -51,7 +52,7 @@ def survival(cases: Sequence[Case], original: Sequence[Mapping[str, Any]], runs:
     every variant, with ``runs`` seeds a case and algorithm."""
     columns = [("original", judge_all(original))]
     todo = variants()
-    bar = progress_bar(len(todo) * len(cases) * len(ALGORITHMS) * runs, "robustness", enabled=progress)
+    bar = progress_bar(len(todo) * len(cases) * len(THESIS_ALGORITHMS) * runs, "robustness", enabled=progress)
     try:
         for name, symmetry, params in todo:
             columns.append((name, judge_all(_records(cases, runs, workers, bar, symmetry, **params))))

@@ -8,8 +8,9 @@ import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
 from .._internal import PathLike
+from ..planners import PLANNERS
 
-COLORS = {"ga": "tab:green", "aca": "tab:blue", "ga-aca": "tab:orange", "aca-ga": "tab:red"}
+COLORS = {p.name: p.color for p in PLANNERS}
 DPI = 110
 
 
