@@ -11,6 +11,8 @@ their results are.
     python3 bench/result_hash.py record --bench build/cpp/bench/acoga-bench --out hashes.json
     # the same suite with another build, compared against it (exit 1 on any difference)
     python3 bench/result_hash.py compare bench/results/result_hashes.json --bench build/cpp/bench/acoga-bench
+    # a new planner or case: the file gains its keys, every key it has must keep its hash
+    python3 bench/result_hash.py extend bench/results/result_hashes.json --bench build/cpp/bench/acoga-bench
     # or any acoga-bench records, as they are (JSON Lines, .gz too)
     python3 bench/result_hash.py hash runs.jsonl > hashes.json
 
@@ -148,6 +150,9 @@ def main(argv: list[str] | None = None) -> int:
     cmp_.add_argument("expected", type=Path)
     cmp_.add_argument("--bench", type=Path, default=REPO / "build/cpp/bench/acoga-bench")
     cmp_.add_argument("--records", type=Path, nargs="*", help="compare these records instead of running the suite")
+    ext = sub.add_parser("extend", help="run the suite and add its new keys to a hash file whose every key is unchanged")
+    ext.add_argument("file", type=Path)
+    ext.add_argument("--bench", type=Path, default=REPO / "build/cpp/bench/acoga-bench")
     hsh = sub.add_parser("hash", help="hash acoga-bench records (run with --history --path)")
     hsh.add_argument("records", type=Path, nargs="+")
     a = ap.parse_args(argv)
@@ -161,6 +166,18 @@ def main(argv: list[str] | None = None) -> int:
         known = params_of(expected)
         actual = hashes(read_records(a.records), known) if a.records else run_suite(a.bench, known)
         return compare(expected, actual)
+    if a.command == "extend":
+        # Keys keep naming the parameters the file knows, so that its keys stay what they were.
+        expected = json.loads(a.file.read_text())
+        actual = run_suite(a.bench, params_of(expected))
+        moved = [k for k in expected if actual.get(k) != expected[k]]
+        if moved:
+            compare(expected, actual)
+            print(f"{len(moved)} of the file's results moved or went missing: nothing written")
+            return 1
+        a.file.write_text(json.dumps(actual, indent=0) + "\n")
+        print(f"{len(expected)} results unchanged, {len(actual) - len(expected)} added to {a.file}")
+        return 0
     json.dump(hashes(read_records(a.records)), sys.stdout, indent=0)
     print()
     return 0
