@@ -64,6 +64,9 @@ struct Params {
   int relay_passes = 8;
   double time_limit = 0;  // seconds; 0: none
   int stall = 10;         // iterations without a better path; 0: none
+  int sa_moves = 20;
+  double sa_temperature = 2.0;  // cells of length
+  double sa_cooling = 0.95;
 
   bool operator==(const Params& o) const;
 };
@@ -130,7 +133,7 @@ inline const std::vector<ParamSpec>& param_specs() {
   static const std::vector<ParamSpec> specs = {
       integer<&Params::ants>("ants", 1, 1e6, "number of ants m per iteration"),
       integer<&Params::iterations>("iterations", 1, 1e7,
-                                   "iterations of the main loop (generations for the GA; the ACA phase of GA-ACA)"),
+                                   "iterations of the main loop (generations for the GA; the ACA phase of GA-ACA; SA's rows)"),
       real<&Params::alpha>("alpha", 0, 20, false, "weight of the pheromone, tau^alpha (thesis eq. 3)"),
       real<&Params::beta>("beta", 0, 50, false, "weight of the heuristic, eta^beta (thesis eq. 3)"),
       real<&Params::rho>("rho", 0, 1, false,
@@ -173,7 +176,7 @@ inline const std::vector<ParamSpec>& param_specs() {
                                   "GA-ACA's initial pheromone from the GA's k distinct final paths: split Q/L among "
                                   "them (Q/(kL) each) or lay Q/L on each"),
       choice<&Params::ga_init>("ga_init", {"walk", "colony", ""},
-                               "the GA's initial population (GA, GA-ACA): uniform random walks (thesis) or the "
+                               "the GA's initial population (GA, GA-ACA) and SA's first path: uniform random walks (thesis) or the "
                                "walks of a colony's ants on untouched pheromone, guided by the heuristic (beyond "
                                "the thesis)"),
       choice<&Params::taut>("taut", {"off", "best", "all"},
@@ -201,6 +204,12 @@ inline const std::vector<ParamSpec>& param_specs() {
       integer<&Params::stall>("stall", 0, 1e7,
                               "stop after this many iterations of a phase without a shorter path (GA-ACA's colony "
                               "phase counts on from its GA phase, and runs one iteration at least); 0 = never"),
+      integer<&Params::sa_moves>("sa_moves", 1, 1e6, "SA: neighbours of the current path proposed in each history row"),
+      real<&Params::sa_temperature>("sa_temperature", 0, 1e6, false,
+                                    "SA: the first row's temperature T, in cells of length: a neighbour longer by d "
+                                    "than the current path is accepted with probability exp(-d / T); 0 = never"),
+      real<&Params::sa_cooling>("sa_cooling", 0, 1, true,
+                                "SA: the temperature's factor from one row to the next (geometric cooling)"),
   };
   return specs;
 }

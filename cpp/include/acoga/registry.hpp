@@ -23,6 +23,7 @@
 #include "acoga/algorithms/aca_ga.hpp"
 #include "acoga/algorithms/ga.hpp"
 #include "acoga/algorithms/ga_aca.hpp"
+#include "acoga/algorithms/sa.hpp"
 #include "acoga/error.hpp"
 #include "acoga/ops/pheromone.hpp"
 #include "acoga/params.hpp"
@@ -32,7 +33,7 @@
 
 namespace acoga {
 
-enum class Algorithm : std::uint8_t { ga, aca, ga_aca, aca_ga };
+enum class Algorithm : std::uint8_t { ga, aca, ga_aca, aca_ga, sa };
 
 // One phase of a planner's run, in the order it runs: the kind of history row it records
 // (Phase::ga, rows of paths; Phase::aca, colony rows with a pheromone field), the parameter that
@@ -78,12 +79,12 @@ inline constexpr std::string_view colony_params =
 inline constexpr std::string_view ga_params = "population crossover_rate mutation_rate elitism ga_init";
 }  // namespace detail
 
-inline const std::array<AlgorithmSpec, 4>& registry() {
+inline const std::array<AlgorithmSpec, 5>& registry() {
   using detail::colony_params;
   using detail::ga_params;
   using detail::run_algorithm;
   using detail::search_params;
-  static const std::array<AlgorithmSpec, 4> table = {{
+  static const std::array<AlgorithmSpec, 5> table = {{
       {Algorithm::ga, "ga", "GA", true, false, true,
        {{{Phase::ga, "iterations", "population"}}}, 1,
        {search_params, colony_params, ga_params, ""}, "tab:green",
@@ -104,6 +105,11 @@ inline const std::array<AlgorithmSpec, 4>& registry() {
        {search_params, colony_params, "crossover_rate", ""}, "tab:red",
        "ant colony whose iteration's best is crossed with another ant's path (thesis 4.3)",
        &run_algorithm<algorithms::AcaGa>},
+      {Algorithm::sa, "sa", "SA", false, false, false,
+       {{{Phase::ga, "iterations", ""}}}, 1,
+       {search_params, colony_params, "ga_init", "sa_moves sa_temperature sa_cooling"}, "tab:purple",
+       "simulated annealing on one path: mutation, insertion and deletion moves, Metropolis rule",
+       &run_algorithm<algorithms::SimulatedAnnealing>},
   }};
   return table;
 }
