@@ -45,7 +45,7 @@ ROS_MAPS = {"turtlebot3": "maps/benchmarks/ros/turtlebot3_navigation2/map.yaml",
             "map_circular": "maps/benchmarks/ros/nav2_system_tests/map_circular.yaml",
             "willow-full": "maps/benchmarks/ros/navigation_stage_willow/willow-full.pgm",
             "lse_arena": "maps/benchmarks/ros/roomba_stage/lse_arena.yaml"}
-ROS_QUERIES = REPO / "bench" / "large_maps_ros.json"
+ROS_QUERIES = REPO / "bench" / "results" / "large_maps" / "ros_queries.json"
 # The protocol's records at 84a245f, before relay (issue 13), for the figure's second row.
 BEFORE_RELAY = REPO / "bench" / "results" / "large_maps-84a245f"
 ROS_MOVINGAI = REPO / "build" / "large_maps"  # the ROS maps as Moving AI text, for acoga-bench
@@ -340,7 +340,7 @@ def main() -> int:
     PARAMS = tuple(args.param)
     PLANNERS = tuple(p for p in PLANNERS if p in args.planners.split(","))
     if PARAMS:
-        RESULTS = RESULTS.with_name("-".join((RESULTS.name, *PARAMS)))
+        RESULTS = RESULTS / ",".join(PARAMS)
     tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": task_report,
              "figure": task_figure, "ablation": task_ablation, "summary": task_summary, "probe": task_probe,
              "probe-relay": lambda args: task_probe(args, PROBE_RELAY), "buckets": task_buckets}

@@ -6,9 +6,9 @@ Tuning set: the three classic 20 x 20 maps of public ant-colony path-planning co
 `only_when_no_obstacle`. Held out: 20 x 20 maps this script generates (blocks and U-shaped
 traps, seeded), the thesis's maps, and the Moving AI map random-32-32-10.
 
-    python bench/param_study.py sweep  --out bench/study     # one-at-a-time sweeps around the defaults
-    python bench/param_study.py final  --out bench/study     # the defaults and the thesis preset, 100 seeds
-    python bench/param_study.py final  --out bench/study-mmas --param pheromone=mmas   # a named option
+    python bench/param_study.py sweep  --out bench/results/study     # one-at-a-time sweeps around the defaults
+    python bench/param_study.py final  --out bench/results/study     # the defaults and the thesis preset, 100 seeds
+    python bench/param_study.py final  --out bench/results/study/pheromone=mmas --param pheromone=mmas   # a named option
 
 Each writes CSV rows (one per map, rule, algorithm and setting) and prints a summary; the
 write-up is bench/param_study.md.
@@ -176,10 +176,10 @@ def tables(out: Path) -> None:
 def main(argv: List[str]) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("what", choices=["sweep", "final", "tables"])
-    p.add_argument("--out", type=Path, default=REPO / "bench" / "study")
+    p.add_argument("--out", type=Path, default=REPO / "bench" / "results" / "study")
     p.add_argument("--runs", type=int, default=None, help="seeds per setting (sweep 20, final 100)")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
-                   help="final: the defaults with this changed (repeatable), e.g. --param pheromone=mmas --out bench/study-mmas")
+                   help="final: the defaults with this changed (repeatable), e.g. --param pheromone=mmas --out bench/results/study/pheromone=mmas")
     a = p.parse_args(argv)
     a.out.mkdir(parents=True, exist_ok=True)
     if a.what == "sweep":

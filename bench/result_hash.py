@@ -10,7 +10,7 @@ their results are.
     # the fixed suite of cases below, run with one build, hashes written to a file
     python3 bench/result_hash.py record --bench build/cpp/bench/acoga-bench --out hashes.json
     # the same suite with another build, compared against it (exit 1 on any difference)
-    python3 bench/result_hash.py compare bench/results/result_hashes.json --bench build/cpp/bench/acoga-bench
+    python3 bench/result_hash.py compare bench/results/result_hash/result_hashes.json --bench build/cpp/bench/acoga-bench
     # or any acoga-bench records, as they are (JSON Lines, .gz too)
     python3 bench/result_hash.py hash runs.jsonl > hashes.json
 

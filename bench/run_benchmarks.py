@@ -151,7 +151,7 @@ def task_steps(args) -> None:
     total = sum(by_file.values())
     out["breakdown_per_step"] = {k: v / steps for k, v in sorted(by_file.items(), key=lambda kv: -kv[1]) if v / steps >= 0.5}
     out["breakdown_total_per_step"] = total / steps
-    (RESULTS / "steps.json").write_text(json.dumps(out, indent=1) + "\n")
+    (RESULTS / "steps" / "steps.json").write_text(json.dumps(out, indent=1) + "\n")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -174,7 +174,7 @@ def task_scaling(args) -> None:
                 r["case_name"] = name
             records += recs
             print(f"    {name} {alg}: peak {recs[-1]['peak_rss_mb']:.1f} MB, load {load():.1f}")
-    write_jsonl_gz(RESULTS / "scaling.jsonl.gz", records)
+    write_jsonl_gz(RESULTS / "scaling" / "runs.jsonl.gz", records)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -188,7 +188,7 @@ def task_thesis(args) -> None:
             for r in recs:
                 r["case_name"] = name
             records += recs
-    write_jsonl_gz(RESULTS / "thesis.jsonl.gz", records)
+    write_jsonl_gz(RESULTS / "thesis" / "runs.jsonl.gz", records)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -216,7 +216,7 @@ def task_iteration_cost(args) -> None:
         row["steps_per_iteration"] = (row["steps_1001"] - row["steps_1"]) / 1000
         out.append(row)
         print(f"    {n} x {n}: {row['iteration_ms']:.3f} ms an iteration, setup {row['setup_ms']:.2f} ms")
-    (RESULTS / "iteration_cost.json").write_text(json.dumps(out, indent=1) + "\n")
+    (RESULTS / "iteration_cost" / "iteration_cost.json").write_text(json.dumps(out, indent=1) + "\n")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -258,7 +258,7 @@ def task_threads(args) -> None:
     out.append({"what": "acoga.plan_many map04 aca, 400 seeds", "seconds_1": times[1], "seconds_2": times[2],
                 "load": loads, "speedup": statistics.median(times[1]) / statistics.median(times[2])})
     print(f"    plan_many: speed-up {out[-1]['speedup']:.2f}")
-    (RESULTS / "threads.json").write_text(json.dumps({"cpus": os.cpu_count(), "cases": out}, indent=1) + "\n")
+    (RESULTS / "threads" / "threads.json").write_text(json.dumps({"cpus": os.cpu_count(), "cases": out}, indent=1) + "\n")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -305,7 +305,7 @@ def task_python(args) -> None:
         print(f"    {label}: Python {row['python_cpu_ms']:.3f} ms, CLI {row['cli_cpu_ms']:.3f} ms CPU per run "
               f"(overhead {100 * row['overhead_cpu']:.1f}%, rounds {100 * min(ratios):.1f} to {100 * max(ratios):.1f}%; "
               f"paired {100 * row['paired_overhead']:.2f}%)")
-    (RESULTS / "python.json").write_text(json.dumps(out, indent=1) + "\n")
+    (RESULTS / "python" / "python.json").write_text(json.dumps(out, indent=1) + "\n")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -341,11 +341,11 @@ def quality(args, preset: str, folder: str) -> None:
 
 
 def task_quality(args) -> None:
-    quality(args, "default", "quality")
+    quality(args, "default", "quality/default")
 
 
 def task_quality_thesis(args) -> None:
-    quality(args, "thesis", "quality-thesis")
+    quality(args, "thesis", "quality/thesis")
 
 
 # ---------------------------------------------------------------------------------------------
