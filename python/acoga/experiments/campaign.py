@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict, Iterable, Iterator, List, Mapping, Sequence, Set, Tuple
@@ -21,7 +20,7 @@ from ..grid import Grid
 from ..io.scenarios import read_scenarios
 from ..paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES
 from ..planning import ALGORITHMS, PRESETS, ParamValue, resolve_params
-from .experiment import Case
+from .experiment import CASE_KEYS, Case, case_from_table, file_near
 
 RunKey = Tuple[str, str, str, int]  # case id, algorithm, setting name, seed
 
@@ -37,7 +36,6 @@ MAX_CAMPAIGN_SETTINGS = 10_000
 
 TOP_KEYS = {"name", "description", "algorithms", "preset", "seeds", "chunk", "params", "setting", "grid",
             "case", "scen"}
-CASE_KEYS = {"id", "map", "start", "goal", "rule", "description"}
 SCEN_KEYS = {"id", "scen", "map", "rule", "bucket", "first", "count"}
 
 
@@ -270,10 +268,7 @@ def _rule(w: _Where, where: str, table: Mapping[str, Any], default: str) -> str:
 
 
 def _near(w: _Where, where: str, base: Path, name: Any) -> Path:
-    """A path named relative to the campaign file, without the ``..`` (records show it)."""
-    if not isinstance(name, str) or not name:
-        raise w.error(where, f"expected a file name, got {name!r}")
-    return Path(os.path.normpath(base / name))
+    return file_near(base, name, f"{w.path}: {where}")
 
 
 def _grid(w: _Where, where: str, path: Path, cache: Dict[Path, Grid]) -> Grid:
@@ -312,17 +307,13 @@ def _cases(w: _Where, doc: Mapping[str, Any]) -> Tuple[List[Case], Dict[str, Gri
     grids: Dict[str, Grid] = {}
     for i, t in enumerate(_tables(w, doc, "case"), 1):
         where = f"case {t.get('id', i)!r}" if "id" in t else f"case {i}"
-        _no_unknown(w, where, t, CASE_KEYS)
-        for k in ("id", "map", "start", "goal"):
-            if k not in t:
-                raise w.error(where, f"has no {k!r}")
-        map_path = _near(w, f"{where}.map", base, t["map"])
-        grid = _grid(w, where, map_path, cache)
-        case = Case(id=str(t["id"]), map=map_path, start=_cell(w, f"{where}.start", grid, t["start"]),
-                    goal=_cell(w, f"{where}.goal", grid, t["goal"]),
-                    diagonal=_rule(w, where, t, DEFAULT_DIAGONAL_RULE), description=str(t.get("description", "")))
+
+        def cell(map_path: Path, key: str, value: Any, where: str = where) -> int:
+            return _cell(w, f"{where}.{key}", _grid(w, where, map_path, cache), value)
+
+        case = case_from_table(t, base, f"{w.path}: {where}", CASE_KEYS, DEFAULT_DIAGONAL_RULE, cell)
         cases.append(case)
-        grids[case.id] = grid
+        grids[case.id] = _grid(w, where, case.map, cache)
     for i, t in enumerate(_tables(w, doc, "scen"), 1):
         for case, grid in _scen_cases(w, f"scen {i}", t, base, cache):
             cases.append(case)

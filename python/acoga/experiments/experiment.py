@@ -3,12 +3,14 @@
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import AbstractSet, Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
 from .._internal import PathLike, progress_bar, read_toml
 from ..grid import Grid
+from ..paths import DIAGONAL_RULES
 from ..planning import ParamValue, Result, plan_many, resolve_params
 from . import indexes
 
@@ -43,21 +45,57 @@ class Case:
     description: str = ""
 
     def grid(self) -> Grid:
-        """The case's map, read from :attr:`map`.
+        """The case's map, read from :attr:`map` by :meth:`Grid.from_file` (whose errors it raises).
 
         Returns
         -------
         Grid
             The map's cells.
-
-        Raises
-        ------
-        FileNotFoundError
-            When the map file does not exist.
-        ValueError
-            When it is malformed, naming the file.
         """
         return Grid.from_file(self.map)
+
+
+# The keys of a ``[[case]]`` table: what the case is (read by every reader), and what the
+# thesis's file says of its cases beside (``maps/thesis.toml``; kept on the Case where it is used).
+CASE_KEYS = frozenset({"id", "map", "start", "goal", "rule", "description"})
+THESIS_CASE_KEYS = CASE_KEYS | {"table", "group", "thesis_algorithms", "optimal_length",
+                                "optimal_length_only_when_no_obstacle", "obstacles", "traps"}
+
+#: Reads a start or goal value of a case on its map: (map file, "start" or "goal", the value) -> serial.
+CellReader = Callable[[Path, str, Any], int]
+
+
+def case_from_table(table: Mapping[str, Any], base: Path, where: str, known: AbstractSet[str] = THESIS_CASE_KEYS,
+                    default_rule: str = "only_when_no_obstacle", cell: Optional[CellReader] = None) -> Case:
+    """One ``[[case]]`` table of a TOML file (the thesis's cases and a campaign's): the one
+    reader of the format, so that a key means the same in both.
+
+    ``map`` is relative to ``base`` (the file's folder); ``cell`` reads ``start`` and ``goal``
+    on the map (a campaign's also take ``[x, y]`` and check the cell); without it they are
+    serials. Errors are ``ValueError`` starting with ``where`` (the file and the case)."""
+    unknown = sorted(set(table) - set(known))
+    if unknown:
+        raise ValueError(f"{where}: unknown key {unknown[0]!r} (known: {', '.join(sorted(known))})")
+    for k in ("id", "map", "start", "goal"):
+        if k not in table:
+            raise ValueError(f"{where}: has no {k!r}")
+    map_path = file_near(base, table["map"], f"{where}.map")
+    rule = table.get("rule", default_rule)
+    if rule not in DIAGONAL_RULES:
+        raise ValueError(f"{where}.rule: unknown rule {rule!r} (known: {', '.join(DIAGONAL_RULES)})")
+    read = cell or (lambda _map, _key, value: int(value))
+    return Case(id=str(table["id"]), map=map_path, start=read(map_path, "start", table["start"]),
+                goal=read(map_path, "goal", table["goal"]), diagonal=str(rule),
+                table=table.get("table"), group=table.get("group"),
+                thesis_algorithms=tuple(a.lower() for a in table.get("thesis_algorithms", ())),
+                description=str(table.get("description", "")))
+
+
+def file_near(base: Path, name: Any, where: str) -> Path:
+    """A file named relative to a TOML file's folder, without the ``..`` (records show it)."""
+    if not isinstance(name, str) or not name:
+        raise ValueError(f"{where}: expected a file name, got {name!r}")
+    return Path(os.path.normpath(base / name))
 
 
 def load_cases(path: PathLike = THESIS_CASES) -> List[Case]:
@@ -65,7 +103,8 @@ def load_cases(path: PathLike = THESIS_CASES) -> List[Case]:
 
     Each table has ``id``, ``map`` (relative to the file), ``start`` and ``goal`` (serials),
     and optionally ``rule`` (default ``only_when_no_obstacle``), ``table``, ``group``,
-    ``thesis_algorithms`` and ``description``.
+    ``thesis_algorithms`` and ``description``; the thesis's file also says each case's
+    ``optimal_length``, ``obstacles`` and ``traps``, which are not read.
 
     Parameters
     ----------
@@ -82,22 +121,12 @@ def load_cases(path: PathLike = THESIS_CASES) -> List[Case]:
     FileNotFoundError
         When the file does not exist.
     ValueError
-        When the file is not valid TOML, has no ``[[case]]`` tables, or a case lacks a key
-        (naming the file, the case and the key).
+        When the file is not valid TOML, has no ``[[case]]`` tables, or a case lacks a key, has
+        one not named above or an unknown rule (naming the file, the case and the key).
     """
     p = Path(path)
     doc = read_toml(p)
-    cases = []
-    for i, c in enumerate(doc.get("case", [])):
-        try:
-            cases.append(Case(
-                id=str(c["id"]), map=p.parent / c["map"], start=int(c["start"]), goal=int(c["goal"]),
-                diagonal=str(c.get("rule", "only_when_no_obstacle")), table=c.get("table"), group=c.get("group"),
-                thesis_algorithms=tuple(a.lower() for a in c.get("thesis_algorithms", ())),
-                description=str(c.get("description", "")),
-            ))
-        except KeyError as e:
-            raise ValueError(f"{p}: case {i + 1} has no {e.args[0]!r}") from None
+    cases = [case_from_table(c, p.parent, f"{p}: case {i}") for i, c in enumerate(doc.get("case", []), 1)]
     if not cases:
         raise ValueError(f"{p}: no [[case]] tables")
     return cases
