@@ -1,4 +1,4 @@
-"""A short soak of a campaign on a failing Dask cluster (bench/soak_campaign.py, whose full run
+"""A short soak of a campaign on a failing Dask cluster (bench/drivers/soak_campaign.py, whose full run
 is in docs/campaigns.md): 1,000 runs on a scheduler and 3 worker processes on 127.0.0.1, two
 workers killed with SIGKILL and replaced, the client killed once and resumed; every run must be
 in runs.jsonl once and equal its local-threads twin. The kills come at fixed shares of the runs
@@ -7,7 +7,7 @@ outcome that the soak found wrong."""
 
 import asyncio
 import re
-import importlib.util
+import importlib
 import json
 import sys
 
@@ -42,10 +42,11 @@ def test_a_task_that_killed_its_workers_and_an_error_in_a_task():
 
 
 def test_a_short_soak_loses_no_run_and_writes_none_twice(tmp_path):
-    spec = importlib.util.spec_from_file_location("soak_campaign", REPO / "bench" / "soak_campaign.py")
-    soak = importlib.util.module_from_spec(spec)
-    sys.modules["soak_campaign"] = soak  # its dataclasses look their module up
-    spec.loader.exec_module(soak)
+    sys.path.insert(0, str(REPO / "bench"))  # the drivers package, as bench/run.py finds it
+    try:
+        soak = importlib.import_module("drivers.soak_campaign")
+    finally:
+        sys.path.remove(str(REPO / "bench"))
     status = soak.main(["--out", str(tmp_path), "--seeds", "50", "--workers", "3", "--kill-every", "0",
                         "--worker-kills-at", "0.3,0.6", "--client-kills-at", "0.5", "--max-seconds", "100"])
     report = json.loads((tmp_path / "soak_report.json").read_text())

@@ -3,17 +3,20 @@ the markdown table of bench/README.md: per run the seconds, executions, atheris'
 (cov: edges of the instrumented Python, ft: features) and corpus at the end, and whether it
 stopped on a finding; then the totals per target.
 
-    python3 bench/fuzz_loaders_report.py [build/fuzz-py]
+    python3 bench/run.py fuzz_loaders_report [build/fuzz-py]
 """
 
+import argparse
 import re
-import sys
 from collections import defaultdict
 from pathlib import Path
+from typing import List, Optional
 
 
-def main() -> None:
-    folder = Path(sys.argv[1] if len(sys.argv) > 1 else "build/fuzz-py")
+def main(argv: Optional[List[str]] = None) -> None:
+    ap = argparse.ArgumentParser(prog="bench/run.py fuzz_loaders_report", description=__doc__.split("\n\n")[0])
+    ap.add_argument("folder", type=Path, nargs="?", default=Path("build/fuzz-py"))
+    folder = ap.parse_args(argv).folder
     rows, totals = [], defaultdict(lambda: [0, 0, 0])
     for log in sorted(folder.glob("*-20*.log"), key=lambda p: p.name.split("-", 1)[1]):
         text = log.read_text(errors="replace")
@@ -44,6 +47,3 @@ def main() -> None:
     for target, (seconds, execs, findings) in sorted(totals.items()):
         print(f"| {target} | {seconds} | {execs:,} | {findings} |")
 
-
-if __name__ == "__main__":
-    main()

@@ -7,22 +7,24 @@ scenario file, 2 scenarios each, 3 seeds (0, 1, 2), the four planners and A* on 
 robot plans on them: 20 long random queries a map (c* in the top quarter of 200 random pairs of
 free cells, drawn with a fixed seed; `ros-queries` writes them to bench/large_maps_ros.json,
 committed), 3 seeds a query (`ros`). Rule only_when_no_obstacle, the default preset (PARAMS
-adds to it), results in bench/results/large_maps/. `report` prints the tables of bench/README.md
-("Large maps") and draws the gap against c* per planner and map (`figure`).
+adds to it), every planner of acoga.ALGORITHMS (or --planners), results in
+bench/results/large_maps/. `summary`, `report` and `buckets` print the tables that
+bench/docs_numbers.py writes into the docs; `figure` draws the gap against c* per planner and map.
 
-    python3 bench/large_maps.py movingai [--maps NAME,...]
-    python3 bench/large_maps.py ros-queries
-    python3 bench/large_maps.py ros
-    python3 bench/large_maps.py report
-    python3 bench/large_maps.py buckets     # per planner: buckets meeting the targets
-    python3 bench/large_maps.py figure      # bench/results/large_maps/gap_vs_cstar.png
-    python3 bench/large_maps.py ablation    # the defaults before issue 13, then each change added [--last N]
-    python3 bench/large_maps.py probe       # settings tried on random512-40-5's long buckets
-    python3 bench/large_maps.py probe-relay # relay's settings there, one at a time
+    python3 bench/run.py large_maps movingai [--maps NAME,...]
+    python3 bench/run.py large_maps ros-queries
+    python3 bench/run.py large_maps ros
+    python3 bench/run.py large_maps summary     # per planner, the maps of 256 x 256 and more
+    python3 bench/run.py large_maps report      # per map and planner
+    python3 bench/run.py large_maps buckets     # per planner: buckets meeting the targets
+    python3 bench/run.py large_maps figure      # bench/results/large_maps/gap_vs_cstar.png
+    python3 bench/run.py large_maps ablation    # the defaults before issue 13, then each change added [--last N]
+    python3 bench/run.py large_maps probe       # settings tried on random512-40-5's long buckets
+    python3 bench/run.py large_maps probe-relay # relay's settings there, one at a time
 
 A named option is measured apart, in its own folder: `--param NAME=VALUE` (repeatable) on every
-task writes and reads bench/results/large_maps-NAME=VALUE/ instead, e.g.
-`python3 bench/large_maps.py movingai --param pheromone=mmas`, then `summary --param pheromone=mmas`.
+task writes and reads bench/results/large_maps/NAME=VALUE[,NAME=VALUE...]/ instead, e.g.
+`python3 bench/run.py large_maps movingai --param pheromone=mmas`, then `summary --param pheromone=mmas`.
 """
 from __future__ import annotations
 
@@ -31,48 +33,39 @@ import json
 import math
 import os
 import statistics
-import subprocess
-import sys
 from pathlib import Path
 from typing import Dict, List, Optional, Sequence
 
-from run_benchmarks import read_jsonl_gz as read, write_jsonl_gz as write  # the same records
+from .common import REPO, bench as run_bench, map_size, planners_in, read_jsonl_gz as read, scenarios
+from .common import write_jsonl_gz as write
+from .common import RESULTS as ALL_RESULTS
 
-REPO = Path(__file__).resolve().parents[1]
-BENCH = Path(os.environ.get("ACOGA_BENCH", REPO / "build" / "cpp" / "bench" / "acoga-bench"))
-RESULTS = REPO / "bench" / "results" / "large_maps"
+RESULTS = ALL_RESULTS / "large_maps"
 ROS_MAPS = {"turtlebot3": "maps/benchmarks/ros/turtlebot3_navigation2/map.yaml",
             "map_circular": "maps/benchmarks/ros/nav2_system_tests/map_circular.yaml",
             "willow-full": "maps/benchmarks/ros/navigation_stage_willow/willow-full.pgm",
             "lse_arena": "maps/benchmarks/ros/roomba_stage/lse_arena.yaml"}
-ROS_QUERIES = REPO / "bench" / "results" / "large_maps" / "ros_queries.json"
-# The protocol's records at 84a245f, before relay (issue 13), for the figure's second row.
-BEFORE_RELAY = REPO / "bench" / "results" / "large_maps-84a245f"
+ROS_QUERIES = RESULTS / "ros_queries.json"
 ROS_MOVINGAI = REPO / "build" / "large_maps"  # the ROS maps as Moving AI text, for acoga-bench
 RULE = "only_when_no_obstacle"
 PARAMS: tuple = ()  # --param NAME=VALUE over the default preset (main sets it, and RESULTS with it)
-PLANNERS = ("aca", "aca-ga", "ga-aca", "ga")
+PLANNERS: tuple = ()  # every planner (acoga.ALGORITHMS) unless --planners; main sets it
 
 
 def bench(mapfile: str, selection: List[str], runs: int, planners: Optional[Sequence[str]] = None,
           params: Optional[Sequence[str]] = None, echo: bool = True) -> List[dict]:
     """The records of acoga-bench's runs of the planners (PLANNERS unless given) and A* on the
     selected queries, one thread, with params (PARAMS unless given) over the default preset."""
-    cmd = [str(BENCH), "--map", mapfile, *selection, "--algorithm", ",".join((*(planners or PLANNERS), "astar")),
-           "--runs", str(runs), "--threads", "1", "--no-progress", "--diagonal", RULE]
+    args = ["--map", mapfile, *selection, "--algorithm", ",".join((*(planners or PLANNERS), "astar")),
+            "--runs", str(runs), "--threads", "1", "--diagonal", RULE]
     for o in PARAMS if params is None else params:
-        cmd += ["--param", o]
-    if echo:
-        print("  $", os.path.relpath(cmd[0], REPO), " ".join(cmd[1:]), flush=True)
-    r = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"acoga-bench failed: {r.stderr.strip()}")
-    return [json.loads(x) for x in r.stdout.splitlines()]
+        args += ["--param", o]
+    return run_bench(*args, echo=echo)
 
 
 def buckets(scen: Path) -> List[int]:
     """Up to 20 evenly spaced buckets of the file, both ends included."""
-    have = sorted({int(line.split()[0]) for line in scen.read_text().splitlines()[1:] if len(line.split()) == 9})
+    have = sorted({s.bucket for s in scenarios(os.path.relpath(scen, REPO))})
     if len(have) <= 20:
         return have
     return sorted({have[round(i * (len(have) - 1) / 19)] for i in range(20)})
@@ -102,10 +95,10 @@ def task_ablation(args) -> None:
                          ["aca-ga"], params, echo=False)
             runs = [x for x in recs if x["algorithm"] == "aca-ga"]
             astar = statistics.median(x["cpu_seconds"] for x in recs if x["algorithm"] == "astar")
-            walk = statistics.median(x["ant_steps"] / (x["ants"] * x["iterations"]) / x["optimal_length"] for x in runs)
+            walked = statistics.median(walk(x) for x in runs)
             print(f"| {label} | {name}, {bucket} | {runs[0]['optimal_length']:.0f} | "
                   f"{statistics.median(100 * x['gap'] for x in runs):.2f} % | "
-                  f"{statistics.median(x['cpu_seconds'] for x in runs) * 1e3:.0f} | {astar * 1e3:.1f} | {walk:.1f} |", flush=True)
+                  f"{statistics.median(x['cpu_seconds'] for x in runs) * 1e3:.0f} | {astar * 1e3:.1f} | {walked:.1f} |", flush=True)
 
 
 # Settings tried on random512-40-5's long buckets, where the defaults miss (bench/README.md).
@@ -130,7 +123,7 @@ def task_probe(_args, settings=PROBE) -> None:
                      ["aca"], setting, echo=False)
         rs = [x for x in recs if x["algorithm"] == "aca"]
         gaps = [gap_pct(x) for x in rs]
-        walks = [x["ant_steps"] / (x["ants"] * x["iterations"]) / x["optimal_length"] for x in rs]
+        walks = [walk(x) for x in rs]
         print(f"| {', '.join(setting) or 'the defaults'} | {len(rs)} | {statistics.median(gaps):.2f} % | "
               f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {statistics.median(ratios(recs, 'aca')):.1f} | "
               f"{statistics.median(walks):.1f} | {statistics.median(x['iterations'] for x in rs):.0f} |", flush=True)
@@ -210,40 +203,52 @@ def gaps_by_bucket(recs: List[dict]) -> Dict[int, List[float]]:
     return out
 
 
-def task_buckets(_args) -> None:
+def planners_of(runs: Dict[str, List[dict]]) -> List[str]:
+    """The planners these records hold: a row each, whatever planners the protocol ran."""
+    return planners_in(r for recs in runs.values() for r in recs)
+
+
+def walk(r: dict) -> float:
+    """Ant steps (moves and backtracks) per ant and iteration, over c*."""
+    return r["ant_steps"] / (r["ants"] * r["iterations"]) / r["optimal_length"]
+
+
+def buckets_table(runs: Dict[str, List[dict]]) -> List[str]:
     """Per planner, over the maps of 256 x 256 cells and more: buckets (a ROS map's queries one
     bucket), those whose median gap is at most 1 %, and those with at least 90 % of runs within 3 %."""
-    print("| planner | buckets | median gap at most 1 % | at least 90 % within 3 % |")
-    print("|---|---|---|---|")
-    for planner in PLANNERS:
+    out = ["| planner | buckets | median gap at most 1 % | at least 90 % within 3 % |", "|---|---|---|---|"]
+    for planner in planners_of(runs):
         n = median_ok = share_ok = 0
-        for name, recs in runs_by_map().items():
+        for recs in runs.values():
             if cells_of(recs) < 256 * 256:
                 continue
             for gaps in gaps_by_bucket([r for r in recs if r["algorithm"] == planner and reachable(r)]).values():
                 n += 1
                 median_ok += statistics.median(gaps) <= 1
                 share_ok += sum(g <= 3 for g in gaps) >= 0.9 * len(gaps)
-        print(f"| {planner} | {n} | {median_ok} | {share_ok} |")
+        out.append(f"| {planner} | {n} | {median_ok} | {share_ok} |")
+    return out
 
 
-def task_report(_args) -> None:
-    print("| map | cells | planner | runs | median gap | within 3 % | worst bucket's median gap | "
-          "median CPU / A* | slowest run, s | walk / c* an iteration |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    for name, recs in runs_by_map().items():
-        for planner in PLANNERS:
+def report_table(runs: Dict[str, List[dict]]) -> List[str]:
+    """Per map and planner (a bucket's median over its scenarios and seeds; ROS maps: all their
+    queries as one bucket)."""
+    out = ["| map | cells | planner | runs | median gap | within 3 % | worst bucket's median gap | "
+           "median CPU / A* | slowest run, s | walk / c* an iteration |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
+    for name, recs in runs.items():
+        for planner in planners_in(recs):
             rs = [r for r in recs if r["algorithm"] == planner and reachable(r)]
             if not rs:
                 continue
             gaps = [gap_pct(r) for r in rs]
             worst = max(statistics.median(v) for v in gaps_by_bucket(rs).values())
-            walks = [r["ant_steps"] / (r["ants"] * r["iterations"]) / r["optimal_length"]
-                     for r in rs if r["ant_steps"] and r["optimal_length"]]  # c* 0: no walk to compare
-            print(f"| {name} | {size_of(recs)} | {planner} | {len(rs)} | {statistics.median(gaps):.2f} % | "
-                  f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {worst:.2f} % | "
-                  f"{statistics.median(ratios(recs, planner)):.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | "
-                  f"{statistics.median(walks) if walks else float('nan'):.1f} |")
+            walks = [walk(r) for r in rs if r["ant_steps"] and r["optimal_length"]]  # c* 0: no walk to compare
+            out.append(f"| {name} | {size_of(recs)} | {planner} | {len(rs)} | {statistics.median(gaps):.2f} % | "
+                       f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {worst:.2f} % | "
+                       f"{statistics.median(ratios(recs, planner)):.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | "
+                       f"{statistics.median(walks) if walks else float('nan'):.1f} |")
+    return out
 
 
 def reachable(r: dict) -> bool:
@@ -257,68 +262,66 @@ def gap_pct(r: dict) -> float:
     return 100 * r["gap"] if r["gap"] is not None else math.inf
 
 
-def task_summary(_args) -> None:
+def summary_table(runs: Dict[str, List[dict]]) -> List[str]:
     """Per planner, over every query on the maps of 256 x 256 cells and more: the issue's targets."""
-    print("| planner | runs | median gap | within 1 % | within 3 % | median CPU / A* | CPU / A*, 90th pct | "
-          "slowest run, s | walk / c* an iteration, median |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    big = {name: recs for name, recs in runs_by_map().items() if cells_of(recs) >= 256 * 256}
-    for planner in PLANNERS:
+    out = ["| planner | runs | median gap | within 1 % | within 3 % | median CPU / A* | CPU / A*, 90th pct | "
+           "slowest run, s | walk / c* an iteration, median |", "|---|---|---|---|---|---|---|---|---|"]
+    big = {name: recs for name, recs in runs.items() if cells_of(recs) >= 256 * 256}
+    for planner in planners_of(big):
         rs = [r for recs in big.values() for r in recs if r["algorithm"] == planner and reachable(r)]
         gaps = sorted(gap_pct(r) for r in rs)
         rat = sorted(x for recs in big.values() for x in ratios(recs, planner))
-        walks = [r["ant_steps"] / (r["ants"] * r["iterations"]) / r["optimal_length"] for r in rs
-                 if r["ant_steps"] and r["optimal_length"]]
-        print(f"| {planner} | {len(rs)} | {statistics.median(gaps):.2f} % | {100 * sum(g <= 1 for g in gaps) / len(gaps):.0f} % | "
-              f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {statistics.median(rat):.1f} | "
-              f"{rat[int(0.9 * (len(rat) - 1))]:.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | "
-              f"{statistics.median(walks):.1f} |")
-    print(f"\nMaps: {', '.join(big)}.")
+        walks = [walk(r) for r in rs if r["ant_steps"] and r["optimal_length"]]
+        out.append(f"| {planner} | {len(rs)} | {statistics.median(gaps):.2f} % | "
+                   f"{100 * sum(g <= 1 for g in gaps) / len(gaps):.0f} % | "
+                   f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {statistics.median(rat):.1f} | "
+                   f"{rat[int(0.9 * (len(rat) - 1))]:.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | "
+                   f"{statistics.median(walks):.1f} |")
+    return out + ["", f"Maps: {', '.join(big)}."]
+
+
+def source_size(recs: List[dict]) -> tuple:
+    """(width, height) of the records' map; a ROS map's from its map_server file, since the
+    Moving AI text acoga-bench read is built from it under build/, not committed."""
+    mapfile = Path(recs[0]["map"])
+    if mapfile.parent == ROS_MOVINGAI.relative_to(REPO):
+        return map_size(ROS_MAPS[mapfile.stem])
+    return map_size(recs[0]["map"])
 
 
 def cells_of(recs: List[dict]) -> int:
-    w, h = (int(x) for x in size_of(recs).split(" x "))
+    w, h = source_size(recs)
     return w * h
 
 
 def size_of(recs: List[dict]) -> str:
-    path = REPO / recs[0]["map"]
-    for line in path.read_text().splitlines()[:4]:
-        if line.startswith("height"):
-            h = int(line.split()[1])
-        if line.startswith("width"):
-            w = int(line.split()[1])
-    return f"{w} x {h}"
+    return "{} x {}".format(*source_size(recs))
 
 
 def task_figure(_args) -> None:
-    """Gap against c*, a panel a planner; below, the same protocol's runs before relay (BEFORE_RELAY),
-    when they are there."""
+    """Gap against c*, a panel a planner."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    rows = [("", runs_by_map())]
-    if BEFORE_RELAY.is_dir() and not PARAMS:
-        rows.append((", before relay (84a245f)", runs_by_map(BEFORE_RELAY)))
-    names = sorted({name for _, data in rows for name in data})
-    fig, axes = plt.subplots(len(rows), len(PLANNERS), figsize=(4.2 * len(PLANNERS), 4.2 * len(rows)), sharey=True,
-                             squeeze=False)
-    for (suffix, data), row in zip(rows, axes):
-        for ax, planner in zip(row, PLANNERS):
-            for name, recs in data.items():
-                i = names.index(name)
-                pts = [(r["optimal_length"], gap_pct(r)) for r in recs
-                       if r["algorithm"] == planner and reachable(r) and r["optimal_length"] > 0 and r["gap"] is not None]
-                if pts:
-                    ax.scatter(*zip(*pts), s=7, alpha=0.6, label=name, color=plt.cm.tab20(i % 20),
-                               marker="os^D"[i // 20 % 4])
-            ax.set_xscale("log")
-            ax.set_yscale("symlog", linthresh=1)
-            ax.axhline(1, color="grey", lw=0.6, ls="--")
-            ax.axhline(3, color="grey", lw=0.6, ls=":")
-            ax.set_title(planner + suffix)
-            ax.set_xlabel("c* (cells)")
-        row[0].set_ylabel("gap to c* (%)")
+    data = runs_by_map()
+    planners = planners_of(data)
+    names = sorted(data)
+    fig, axes = plt.subplots(1, len(planners), figsize=(4.2 * len(planners), 4.2), sharey=True, squeeze=False)
+    for ax, planner in zip(axes[0], planners):
+        for name, recs in data.items():
+            i = names.index(name)
+            pts = [(r["optimal_length"], gap_pct(r)) for r in recs
+                   if r["algorithm"] == planner and reachable(r) and r["optimal_length"] > 0 and r["gap"] is not None]
+            if pts:
+                ax.scatter(*zip(*pts), s=7, alpha=0.6, label=name, color=plt.cm.tab20(i % 20),
+                           marker="os^D"[i // 20 % 4])
+        ax.set_xscale("log")
+        ax.set_yscale("symlog", linthresh=1)
+        ax.axhline(1, color="grey", lw=0.6, ls="--")
+        ax.axhline(3, color="grey", lw=0.6, ls=":")
+        ax.set_title(planner)
+        ax.set_xlabel("c* (cells)")
+    axes[0][0].set_ylabel("gap to c* (%)")
     axes[0][-1].legend(fontsize=6, markerscale=2, loc="upper left", bbox_to_anchor=(1.02, 1))
     fig.tight_layout()
     out = RESULTS / "gap_vs_cstar.png"
@@ -326,27 +329,29 @@ def task_figure(_args) -> None:
     print(f"    wrote {os.path.relpath(out, REPO)}")
 
 
-def main() -> int:
+def printer(table):
+    return lambda _args: print("\n".join(table(runs_by_map())))
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
     global PARAMS, RESULTS, PLANNERS
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    import acoga  # noqa: PLC0415  (every planner the core has)
+    ap = argparse.ArgumentParser(prog="bench/run.py large_maps", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "summary", "figure", "ablation", "probe",
                                        "probe-relay", "buckets"))
     ap.add_argument("--maps", default="", help="movingai: only these maps (comma-separated names)")
     ap.add_argument("--last", type=int, default=0, metavar="N", help="ablation: only its last N settings")
-    ap.add_argument("--planners", default=",".join(PLANNERS), help="only these planners (comma-separated)")
+    ap.add_argument("--planners", default=",".join(acoga.ALGORITHMS), help="only these planners (comma-separated)")
     ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
-                    help="over the default preset, for every run; results in bench/results/large_maps-NAME=VALUE/")
-    args = ap.parse_args()
+                    help="over the default preset, for every run; results in bench/results/large_maps/NAME=VALUE,.../")
+    args = ap.parse_args(argv)
     PARAMS = tuple(args.param)
-    PLANNERS = tuple(p for p in PLANNERS if p in args.planners.split(","))
+    PLANNERS = tuple(args.planners.split(","))
     if PARAMS:
         RESULTS = RESULTS / ",".join(PARAMS)
-    tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": task_report,
-             "figure": task_figure, "ablation": task_ablation, "summary": task_summary, "probe": task_probe,
-             "probe-relay": lambda args: task_probe(args, PROBE_RELAY), "buckets": task_buckets}
+    tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": printer(report_table),
+             "figure": task_figure, "ablation": task_ablation, "summary": printer(summary_table), "probe": task_probe,
+             "probe-relay": lambda args: task_probe(args, PROBE_RELAY), "buckets": printer(buckets_table)}
     tasks[args.task](args)
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -6,9 +6,9 @@ Tuning set: the three classic 20 x 20 maps of public ant-colony path-planning co
 `only_when_no_obstacle`. Held out: 20 x 20 maps this script generates (blocks and U-shaped
 traps, seeded), the thesis's maps, and the Moving AI map random-32-32-10.
 
-    python bench/param_study.py sweep  --out bench/results/study     # one-at-a-time sweeps around the defaults
-    python bench/param_study.py final  --out bench/results/study     # the defaults and the thesis preset, 100 seeds
-    python bench/param_study.py final  --out bench/results/study/pheromone=mmas --param pheromone=mmas   # a named option
+    python3 bench/run.py param_study sweep  --out bench/results/study     # one-at-a-time sweeps around the defaults
+    python3 bench/run.py param_study final  --out bench/results/study     # the defaults and the thesis preset, 100 seeds
+    python3 bench/run.py param_study final  --out bench/results/study/pheromone=mmas --param pheromone=mmas   # a named option
 
 Each writes CSV rows (one per map, rule, algorithm and setting) and prints a summary; the
 write-up is bench/param_study.md.
@@ -21,18 +21,19 @@ import csv
 import sys
 import time
 from pathlib import Path
-from typing import Dict, Iterable, List, Sequence, Tuple
+from typing import Dict, Iterable, List, Optional, Sequence, Tuple
 
 import numpy as np
 
 import acoga
 
 
-REPO = Path(__file__).resolve().parents[1]
+from .common import REPO
+
 BENCHMARKS = REPO / "maps" / "benchmarks"
 CLASSIC = ["aco20_classic_112obst", "aco20_winsleo_51obst", "aco20_weilei001_118obst"]
 RULES = ["always", "only_when_no_obstacle"]
-COLONIES = ["aca", "ga-aca", "aca-ga"]
+COLONIES = ["aca", "ga-aca", "aca-ga"]  # TODO(registry): the planners with a colony
 
 Case = Tuple[str, acoga.Grid, int, int, str]
 
@@ -157,23 +158,31 @@ def final(out: Path, runs: int, params: Dict[str, acoga.planning.ParamValue]) ->
     write_rows(rows, out / "final.csv")
 
 
+def final_table(out: Path, label: str) -> List[str]:
+    """The Markdown table of final.csv's ``tuning`` or ``held_out`` set: per map, rule and preset,
+    each algorithm's success rate and mean gap (a column per algorithm the rows hold)."""
+    with open(out / "final.csv", newline="") as f:
+        rows = [r for r in csv.DictReader(f) if r["set"] == label]
+    cells = {(r["map"], r["rule"], r["preset"], r["algorithm"]):
+             f"{float(r['success_rate']):.0f}% / {float(r['mean_gap_pct']):.2f}%" for r in rows}
+    algorithms = list(dict.fromkeys(r["algorithm"] for r in rows))
+    lines = ["| map | rule | preset | " + " | ".join(f"{a.upper()} success / gap" if i == 0 else a.upper()
+                                                  for i, a in enumerate(algorithms)) + " |",
+             "|---|---|---|" + "---|" * len(algorithms)]
+    keys = dict.fromkeys((r["preset"], r["map"], r["rule"]) for r in rows)
+    for preset, name, rule in sorted(keys, key=lambda k: (k[0] != "default",)):
+        lines.append(f"| {name} | {rule} | {preset} | "
+                     + " | ".join(cells.get((name, rule, preset, a), "-") for a in algorithms) + " |")
+    return lines
+
+
 def tables(out: Path) -> None:
     """The Markdown tables of bench/param_study.md's "Tuning set" and "Held-out set" from final.csv."""
-    with open(out / "final.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
-    cells = {(r["set"], r["map"], r["rule"], r["preset"], r["algorithm"]):
-             f"{float(r['success_rate']):.0f}% / {float(r['mean_gap_pct']):.2f}%" for r in rows}
     for label, title in (("tuning", "Tuning set"), ("held_out", "Held-out set")):
-        print(f"### {title}\n\n| map | rule | preset | GA success / gap | ACA | GA-ACA | ACA-GA |\n"
-              "|---|---|---|---|---|---|---|")
-        keys = dict.fromkeys((r["preset"], r["map"], r["rule"]) for r in rows if r["set"] == label)
-        for preset, name, rule in sorted(keys, key=lambda k: (k[0] != "default",)):
-            print(f"| {name} | {rule} | {preset} | "
-                  + " | ".join(cells[(label, name, rule, preset, a)] for a in acoga.ALGORITHMS) + " |")
-        print()
+        print(f"### {title}\n\n" + "\n".join(final_table(out, label)) + "\n")
 
 
-def main(argv: List[str]) -> int:
+def main(argv: Optional[List[str]] = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("what", choices=["sweep", "final", "tables"])
     p.add_argument("--out", type=Path, default=REPO / "bench" / "results" / "study")
@@ -191,6 +200,3 @@ def main(argv: List[str]) -> int:
         tables(a.out)
     return 0
 
-
-if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))

@@ -2,7 +2,7 @@
 of growing size and on the Moving AI 256 x 256 and 512 x 512 maps, every planner; a
 least-squares line through the open maps gives the bytes a run needs per cell.
 
-    python3 bench/memory_by_map_size.py [--bench build/cpp/bench/acoga-bench] [--sizes 256,512,...]
+    python3 bench/run.py memory_by_map_size [--bench build/cpp/bench/acoga-bench] [--sizes 256,512,...]
 
 Prints a markdown table (docs/limits.md). `peak_rss_mb` is the process's VmHWM, so each
 measurement is a process of its own; the query is short ((3, 3) to (13, 13)), so the ants'
@@ -17,8 +17,10 @@ import json
 import subprocess
 import tempfile
 from pathlib import Path
+from typing import List, Optional
 
-REPO = Path(__file__).resolve().parents[1]
+from .common import BENCH, REPO, map_size, rel
+
 MOVINGAI = [("Berlin_0_256", 0), ("maze512-8-4", 0), ("random512-40-5", 0)]
 
 
@@ -34,12 +36,13 @@ def peak(bench: str, args: list) -> dict:
     return json.loads(out.splitlines()[-1])
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--bench", default=str(REPO / "build" / "cpp" / "bench" / "acoga-bench"))
+def main(argv: Optional[List[str]] = None) -> None:
+    import acoga  # noqa: PLC0415  (every planner the core has)
+    ap = argparse.ArgumentParser(prog="bench/run.py memory_by_map_size")
+    ap.add_argument("--bench", default=str(BENCH))
     ap.add_argument("--sizes", default="64,256,512,1024,2048,4096")
-    ap.add_argument("--algorithms", default="aca,aca-ga,ga-aca,ga")
-    a = ap.parse_args()
+    ap.add_argument("--algorithms", default=",".join(acoga.ALGORITHMS))
+    a = ap.parse_args(argv)
     sizes = [int(s) for s in a.sizes.split(",")]
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -52,8 +55,7 @@ def main() -> None:
             m.unlink()
     for name, _ in MOVINGAI:
         m = REPO / "maps" / "benchmarks" / "movingai" / f"{name}.map"
-        header = dict(line.split() for line in m.read_text().splitlines()[1:3])  # height H, width W
-        h, w = int(header["height"]), int(header["width"])
+        w, h = map_size(rel(m))
         for alg in a.algorithms.split(","):
             # The file's first scenario: a short one, so the walk is small beside the map.
             r = peak(a.bench, ["--map", str(m), "--scen", str(m) + ".scen", "--scenarios", "0:1", "--algorithm", alg])
@@ -70,6 +72,3 @@ def main() -> None:
               end="")
     print()
 
-
-if __name__ == "__main__":
-    main()

@@ -3,8 +3,8 @@ killed and resumed; at the end every run must be in runs.jsonl exactly once and 
 same campaign run on local threads, and the memory of the client, the scheduler and a worker
 that is never killed is sampled throughout.
 
-    python bench/soak_campaign.py --out DIR                     # the full soak (20,000 runs)
-    python bench/soak_campaign.py --out DIR --seeds 50 --kill-every 0 --worker-kills-at 0.3,0.6 \\
+    python3 bench/run.py soak_campaign --out DIR                # the full soak (20,000 runs)
+    python3 bench/run.py soak_campaign --out DIR --seeds 50 --kill-every 0 --worker-kills-at 0.3,0.6 \\
         --client-kills-at 0.5                                   # what the test suite runs
 
 Everything listens on 127.0.0.1 only: a `dask scheduler` and `--workers` `dask worker`
@@ -29,13 +29,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, List, Optional
 
-REPO = Path(__file__).resolve().parents[1]
-CASES = [("map01", 1, 100), ("map02", 1, 100), ("map03", 1, 100), ("map04", 1, 100), ("map05", 6, 96)]
+from .common import thesis_cases
+
 
 
 def campaign_toml(seeds: int, chunk: int, iterations: int) -> str:
-    cases = "".join(f'\n[[case]]\nid = "{m}"\nmap = "{REPO / "maps" / (m + ".map")}"\nstart = {s}\ngoal = {g}\n'
-                    f'rule = "always"\n' for m, s, g in CASES)
+    # The thesis's first five cases: four maps and map05's first query.
+    cases = "".join(f'\n[[case]]\nid = "{c.id}"\nmap = "{c.map}"\nstart = {c.start}\ngoal = {c.goal}\n'
+                    f'rule = "{c.diagonal}"\n' for c in thesis_cases()[:5])
     return (f'name = "soak"\nseeds = {seeds}\nchunk = {chunk}\n\n[params]\nants = 10\niterations = {iterations}\n'
             f"population = 10\ngenerations = 3\n{cases}")
 
@@ -252,6 +253,3 @@ def main(argv: Optional[List[str]] = None) -> int:
     Path(args.out).mkdir(parents=True, exist_ok=True)
     return Soak(args).run()
 
-
-if __name__ == "__main__":
-    sys.exit(main())

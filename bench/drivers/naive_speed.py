@@ -8,7 +8,7 @@ The baseline's steps are counted on a second, traced run of the same seed (the t
 the timed one); its time is the CPU time of its aca() call. acoga's is the run's own CPU time
 (`Result.cpu_seconds`) over its `ant_steps`. Rounds alternate the two; medians are printed.
 
-    python3 bench/naive_speed.py [--rounds 5] [--iterations 20]
+    python3 bench/run.py naive_speed [--rounds 5] [--iterations 20]
 """
 from __future__ import annotations
 
@@ -17,14 +17,16 @@ import inspect
 import statistics
 import sys
 import time
-from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
+from typing import List, Optional
+
+import acoga
+
+from .common import REPO
+
 sys.path.insert(0, str(REPO / "bench" / "baselines"))
 import naive_aca  # noqa: E402
 import refgrid  # noqa: E402
-
-import acoga  # noqa: E402
 
 CASES = [("maps/map04.map", 1, 100), ("maps/benchmarks/movingai/arena.map", None, None)]
 RULES = dict(alpha=1.0, beta=7.0, rho=0.5, q0=0.5, tau0=1.0, tau_min=0.01, tau_max=10.0)
@@ -53,11 +55,11 @@ def naive_steps(grid, start, goal, **kw) -> int:
     return count
 
 
-def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def main(argv: Optional[List[str]] = None) -> int:
+    ap = argparse.ArgumentParser(prog="bench/run.py naive_speed", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--iterations", type=int, default=20)
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     print("| map | start -> goal | naive: ant steps | naive: ns a step | acoga: ant steps | acoga: ns a step | ratio |")
     print("|---|---|---|---|---|---|---|")
     for mapfile, start, goal in CASES:
@@ -82,6 +84,3 @@ def main() -> int:
         print(f"| {mapfile} | {start} -> {goal} | {steps:,} | {n:,.0f} | {acoga_steps:,} | {a:.1f} | {n / a:.0f} |")
     return 0
 
-
-if __name__ == "__main__":
-    sys.exit(main())
