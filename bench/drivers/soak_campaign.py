@@ -29,6 +29,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, List, Optional
 
+from acoga.experiments.campaign import load_campaign
+
 from .common import thesis_cases
 
 
@@ -127,7 +129,7 @@ class Soak:
         a = self.a
         toml = self.out / "soak.toml"
         toml.write_text(campaign_toml(a.seeds, a.chunk, a.iterations))
-        runs = len(CASES) * 4 * a.seeds
+        runs = load_campaign(toml).runs  # every planner, the cases and seeds
         ref = self.out / "local"
         if not (ref / "runs.jsonl").exists() or lines_in(ref / "runs.jsonl") != runs:
             self.note(f"reference: the {runs} runs on local threads")
