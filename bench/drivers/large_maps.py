@@ -2,10 +2,10 @@
 """The planners on every benchmark map of the repository, by issue 13's protocol, one thread.
 
 Moving AI: for each map of maps/benchmarks/movingai/ up to 20 evenly spaced buckets of its
-scenario file, 2 scenarios each, 3 seeds (0, 1, 2), the four planners and A* on each query
+scenario file, 2 scenarios each, 3 seeds (0, 1, 2), every planner and A* on each query
 (`movingai`). ROS map_server maps of maps/benchmarks/ros/ larger than 64 x 64 cells, as a
 robot plans on them: 20 long random queries a map (c* in the top quarter of 200 random pairs of
-free cells, drawn with a fixed seed; `ros-queries` writes them to bench/large_maps_ros.json,
+free cells, drawn with a fixed seed; `ros-queries` writes them to bench/results/large_maps/ros_queries.json,
 committed), 3 seeds a query (`ros`). Rule only_when_no_obstacle, the default preset (PARAMS
 adds to it), every planner of acoga.ALGORITHMS (or --planners), results in
 bench/results/large_maps/. `summary`, `report` and `buckets` print the tables that
