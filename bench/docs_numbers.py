@@ -89,8 +89,9 @@ def main(argv: List[str] | None = None) -> int:
     ap.add_argument("command", choices=("write", "check", "list"))
     command = ap.parse_args(argv).command
     if command == "list":
+        names = {p: {m["name"] for m in blocks(p.read_text(), str(p))} for p in doc_files()}
         for name, (what, _) in GENERATORS.items():
-            used = [f"{p.relative_to(REPO)}" for p in doc_files() if f"<!-- numbers:{name}" in p.read_text()]
+            used = [f"{p.relative_to(REPO)}" for p in doc_files() if name in names[p]]
             print(f"{name}: {what}; in {', '.join(used) or 'no doc'}")
         return 0
     stale = []

@@ -122,3 +122,20 @@ def write_json(path: Path, obj) -> None:
 
 def read_json(path: Path):
     return json.loads(path.read_text())
+
+
+def task_parser(prog: str, doc: str, tasks: Iterable[str]):
+    """The command line of a driver of named tasks (``all``: every one, in order)."""
+    import argparse  # noqa: PLC0415
+    ap = argparse.ArgumentParser(prog=f"bench/run.py {prog}", description=doc,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("tasks", nargs="+", choices=[*tasks, "all"])
+    return ap
+
+
+def run_tasks(tasks: dict, args) -> int:
+    warn_if_dirty()
+    for task in (list(tasks) if "all" in args.tasks else args.tasks):
+        print(f"== {task} (load average {load():.1f})", flush=True)
+        tasks[task](args)
+    return 0

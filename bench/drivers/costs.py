@@ -23,7 +23,6 @@ with the Python that has acoga installed). Results carry the git commit of the b
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import re
@@ -34,7 +33,7 @@ from pathlib import Path
 from typing import Dict, List, Optional, Sequence, Tuple
 
 from .common import (BENCH, REPO, RESULTS, bench, fmt, load, map_size, mean, med, movingai, optimal, planners_in,
-                     read_json, read_jsonl_gz, rel, run, scenarios, thesis_cases, warn_if_dirty, write_json,
+                     read_json, read_jsonl_gz, rel, run, scenarios, thesis_cases, run_tasks, task_parser, write_json,
                      write_jsonl_gz)
 
 PROF = REPO / "build" / "prof"
@@ -303,15 +302,8 @@ TASKS = {"steps": task_steps, "iteration-cost": task_iteration_cost, "scaling": 
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
-    ap = argparse.ArgumentParser(prog="bench/run.py costs", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("tasks", nargs="+", choices=[*TASKS, "all"])
+    ap = task_parser("costs", __doc__, TASKS)
     ap.add_argument("--repeats", type=int, default=5, help="threads, python: repetitions of each timing (default 5)")
     ap.add_argument("--large-runs", type=int, default=4, help="scaling: runs on the large maps (default 4)")
     ap.add_argument("--rebuild-prof", action="store_true", help="steps: reconfigure build/prof")
-    args = ap.parse_args(argv)
-    warn_if_dirty()
-    for task in (list(TASKS) if "all" in args.tasks else args.tasks):
-        print(f"== {task} (load average {load():.1f})", flush=True)
-        TASKS[task](args)
-    return 0
+    return run_tasks(TASKS, ap.parse_args(argv))

@@ -13,11 +13,10 @@ Tasks:
 
 from __future__ import annotations
 
-import argparse
 from typing import List, Optional, Sequence, Tuple
 
 from .common import (RESULTS, bench, fmt, load, mean, med, movingai, optimal, planners_in, read_jsonl_gz, rel,
-                     scenarios, thesis_cases, warn_if_dirty, write_jsonl_gz)
+                     scenarios, thesis_cases, run_tasks, task_parser, write_jsonl_gz)
 from .costs import LARGE, MOVINGAI
 
 PRESETS = ("default", "thesis")
@@ -146,14 +145,7 @@ TASKS = {"thesis": task_thesis, "default": lambda args: quality(args, "default")
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
-    ap = argparse.ArgumentParser(prog="bench/run.py quality", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("tasks", nargs="+", choices=[*TASKS, "all"])
+    ap = task_parser("quality", __doc__, TASKS)
     ap.add_argument("--buckets", type=int, default=6, help="buckets spread over each map (default 6)")
     ap.add_argument("--force", action="store_true", help="rerun maps that have results")
-    args = ap.parse_args(argv)
-    warn_if_dirty()
-    for task in (list(TASKS) if "all" in args.tasks else args.tasks):
-        print(f"== {task} (load average {load():.1f})", flush=True)
-        TASKS[task](args)
-    return 0
+    return run_tasks(TASKS, ap.parse_args(argv))
