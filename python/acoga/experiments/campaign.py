@@ -18,9 +18,9 @@ from typing import Any, Dict, Iterable, Iterator, List, Mapping, Sequence, Set, 
 from .._internal import PathLike, read_toml, shown
 from ..grid import Grid
 from ..io.scenarios import read_scenarios
-from ..paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES
+from ..paths import DEFAULT_DIAGONAL_RULE
 from ..planning import ALGORITHMS, PRESETS, ParamValue, resolve_params
-from .experiment import CASE_KEYS, Case, case_from_table, file_near
+from .experiment import CASE_KEYS, Case, case_from_table, file_near, rule_of
 
 RunKey = Tuple[str, str, str, int]  # case id, algorithm, setting name, seed
 
@@ -261,10 +261,7 @@ def _settings(w: _Where, doc: Mapping[str, Any], preset: str, runs_each: int = 1
 
 
 def _rule(w: _Where, where: str, table: Mapping[str, Any], default: str) -> str:
-    rule = table.get("rule", default)
-    if rule not in DIAGONAL_RULES:
-        raise w.error(f"{where}.rule", f"unknown rule {rule!r} (known: {', '.join(DIAGONAL_RULES)})")
-    return str(rule)
+    return rule_of(table, default, f"{w.path}: {where}")
 
 
 def _near(w: _Where, where: str, base: Path, name: Any) -> Path:

@@ -80,12 +80,10 @@ def case_from_table(table: Mapping[str, Any], base: Path, where: str, known: Abs
         if k not in table:
             raise ValueError(f"{where}: has no {k!r}")
     map_path = file_near(base, table["map"], f"{where}.map")
-    rule = table.get("rule", default_rule)
-    if rule not in DIAGONAL_RULES:
-        raise ValueError(f"{where}.rule: unknown rule {rule!r} (known: {', '.join(DIAGONAL_RULES)})")
+    rule = rule_of(table, default_rule, where)
     read = cell or (lambda _map, _key, value: int(value))
     return Case(id=str(table["id"]), map=map_path, start=read(map_path, "start", table["start"]),
-                goal=read(map_path, "goal", table["goal"]), diagonal=str(rule),
+                goal=read(map_path, "goal", table["goal"]), diagonal=rule,
                 table=table.get("table"), group=table.get("group"),
                 thesis_algorithms=tuple(a.lower() for a in table.get("thesis_algorithms", ())),
                 description=str(table.get("description", "")))
@@ -96,6 +94,14 @@ def file_near(base: Path, name: Any, where: str) -> Path:
     if not isinstance(name, str) or not name:
         raise ValueError(f"{where}: expected a file name, got {name!r}")
     return Path(os.path.normpath(base / name))
+
+
+def rule_of(table: Mapping[str, Any], default: str, where: str) -> str:
+    """A case table's diagonal rule (``rule``, else ``default``), one of :data:`acoga.DIAGONAL_RULES`."""
+    rule = table.get("rule", default)
+    if rule not in DIAGONAL_RULES:
+        raise ValueError(f"{where}.rule: unknown rule {rule!r} (known: {', '.join(DIAGONAL_RULES)})")
+    return str(rule)
 
 
 def load_cases(path: PathLike = THESIS_CASES) -> List[Case]:
