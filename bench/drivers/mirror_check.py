@@ -18,7 +18,7 @@ from acoga.experiments.symmetry import transformed_problem
 from .common import thesis_cases
 
 CASES = ("map01", "map05_41_70", "map04")  # of maps/thesis.toml
-COLONIES = ("aca", "aca-ga", "ga-aca")  # TODO(registry): the planners with a colony
+COLONIES = tuple(p.name for p in acoga.PLANNERS if p.pheromone)  # the planners with a colony
 
 
 def share(grid, start, goal, algorithm, runs):

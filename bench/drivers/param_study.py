@@ -32,7 +32,8 @@ from .common import REPO
 BENCHMARKS = REPO / "maps" / "benchmarks"
 CLASSIC = ["aco20_classic_112obst", "aco20_winsleo_51obst", "aco20_weilei001_118obst"]
 RULES = ["always", "only_when_no_obstacle"]
-COLONIES = ["aca", "ga-aca", "aca-ga"]  # TODO(registry): the planners with a colony
+COLONIES = [p.name for p in acoga.PLANNERS if p.pheromone]  # the colony sweeps' planners
+GA_PLANNERS = [p.name for p in acoga.PLANNERS if p.population and not p.pheromone]  # the GA sweeps'
 
 Case = Tuple[str, acoga.Grid, int, int, str]
 
@@ -129,7 +130,7 @@ def write_rows(rows: List[Dict[str, object]], path: Path) -> None:
 def sweep(out: Path, runs: int) -> None:
     cases = classic_cases()
     rows: List[Dict[str, object]] = []
-    for sweeps, algorithms in ((SWEEPS, COLONIES), (GA_SWEEPS, ["ga"])):
+    for sweeps, algorithms in ((SWEEPS, COLONIES), (GA_SWEEPS, GA_PLANNERS)):
         for param, values in sweeps.items():
             for value in values:
                 t0 = time.perf_counter()
