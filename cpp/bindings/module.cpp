@@ -11,15 +11,15 @@ namespace py = pybind11;
 PYBIND11_MODULE(_core, m) {
   m.doc() = "acoga's compiled core (private: use the acoga package)";
   m.attr("__version__") = acoga::version;
-  // InvalidArgument and ParseError derive from std::invalid_argument, which pybind11 already
-  // turns into ValueError; FileNotFound needs its own mapping.
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const acoga::FileNotFound& e) {
-      PyErr_SetString(PyExc_FileNotFoundError, e.what());
-    }
-  });
+  // The core's exceptions become the package's error classes (acoga/errors.py documents and
+  // re-exports them), so that one `except acoga.Error` catches every bad input. Error is a
+  // ValueError, as InvalidArgument was before; a missing file is also a FileNotFoundError.
+  // pybind11 tries the most recently registered translator first: ParseError, a kind of
+  // InvalidArgument, is registered after it.
+  auto& error = py::register_exception<acoga::InvalidArgument>(m, "Error", PyExc_ValueError);
+  py::register_exception<acoga::ParseError>(m, "FileFormatError", error);
+  py::register_exception<acoga::FileNotFound>(
+      m, "MissingFileError", py::make_tuple(error, py::handle(PyExc_FileNotFoundError)));
   acoga::bindings::register_grid(m);
   acoga::bindings::register_planners(m);
 }

@@ -13,6 +13,8 @@ import tomllib
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Union
 
+from .errors import ArgumentTypeError, Error, FileFormatError, MissingFileError
+
 PathLike = Union[str, "os.PathLike[str]"]
 
 
@@ -21,29 +23,36 @@ def as_int(value: Any, what: str) -> int:
     try:
         return operator.index(value)
     except TypeError:
-        raise TypeError(f"{what} must be an integer, got {type(value).__name__}") from None
+        raise ArgumentTypeError(f"{what} must be an integer, got {type(value).__name__}") from None
+
+
+def retold(e: ValueError, message: str) -> Error:
+    """An error told again with where it happened (a file's name in front): one of the
+    package's keeps its class; any other ValueError, from a library reading a file, becomes a
+    FileFormatError."""
+    return (type(e) if isinstance(e, Error) else FileFormatError)(message)
 
 
 def check_factor(factor: object) -> int:
     """A coarsening factor: a positive integer."""
     if isinstance(factor, bool):
-        raise ValueError(f"coarsening factor must be a positive integer, got {factor!r}")
+        raise Error(f"coarsening factor must be a positive integer, got {factor!r}")
     try:
         f = operator.index(factor)  # type: ignore[arg-type]
     except TypeError:
-        raise ValueError(f"coarsening factor must be a positive integer, got {factor!r}") from None
+        raise Error(f"coarsening factor must be a positive integer, got {factor!r}") from None
     if f < 1:
-        raise ValueError(f"coarsening factor must be a positive integer, got {f}")
+        raise Error(f"coarsening factor must be a positive integer, got {f}")
     return f
 
 
 def finite_number(value: object, what: str) -> float:
     """A finite real argument; a bool, a string, NaN or infinity is an error naming ``what``."""
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ValueError(f"{what} must be a number, got {value!r}")
+        raise Error(f"{what} must be a number, got {value!r}")
     v = float(value)
     if not math.isfinite(v):
-        raise ValueError(f"{what} must be finite, got {value!r}")
+        raise Error(f"{what} must be finite, got {value!r}")
     return v
 
 
@@ -59,7 +68,7 @@ def floats(values: Sequence[Optional[float]]) -> List[float]:
 
 def path_kind(path: Path) -> str:
     """``"file"``, ``"dir"``, ``"other"`` (a device, a pipe ...) or ``"missing"``. A name the
-    system refuses outright (longer than NAME_MAX, say: fuzzing found it) is a ValueError
+    system refuses outright (longer than NAME_MAX, say: fuzzing found it) is an Error
     naming it, not an OSError from deep inside a loader; a NUL byte reads as missing."""
     try:
         mode = path.stat().st_mode
@@ -68,17 +77,17 @@ def path_kind(path: Path) -> str:
     except OSError as e:
         if e.errno in (errno.ENOENT, errno.ENOTDIR):
             return "missing"
-        raise ValueError(f"{path}: cannot open: {e.strerror or e}") from None
+        raise Error(f"{path}: cannot open: {e.strerror or e}") from None
     return "file" if stat.S_ISREG(mode) else "dir" if stat.S_ISDIR(mode) else "other"
 
 
 def require_file(path: Path, what: str) -> None:
-    """A missing file is FileNotFoundError, a folder a ValueError naming ``what`` was expected."""
+    """A missing file is a MissingFileError, a folder an Error naming ``what`` was expected."""
     kind = path_kind(path)
     if kind == "missing":
-        raise FileNotFoundError(f"no such file: {path}")
+        raise MissingFileError(f"no such file: {path}")
     if kind == "dir":
-        raise ValueError(f"{path}: is a folder, not a {what}")
+        raise Error(f"{path}: is a folder, not a {what}")
 
 
 _SHOWN = reprlib.Repr()
@@ -99,17 +108,17 @@ def read_toml(path: PathLike) -> Dict[str, Any]:
     try:
         data = p.read_bytes()
     except FileNotFoundError:
-        raise FileNotFoundError(f"no such file: {p}") from None
+        raise MissingFileError(f"no such file: {p}") from None
     try:
         # TOML is UTF-8 whatever the locale says.
         text = data.decode("utf-8")
     except UnicodeDecodeError as e:
         line = data[: e.start].count(b"\n") + 1
-        raise ValueError(f"{p}:{line}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+        raise FileFormatError(f"{p}:{line}: not UTF-8 text ({e.reason} at byte {e.start})") from None
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
-        raise ValueError(f"{p}: {e}") from None
+        raise FileFormatError(f"{p}: {e}") from None
 
 
 class _NoBar:

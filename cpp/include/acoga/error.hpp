@@ -1,5 +1,6 @@
-// Exception types of the library. Each maps onto one Python exception in the bindings:
-// InvalidArgument and ParseError -> ValueError, FileNotFound -> FileNotFoundError.
+// Exception types of the library. Each maps onto one Python exception class in the bindings
+// (cpp/bindings/module.cpp): InvalidArgument -> acoga.Error (a ValueError), ParseError ->
+// acoga.FileFormatError, FileNotFound -> acoga.MissingFileError (also a FileNotFoundError).
 #pragma once
 
 #include <stdexcept>

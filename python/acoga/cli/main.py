@@ -10,6 +10,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 from .._core import __version__
 from ..animation import DEFAULT_DPI, DEFAULT_FPS, DEFAULT_MAX_BYTES, DEFAULT_MAX_FRAMES
+from ..errors import Error
 from ..grid import Grid
 from ..paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES, check_path, shortest_path
 from ..planning import ALGORITHMS, PRESETS, ParamValue, parameters, parse_param, plan
@@ -45,7 +46,7 @@ def _cell(grid: Grid, text: Optional[str], default: int, what: str) -> int:
             return grid.serial(x, y)
         return int(text)
     except ValueError as e:
-        raise ValueError(f"{what} {text!r}: expected a serial or x,y ({e})") from None
+        raise Error(f"{what} {text!r}: expected a serial or x,y ({e})") from None
 
 
 def parse_param_options(items: Sequence[str]) -> Dict[str, ParamValue]:
@@ -54,7 +55,7 @@ def parse_param_options(items: Sequence[str]) -> Dict[str, ParamValue]:
     for item in items:
         name, sep, text = item.partition("=")
         if not sep or not name:
-            raise ValueError(f"--param takes NAME=VALUE, got {item!r}")
+            raise Error(f"--param takes NAME=VALUE, got {item!r}")
         out[name] = parse_param(name, text)
     return out
 
@@ -64,7 +65,7 @@ def _endpoints(args: argparse.Namespace, loaded: cli_maps.LoadedMap) -> Tuple[in
     grid = loaded.grid
     for a, b in (("--start", "--start-world"), ("--goal", "--goal-world")):
         if getattr(args, a[2:]) is not None and getattr(args, b[2:].replace("-", "_")) is not None:
-            raise ValueError(f"give {a} or {b}, not both")
+            raise Error(f"give {a} or {b}, not both")
     start = cli_maps.endpoint(loaded, args.start_world, "--start-world")
     if start is None:
         start = _cell(grid, args.start, 1, "--start")
@@ -130,7 +131,7 @@ def _cmd_animate(args: argparse.Namespace) -> int:
     loaded = cli_maps.load(args)
     start, goal = _endpoints(args, loaded)
     if args.every is not None and args.every < 1:
-        raise ValueError(f"--every {args.every}: the snapshot interval must be 1 or more iterations")
+        raise Error(f"--every {args.every}: the snapshot interval must be 1 or more iterations")
     overrides: Dict[str, ParamValue] = parse_param_options(args.param)
     written, run = animate(loaded, start, goal, args.out, args.algorithm, args.seed, args.diagonal,
                            preset=args.preset, every=args.every, max_frames=args.max_frames,
@@ -167,7 +168,7 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     algorithms = [a.strip() for a in args.algorithms.split(",") if a.strip()]
     for a in algorithms:
         if a not in ALGORITHMS:
-            raise ValueError(f"unknown algorithm {a!r} (expected one of: {', '.join(ALGORITHMS)})")
+            raise Error(f"unknown algorithm {a!r} (expected one of: {', '.join(ALGORITHMS)})")
     case = Case(id=Path(args.map).stem, map=Path(args.map), start=_cell(grid, args.start, 1, "--start"),
                 goal=_cell(grid, args.goal, grid.size, "--goal"), diagonal=args.diagonal)
     out = Path(args.out)
@@ -201,11 +202,11 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     presets = [p.strip() for p in args.presets.split(",") if p.strip()]
     for p in presets:
         if p not in PRESETS:
-            raise ValueError(f"unknown preset {p!r} (expected one of: {', '.join(PRESETS)})")
+            raise Error(f"unknown preset {p!r} (expected one of: {', '.join(PRESETS)})")
     if args.runs < 1:
-        raise ValueError("--runs must be at least 1")
+        raise Error("--runs must be at least 1")
     if args.robustness_runs < 0:
-        raise ValueError("--robustness-runs must be 0 or more")
+        raise Error("--robustness-runs must be 0 or more")
     path = reproduce(Path(args.out), presets=presets, runs=args.runs, workers=args.workers,
                      robustness_runs=args.robustness_runs,
                      progress=not args.no_progress)
@@ -218,14 +219,14 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
 
     campaign = load_campaign(args.file)
     if args.workers is not None and args.scheduler:
-        raise ValueError("--workers sets local threads; on a Dask cluster (--scheduler) its workers run the tasks")
+        raise Error("--workers sets local threads; on a Dask cluster (--scheduler) its workers run the tasks")
     if args.workers is not None and args.workers < 1:
-        raise ValueError("--workers must be at least 1")
+        raise Error("--workers must be at least 1")
     if args.check:
         print("\n".join(describe(campaign)))
         return 0
     if args.out is None:
-        raise ValueError("campaign: --out DIR is required (or --check)")
+        raise Error("campaign: --out DIR is required (or --check)")
     from ..experiments.campaign_run import RUNS, run_campaign
     from ..experiments.campaign_summary import write_summary
 
@@ -396,7 +397,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         # failed flush of stdout at exit, so point stdout at /dev/null first.
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
-    except (ValueError, OSError) as e:  # bad input: a file, a value, a name
+    except (ValueError, OSError) as e:  # bad input (every acoga.Error is a ValueError): a file, a value, a name
         print(f"acoga: error: {e}", file=sys.stderr)
         return 2
     except RuntimeError as e:  # a run failed

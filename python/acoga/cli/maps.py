@@ -12,6 +12,7 @@ from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 
+from ..errors import Error
 from ..io.configspace import coarse_cells
 from ..io.maps import LoadedMap, load_map
 from ..io.ros import UNKNOWN_POLICIES
@@ -58,9 +59,9 @@ def _origin(args: argparse.Namespace) -> Optional[List[float]]:
     try:
         origin = [float(v) for v in args.origin.split(",")]
     except ValueError:
-        raise ValueError(f"--origin {args.origin!r}: expected X,Y or X,Y,YAW") from None
+        raise Error(f"--origin {args.origin!r}: expected X,Y or X,Y,YAW") from None
     if len(origin) not in (2, 3) or not all(math.isfinite(v) for v in origin):
-        raise ValueError(f"--origin {args.origin!r}: expected X,Y or X,Y,YAW")
+        raise Error(f"--origin {args.origin!r}: expected X,Y or X,Y,YAW")
     return origin
 
 
@@ -79,7 +80,7 @@ def prepare(args: argparse.Namespace, m: LoadedMap) -> LoadedMap:
     """The map as planned: inflated by the robot's radius, then coarsened, as the options ask."""
     if args.robot_radius is not None:
         if not (math.isfinite(args.robot_radius) and args.robot_radius >= 0):
-            raise ValueError(f"--robot-radius {args.robot_radius}: must be a non-negative length in metres")
+            raise Error(f"--robot-radius {args.robot_radius}: must be a non-negative length in metres")
         m = m.inflated(args.robot_radius)
     if args.coarsen is not None:
         m = m.coarsened(args.coarsen)
@@ -112,10 +113,10 @@ def endpoint(m: LoadedMap, text: Optional[str], option: str) -> Optional[int]:
     try:
         serial = m.info.serial_at(wx, wy)
     except ValueError as e:
-        raise ValueError(f"{option} {text}: {e}") from None
+        raise Error(f"{option} {text}: {e}") from None
     if not m.grid.is_free(serial):
         x, y = (serial - 1) % m.grid.width, (serial - 1) // m.grid.width
-        raise ValueError(
+        raise Error(
             f"{option} {text} lies in cell ({x}, {y}), which is blocked on the map as planned "
             "(an obstacle, an unknown cell, or within the robot radius of one)"
         )

@@ -18,6 +18,7 @@ import math
 import numpy as np
 
 from .._internal import check_factor
+from ..errors import Error
 from ..grid import Grid
 
 OUTSIDE_POLICIES = ("obstacle", "free")
@@ -79,16 +80,16 @@ def inflate(grid: Grid, radius_cells: float, *, outside: str = "obstacle") -> Gr
 
     Raises
     ------
-    ValueError
+    Error
         When the radius is not a finite non-negative number or ``outside`` is neither policy.
     """
     if isinstance(radius_cells, bool) or not isinstance(radius_cells, (int, float)):
-        raise ValueError(f"robot radius must be a number of cells, got {radius_cells!r}")
+        raise Error(f"robot radius must be a number of cells, got {radius_cells!r}")
     r = float(radius_cells)
     if not math.isfinite(r) or r < 0:
-        raise ValueError(f"robot radius must be finite and non-negative, got {radius_cells!r}")
+        raise Error(f"robot radius must be finite and non-negative, got {radius_cells!r}")
     if outside not in OUTSIDE_POLICIES:
-        raise ValueError(f"outside={outside!r}: cells off the map are 'obstacle' or 'free'")
+        raise Error(f"outside={outside!r}: cells off the map are 'obstacle' or 'free'")
     a = grid.to_array().astype(bool)
     h, w = a.shape
     # No two cells, the ring outside included, are farther apart than this: a larger radius
@@ -131,7 +132,7 @@ def coarsen(grid: Grid, factor: int) -> Grid:
 
     Raises
     ------
-    ValueError
+    Error
         When the factor is not a positive integer.
     """
     return Grid.from_array(coarse_cells(grid.to_array().astype(bool), check_factor(factor), every=False))

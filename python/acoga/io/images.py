@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, NamedTuple, Tuple
 import numpy as np
 
 from .. import _core
+from ..errors import Error, FileFormatError
 
 if TYPE_CHECKING:
     from PIL.Image import Image as PILImage
@@ -39,7 +40,7 @@ class Raster(NamedTuple):
         return int(self.samples.shape[1])
 
 
-class _OurError(ValueError):
+class _OurError(FileFormatError):
     """A message of ours, naming the file: read_with_pillow passes it on as it is, while it
     wraps every other error from inside Pillow."""
 
@@ -79,18 +80,18 @@ def _pnm_header(data: bytes, path: Path) -> Tuple[bytes, int, int, int, int]:
         token = data[start:pos]
         name = ("width", "height", "maxval")[len(fields)]
         if not token:
-            raise ValueError(f"{path}: truncated PGM header (no {name})")
+            raise FileFormatError(f"{path}: truncated PGM header (no {name})")
         if not token.isdigit() or len(token) > 9:
-            raise ValueError(
+            raise FileFormatError(
                 f"{path}: PGM {name} {token[:20].decode('latin-1')!r} is not a positive whole number"
             )
         fields.append(int(token))
     width, height, maxval = fields
     if not 1 <= maxval <= 65535:
-        raise ValueError(f"{path}: PGM maxval {maxval} is outside 1..65535")
+        raise FileFormatError(f"{path}: PGM maxval {maxval} is outside 1..65535")
     # Exactly one white-space byte ends the header of a binary PGM; the raster follows.
     if pos >= len(data) or data[pos] not in _PNM_WHITESPACE:
-        raise ValueError(f"{path}: truncated PGM header (no white space after maxval)")
+        raise FileFormatError(f"{path}: truncated PGM header (no white space after maxval)")
     return magic, width, height, maxval, pos + 1
 
 
@@ -105,7 +106,7 @@ def read_pgm(path: Path) -> Raster:
         need = count * dtype.itemsize
         have = len(data) - offset
         if have < need:
-            raise ValueError(
+            raise FileFormatError(
                 f"{path}: truncated image: {width} x {height} pixels need {need} bytes of pixel "
                 f"data, the file has {have}"
             )
@@ -114,18 +115,18 @@ def read_pgm(path: Path) -> Raster:
     elif magic == b"P2":
         tokens = data[offset:].split()[:count]
         if len(tokens) < count:
-            raise ValueError(
+            raise FileFormatError(
                 f"{path}: truncated image: {width} x {height} pixels, the file has {len(tokens)} values"
             )
         bad = next((t for t in tokens if not t.isdigit() or len(t) > 5), None)
         if bad is not None:
             shown = bad[:20].decode("latin-1")
-            raise ValueError(f"{path}: plain PGM pixel value {shown!r} is not a whole number up to 65535")
+            raise FileFormatError(f"{path}: plain PGM pixel value {shown!r} is not a whole number up to 65535")
         samples = np.array([int(t) for t in tokens], dtype=np.int64)
     else:
-        raise ValueError(f"{path}: not a PGM image (magic {magic!r}, expected b'P5' or b'P2')")
+        raise FileFormatError(f"{path}: not a PGM image (magic {magic!r}, expected b'P5' or b'P2')")
     if int(samples.max()) > maxval:
-        raise ValueError(f"{path}: PGM pixel value {int(samples.max())} exceeds maxval {maxval}")
+        raise FileFormatError(f"{path}: PGM pixel value {int(samples.max())} exceeds maxval {maxval}")
     out = samples.astype(np.uint8 if maxval < 256 else np.uint16).reshape(height, width, 1)
     return Raster(out, maxval, False)
 
@@ -139,7 +140,7 @@ def read_with_pillow(path: Path) -> Raster:
     try:
         from PIL import Image
     except ImportError as e:  # pragma: no cover - Pillow is a dependency
-        raise ValueError(f"{path}: reading this image needs Pillow ({e})") from None
+        raise Error(f"{path}: reading this image needs Pillow ({e})") from None
     # A short file is an error, not a grey bottom half, as long as nobody has set Pillow's
     # global ImageFile.LOAD_TRUNCATED_IMAGES (we leave the caller's Pillow settings alone).
     _check_png_header(path)
@@ -160,7 +161,7 @@ def read_with_pillow(path: Path) -> Raster:
         # "broken data stream", ...), a bad header as SyntaxError or UnidentifiedImageError,
         # and its plugins let ValueError, TypeError, struct.error ... out of their parsers
         # (fuzzing found a netpbm header's "invalid literal for int()").
-        raise ValueError(f"{path}: cannot read image: {type(e).__name__}: {e}") from None
+        raise FileFormatError(f"{path}: cannot read image: {type(e).__name__}: {e}") from None
 
 
 

@@ -15,7 +15,8 @@ text matrix           rows of 0/1 separated by spaces or commas, row 0 the top
                       (the MATLAB ant-colony maps' ``G`` matrices)
 ====================  ==================================================================
 
-Errors are ``FileNotFoundError`` for a missing file and ``ValueError`` starting with the file
+Errors are :class:`acoga.MissingFileError` (a ``FileNotFoundError``) for a missing file and
+:class:`acoga.FileFormatError` (an :class:`acoga.Error`, a ``ValueError``) starting with the file
 name (and ``:line`` for text formats) for everything malformed. Sizes are checked against
 ``MAX_GRID_CELLS`` before anything that large is allocated.
 """
@@ -32,7 +33,8 @@ import numpy as np
 
 from .. import _core
 from .configspace import coarsen, inflate
-from .._internal import PathLike, require_file
+from .._internal import PathLike, require_file, retold
+from ..errors import Error, FileFormatError
 from ..grid import Grid
 from .images import PNG_MAGIC, Raster, read_image
 from .ros import MapServerParams, blocked_of, check_unknown, occupancy, read_yaml
@@ -76,7 +78,7 @@ class LoadedMap(NamedTuple):
 
         Raises
         ------
-        ValueError
+        Error
             When neither or both radii are given, or the radius is not a finite non-negative
             number.
         """
@@ -85,7 +87,7 @@ class LoadedMap(NamedTuple):
         elif radius_cells is not None and radius_m is None:
             r = radius_cells
         else:
-            raise ValueError("give the robot radius either in metres or in cells")
+            raise Error("give the robot radius either in metres or in cells")
         return self._replace(grid=inflate(self.grid, r), occupancy=None)
 
     def coarsened(self, factor: int) -> "LoadedMap":
@@ -104,7 +106,7 @@ class LoadedMap(NamedTuple):
 
         Raises
         ------
-        ValueError
+        Error
             When the factor is not a positive integer.
         """
         return LoadedMap(coarsen(self.grid, factor), self.info.coarsened(factor), None)
@@ -128,12 +130,15 @@ def detect_format(path: PathLike) -> str:
 
     Raises
     ------
-    FileNotFoundError
-        When the file does not exist.
-    ValueError
+    MissingFileError
+        When the file does not exist (a ``FileNotFoundError``).
+    FileFormatError
         When the format is none of these, naming the file.
+    Error
+        When the path is a folder or cannot be opened.
     """
     p = Path(path)
+    require_file(p, "map file")
     with open(p, "rb") as f:
         head = f.read(512)
     if head.startswith(PNG_MAGIC) or (head[:1] == b"P" and head[1:2] in b"123456" and len(head) > 2
@@ -156,7 +161,7 @@ def detect_format(path: PathLike) -> str:
         return "text"
     if b"image:" in head and b"resolution:" in head:
         return "ros"
-    raise ValueError(
+    raise FileFormatError(
         f"{p}: unknown map format {suffix!r} (supported: ROS map_server .yaml, PGM / PNG images, "
         f"numpy .npy, Moving AI .map, text matrices of 0/1)"
     )
@@ -209,13 +214,15 @@ def load_map(
 
     Raises
     ------
-    FileNotFoundError
-        When the file, or the image a yaml names, does not exist.
-    ValueError
+    MissingFileError
+        When the file, or the image a yaml names, does not exist (a ``FileNotFoundError``).
+    FileFormatError
         When the file is malformed, of an unknown format or larger than ``MAX_GRID_CELLS``
-        (checked before the cells are allocated), or an option does not apply to it (a
-        ``resolution`` for a yaml, a ``threshold`` for a non-image) or is out of range. The
-        message starts with the file's name (and ``:line`` for text formats).
+        (checked before the cells are allocated). The message starts with the file's name
+        (and ``:line`` for text formats).
+    Error
+        The base of both, and when an option does not apply to the file (a ``resolution``
+        for a yaml, a ``threshold`` for a non-image) or is out of range, naming the file.
     """
     p = Path(path)
     require_file(p, "map file")
@@ -224,19 +231,19 @@ def load_map(
     if fmt == "ros":
         for name, value in (("resolution", resolution), ("origin", origin), ("threshold", threshold)):
             if value is not None:
-                raise ValueError(f"{p}: {name} comes from the yaml; do not pass it as well")
+                raise Error(f"{p}: {name} comes from the yaml; do not pass it as well")
         if negate:
-            raise ValueError(f"{p}: negate comes from the yaml; do not pass it as well")
+            raise Error(f"{p}: negate comes from the yaml; do not pass it as well")
         params = read_yaml(p)
         assert params.image is not None
         try:
             raster = read_image(params.image)
         except ValueError as e:
-            raise ValueError(f"{p}: image {e}") from None
+            raise retold(e, f"{p}: image {e}") from None
         return _from_image(p, raster, params, unknown, lethal, None)
     if threshold is not None or negate:
         if fmt != "image":
-            raise ValueError(f"{p}: threshold and negate apply only to images")
+            raise Error(f"{p}: threshold and negate apply only to images")
     res = 1.0 if resolution is None else resolution
     org = _origin(origin)
     if fmt == "image":
@@ -247,7 +254,7 @@ def load_map(
         try:
             grid = Grid.from_array(read_npy(p))
         except ValueError as e:
-            raise ValueError(e.args[0] if str(e).startswith(str(p)) else f"{p}: {e}") from None
+            raise retold(e, e.args[0] if str(e).startswith(str(p)) else f"{p}: {e}") from None
     elif fmt == "movingai":
         grid = Grid(_core.read_map(str(p)))
     else:
@@ -255,7 +262,7 @@ def load_map(
     try:
         info = MapInfo(grid.width, grid.height, res, org, str(p), fmt)
     except ValueError as e:
-        raise ValueError(f"{p}: {e}") from None
+        raise retold(e, f"{p}: {e}") from None
     return LoadedMap(grid, info)
 
 
@@ -265,11 +272,11 @@ def _origin(origin: Optional[Sequence[float]]) -> Tuple[float, float, float]:
     try:
         values = [float(v) for v in origin]
     except (TypeError, ValueError):
-        raise ValueError(f"origin {origin!r} must be numbers (x, y) or (x, y, yaw)") from None
+        raise Error(f"origin {origin!r} must be numbers (x, y) or (x, y, yaw)") from None
     if len(values) == 2:
         values.append(0.0)
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
-        raise ValueError(f"origin {tuple(origin)!r} must be finite (x, y) or (x, y, yaw)")
+        raise Error(f"origin {tuple(origin)!r} must be finite (x, y) or (x, y, yaw)")
     return values[0], values[1], values[2]
 
 
@@ -284,7 +291,7 @@ def _from_image(
     if threshold is not None:
         t = float(threshold)
         if not (math.isfinite(t) and 0.0 <= t <= 1.0):
-            raise ValueError(f"{source}: threshold {threshold!r} is not a probability between 0 and 1")
+            raise Error(f"{source}: threshold {threshold!r} is not a probability between 0 and 1")
         # One cut, no unknowns: occupied_thresh = t, and everything else free.
         params = MapServerParams(resolution=params.resolution, origin=params.origin,
                                  negate=params.negate, occupied_thresh=t, free_thresh=t)
@@ -313,30 +320,30 @@ def read_npy(path: Path) -> np.ndarray:
             elif version in ((2, 0), (3, 0)):
                 shape, fortran, dtype = np.lib.format.read_array_header_2_0(f)
             else:
-                raise ValueError(f"npy version {version} is not supported")
+                raise FileFormatError(f"npy version {version} is not supported")
         except MemoryError:
             raise
         except Exception as e:
             # numpy's header reader lets out more than ValueError: for a header that does not
             # parse it retries through tokenize, whose TokenError escapes (fuzzing found it).
-            what = "" if type(e) is ValueError else f"{type(e).__name__}: "
-            raise ValueError(f"{path}: bad npy header: {what}{e}") from None
+            what = "" if type(e) in (ValueError, FileFormatError) else f"{type(e).__name__}: "
+            raise FileFormatError(f"{path}: bad npy header: {what}{e}") from None
         offset = f.tell()
     if len(shape) != 2:
-        raise ValueError(f"{path}: a map needs a 2-D array, the file holds shape {shape}")
+        raise FileFormatError(f"{path}: a map needs a 2-D array, the file holds shape {shape}")
     if dtype.hasobject or dtype.kind not in "biuf" or dtype.fields is not None:
-        raise ValueError(f"{path}: a map needs a boolean or numeric array, the file holds {dtype}")
+        raise FileFormatError(f"{path}: a map needs a boolean or numeric array, the file holds {dtype}")
     h, w = shape
     if h <= 0 or w <= 0:
-        raise ValueError(f"{path}: array shape {shape} has no cells")
+        raise FileFormatError(f"{path}: array shape {shape} has no cells")
     if h * w > _core.MAX_GRID_CELLS:
-        raise ValueError(
+        raise FileFormatError(
             f"{path}: array of {w} x {h} cells is larger than the limit of {_core.MAX_GRID_CELLS} cells"
         )
     need = h * w * dtype.itemsize
     have = os.path.getsize(path) - offset
     if have < need:
-        raise ValueError(f"{path}: truncated npy: shape {shape} of {dtype} needs {need} bytes, the file has {have}")
+        raise FileFormatError(f"{path}: truncated npy: shape {shape} of {dtype} needs {need} bytes, the file has {have}")
     a = np.fromfile(path, dtype=dtype, count=h * w, offset=offset)
     return a.reshape(shape, order="F" if fortran else "C")
 
@@ -353,7 +360,7 @@ def read_text_matrix(path: Path) -> np.ndarray:
     Blank lines and lines starting with ``#`` are skipped."""
     size = os.path.getsize(path)
     if size > MAX_TEXT_BYTES:
-        raise ValueError(f"{path}: {size} bytes is too large for a text map")
+        raise FileFormatError(f"{path}: {size} bytes is too large for a text map")
     rows: List[bytes] = []
     width = -1
     cells = 0
@@ -370,18 +377,18 @@ def read_text_matrix(path: Path) -> np.ndarray:
                 for col, m in enumerate(_TEXT_TOKEN.finditer(line), start=1):
                     if m.group() not in (b"0", b"1"):
                         shown = m.group()[:20].decode("latin-1")
-                        raise ValueError(f"{path}:{line_no}: value {shown!r} in column {col} is not 0 or 1")
+                        raise FileFormatError(f"{path}:{line_no}: value {shown!r} in column {col} is not 0 or 1")
             row = line.translate(None, b" \t,")
             if width < 0:
                 width = len(row)
             elif len(row) != width:
-                raise ValueError(
+                raise FileFormatError(
                     f"{path}:{line_no}: row has {len(row)} values, expected {width} (as the first row)"
                 )
             cells += width
             if cells > _core.MAX_GRID_CELLS:
-                raise ValueError(f"{path}:{line_no}: more than the limit of {_core.MAX_GRID_CELLS} cells")
+                raise FileFormatError(f"{path}:{line_no}: more than the limit of {_core.MAX_GRID_CELLS} cells")
             rows.append(row)
     if not rows:
-        raise ValueError(f"{path}:1: no rows of 0/1 values")
+        raise FileFormatError(f"{path}:1: no rows of 0/1 values")
     return np.frombuffer(b"".join(rows), dtype=np.uint8).reshape(len(rows), width) - np.uint8(ord("0"))

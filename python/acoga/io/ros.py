@@ -40,7 +40,8 @@ from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
 
-from .._internal import path_kind, shown
+from .._internal import path_kind, retold, shown
+from ..errors import Error, FileFormatError, MissingFileError
 from .images import Raster
 
 MODES = ("trinary", "scale", "raw")
@@ -69,20 +70,20 @@ class MapServerParams:
     def check(self, where: str) -> None:
         """Refuse thresholds that no pixel could meet sensibly; ``where`` prefixes the message."""
         if self.mode not in MODES:
-            raise ValueError(f"{where}mode {self.mode!r} is not one of {', '.join(MODES)}")
+            raise Error(f"{where}mode {self.mode!r} is not one of {', '.join(MODES)}")
         for name in ("occupied_thresh", "free_thresh"):
             v = getattr(self, name)
             if not (math.isfinite(v) and 0.0 <= v <= 1.0):
-                raise ValueError(f"{where}{name} {v!r} is not a probability between 0 and 1")
+                raise Error(f"{where}{name} {v!r} is not a probability between 0 and 1")
         if self.free_thresh > self.occupied_thresh or (
             self.mode == "scale" and self.free_thresh == self.occupied_thresh
         ):
-            raise ValueError(
+            raise Error(
                 f"{where}free_thresh {self.free_thresh} must be below occupied_thresh "
                 f"{self.occupied_thresh}"
             )
         if not (math.isfinite(self.resolution) and self.resolution > 0):
-            raise ValueError(f"{where}resolution {self.resolution!r} must be a positive number")
+            raise Error(f"{where}resolution {self.resolution!r} must be a positive number")
 
 
 # the yaml -------------------------------------------------------------------------------------
@@ -95,16 +96,16 @@ def _yaml_lines(text: str, path: Path) -> Dict[str, int]:
 
     node = yaml.compose(text, Loader=yaml.SafeLoader)
     if node is None:
-        raise ValueError(f"{path}:1: empty yaml (expected map_server fields: image, resolution, ...)")
+        raise FileFormatError(f"{path}:1: empty yaml (expected map_server fields: image, resolution, ...)")
     if not isinstance(node, yaml.MappingNode):
-        raise ValueError(f"{path}:{node.start_mark.line + 1}: expected a mapping of map_server fields")
+        raise FileFormatError(f"{path}:{node.start_mark.line + 1}: expected a mapping of map_server fields")
     lines: Dict[str, int] = {}
     for key, _value in node.value:
         if not isinstance(key, yaml.ScalarNode):  # "? [a, b] : 1": no field is named by a list
-            raise ValueError(f"{path}:{key.start_mark.line + 1}: a field name must be plain text")
+            raise FileFormatError(f"{path}:{key.start_mark.line + 1}: a field name must be plain text")
         k = str(key.value)
         if k in lines:
-            raise ValueError(f"{path}:{key.start_mark.line + 1}: {shown(k)} given twice")
+            raise FileFormatError(f"{path}:{key.start_mark.line + 1}: {shown(k)} given twice")
         lines[k] = key.start_mark.line + 1
     return lines
 
@@ -118,74 +119,74 @@ def _check_nesting(text: str, path: Path) -> None:
             depth += 1
             if depth > MAX_YAML_NESTING:
                 line = text.count("\n", 0, i) + 1
-                raise ValueError(f"{path}:{line}: yaml nested more than {MAX_YAML_NESTING} deep: "
+                raise FileFormatError(f"{path}:{line}: yaml nested more than {MAX_YAML_NESTING} deep: "
                                  "not a map_server description")
         elif ch in "]}" and depth > 0:
             depth -= 1
 
 
 def read_yaml(path: Path) -> MapServerParams:
-    """Parse and check a map_server yaml. Errors are ``ValueError("file:line: ...")``; a
-    missing image is ``FileNotFoundError`` naming the yaml and the image."""
+    """Parse and check a map_server yaml. Errors are ``FileFormatError("file:line: ...")``; a
+    missing image is a ``MissingFileError`` naming the yaml and the image."""
     import yaml
 
     size = path.stat().st_size
     if size > MAX_YAML_BYTES:
-        raise ValueError(f"{path}: {size} bytes is too large for a map_server yaml")
+        raise FileFormatError(f"{path}: {size} bytes is too large for a map_server yaml")
     try:
         text = path.read_bytes().decode("utf-8")
     except UnicodeDecodeError as e:
-        raise ValueError(f"{path}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+        raise FileFormatError(f"{path}: not UTF-8 text ({e.reason} at byte {e.start})") from None
     _check_nesting(text, path)
     try:
         lines = _yaml_lines(text, path)
         doc: Any = yaml.safe_load(text)
     except RecursionError:
         # PyYAML composes nested collections recursively: "[[[[..." a few thousand deep.
-        raise ValueError(f"{path}: yaml nested too deeply for a map_server description") from None
+        raise FileFormatError(f"{path}: yaml nested too deeply for a map_server description") from None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         line = f"{mark.line + 1}:" if mark is not None else ""
         problem = getattr(e, "problem", None) or str(e).splitlines()[0]
-        raise ValueError(f"{path}:{line} invalid yaml: {problem}") from None
+        raise FileFormatError(f"{path}:{line} invalid yaml: {problem}") from None
 
     def where(key: str) -> str:
         return f"{path}:{lines.get(key, 1)}: "
 
     def need(key: str) -> Any:
         if key not in doc:
-            raise ValueError(f"{path}: missing map_server field {key!r}")
+            raise FileFormatError(f"{path}: missing map_server field {key!r}")
         return doc[key]
 
     def number(key: str, value: Any) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ValueError(f"{where(key)}{key} {shown(value)} is not a number")
+            raise FileFormatError(f"{where(key)}{key} {shown(value)} is not a number")
         v = float(value)
         if not math.isfinite(v):
-            raise ValueError(f"{where(key)}{key} {shown(value)} is not a finite number")
+            raise FileFormatError(f"{where(key)}{key} {shown(value)} is not a finite number")
         return v
 
     image = need("image")
     if not isinstance(image, str) or not image.strip():
-        raise ValueError(f"{where('image')}image {shown(image)} is not a file name")
+        raise FileFormatError(f"{where('image')}image {shown(image)} is not a file name")
     resolution = number("resolution", need("resolution"))
     if resolution <= 0:
-        raise ValueError(f"{where('resolution')}resolution {resolution:g} must be positive (metres per pixel)")
+        raise FileFormatError(f"{where('resolution')}resolution {resolution:g} must be positive (metres per pixel)")
     origin_value = need("origin")
     if not isinstance(origin_value, list) or len(origin_value) != 3:
-        raise ValueError(f"{where('origin')}origin {shown(origin_value)} is not [x, y, yaw]")
+        raise FileFormatError(f"{where('origin')}origin {shown(origin_value)} is not [x, y, yaw]")
     ox, oy, yaw = (number("origin", v) for v in origin_value)
     negate_value = need("negate")
     if negate_value not in (0, 1) or isinstance(negate_value, float):
-        raise ValueError(f"{where('negate')}negate {shown(negate_value)} is not 0 or 1")
+        raise FileFormatError(f"{where('negate')}negate {shown(negate_value)} is not 0 or 1")
     mode = doc.get("mode", "trinary")
     if not isinstance(mode, str) or mode not in MODES:
-        raise ValueError(f"{where('mode')}mode {shown(mode)} is not one of {', '.join(MODES)}")
+        raise FileFormatError(f"{where('mode')}mode {shown(mode)} is not one of {', '.join(MODES)}")
     thresholds = {}
     for key in ("occupied_thresh", "free_thresh"):
         v = number(key, need(key))
         if not 0.0 <= v <= 1.0:
-            raise ValueError(f"{where(key)}{key} {v!r} is not a probability between 0 and 1")
+            raise FileFormatError(f"{where(key)}{key} {v!r} is not a probability between 0 and 1")
         thresholds[key] = v
     params = MapServerParams(
         image=_image_path(path, image, where("image")),
@@ -195,7 +196,10 @@ def read_yaml(path: Path) -> MapServerParams:
         mode=mode,
         **thresholds,
     )
-    params.check(where("free_thresh"))  # what is left: free_thresh below occupied_thresh
+    try:  # what is left: free_thresh below occupied_thresh
+        params.check(where("free_thresh"))
+    except Error as e:
+        raise FileFormatError(str(e)) from None
     return params
 
 
@@ -206,9 +210,9 @@ def _image_path(yaml_path: Path, image: str, where: str) -> Path:
     try:
         kind = path_kind(p)
     except ValueError as e:
-        raise ValueError(f"{where}image {e}") from None
+        raise retold(e, f"{where}image {e}") from None
     if kind != "file":
-        raise FileNotFoundError(f"{where}image {shown(image)} not found (looked for {p})")
+        raise MissingFileError(f"{where}image {shown(image)} not found (looked for {p})")
     return p
 
 
@@ -259,7 +263,7 @@ def blocked_of(occ: np.ndarray, unknown: str = "obstacle", lethal: int = OCCUPIE
     unknown cell (-1) is an obstacle unless ``unknown == "free"``."""
     check_unknown(unknown)
     if isinstance(lethal, bool) or not isinstance(lethal, int) or not 1 <= lethal <= 100:
-        raise ValueError(f"lethal occupancy {lethal!r} must be a whole number in 1..100")
+        raise Error(f"lethal occupancy {lethal!r} must be a whole number in 1..100")
     blocked: np.ndarray = np.asarray(occ >= lethal)
     if unknown == "obstacle":
         blocked |= occ < 0
@@ -268,4 +272,4 @@ def blocked_of(occ: np.ndarray, unknown: str = "obstacle", lethal: int = OCCUPIE
 
 def check_unknown(unknown: str) -> None:
     if unknown not in UNKNOWN_POLICIES:
-        raise ValueError(f"unknown={unknown!r}: unknown cells are 'obstacle' or 'free'")
+        raise Error(f"unknown={unknown!r}: unknown cells are 'obstacle' or 'free'")

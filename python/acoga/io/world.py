@@ -12,11 +12,11 @@ about the origin, counter-clockwise, as the ROS message defines it.
 from __future__ import annotations
 
 import math
-import operator
 from dataclasses import dataclass, replace
 from typing import Iterable, List, Sequence, Tuple
 
-from .._internal import check_factor, finite_number
+from .._internal import as_int, check_factor, finite_number
+from ..errors import Error
 
 Point = Tuple[float, float]
 
@@ -31,7 +31,7 @@ class MapInfo:
 
     Raises
     ------
-    ValueError
+    Error
         When width or height is not a positive integer, the resolution is not positive and
         finite, or the origin is not three finite numbers.
     """
@@ -56,12 +56,12 @@ class MapInfo:
         for name in ("width", "height"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v <= 0:
-                raise ValueError(f"map {name} must be a positive integer, got {v!r}")
+                raise Error(f"map {name} must be a positive integer, got {v!r}")
         res = finite_number(self.resolution, "resolution")
         if res <= 0:
-            raise ValueError(f"resolution must be positive (metres per cell), got {self.resolution!r}")
+            raise Error(f"resolution must be positive (metres per cell), got {self.resolution!r}")
         if len(self.origin) != 3:
-            raise ValueError(f"origin must be (x, y, yaw), got {self.origin!r}")
+            raise Error(f"origin must be (x, y, yaw), got {self.origin!r}")
         origin = tuple(finite_number(v, "origin") for v in self.origin)
         object.__setattr__(self, "resolution", res)
         object.__setattr__(self, "origin", origin)
@@ -90,14 +90,14 @@ class MapInfo:
 
         Raises
         ------
-        TypeError
+        ArgumentTypeError
             When a cell index is not an integer.
-        ValueError
+        Error
             When the cell is off the map.
         """
-        x, y = operator.index(x), operator.index(y)
+        x, y = as_int(x, "x"), as_int(y, "y")
         if not (0 <= x < self.width and 0 <= y < self.height):
-            raise ValueError(f"cell ({x}, {y}) is off the {self.width} x {self.height} map")
+            raise Error(f"cell ({x}, {y}) is off the {self.width} x {self.height} map")
         dx, dy = self._rotate((x + 0.5) * self.resolution, (y + 0.5) * self.resolution, 1.0)
         return self.origin[0] + dx, self.origin[1] + dy
 
@@ -119,7 +119,7 @@ class MapInfo:
 
         Raises
         ------
-        ValueError
+        Error
             When the point is off the map (the message gives the map's extent in metres), or a
             coordinate is not a finite number.
         """
@@ -127,7 +127,7 @@ class MapInfo:
         lx, ly = self._rotate(wx - self.origin[0], wy - self.origin[1], -1.0)
         fx, fy = math.floor(lx / self.resolution), math.floor(ly / self.resolution)
         if not (0 <= fx < self.width and 0 <= fy < self.height):
-            raise ValueError(
+            raise Error(
                 f"world point ({wx:g}, {wy:g}) is off the map, which covers "
                 f"{self._extent_text()}"
             )
@@ -148,7 +148,7 @@ class MapInfo:
 
         Raises
         ------
-        ValueError
+        Error
             When the point is off the map, or a coordinate is not a finite number.
         """
         x, y = self.cell_at(wx, wy)
@@ -169,14 +169,14 @@ class MapInfo:
 
         Raises
         ------
-        TypeError
+        ArgumentTypeError
             When the serial is not an integer.
-        ValueError
+        Error
             When the serial is off the map.
         """
-        s = operator.index(serial)
+        s = as_int(serial, "serial")
         if not 1 <= s <= self.width * self.height:
-            raise ValueError(
+            raise Error(
                 f"serial {s} is off the map (serials run from 1 to {self.width * self.height})"
             )
         return self.cell_centre((s - 1) % self.width, (s - 1) // self.width)
@@ -196,9 +196,9 @@ class MapInfo:
 
         Raises
         ------
-        TypeError
+        ArgumentTypeError
             When a serial is not an integer.
-        ValueError
+        Error
             When a serial is off the map.
         """
         return [self.serial_centre(s) for s in path]
@@ -218,7 +218,7 @@ class MapInfo:
 
         Raises
         ------
-        ValueError
+        Error
             When the length is not a finite number.
         """
         return finite_number(metres, "length") / self.resolution
@@ -252,7 +252,7 @@ class MapInfo:
 
         Raises
         ------
-        ValueError
+        Error
             When the factor is not a positive integer.
         """
         f = check_factor(factor)
@@ -269,13 +269,13 @@ def parse_point(text: str, what: str) -> Point:
     """``"X,Y"`` (metres) as a point, for command lines."""
     parts = text.split(",")
     if len(parts) != 2:
-        raise ValueError(f"{what} {text!r}: expected X,Y in metres")
+        raise Error(f"{what} {text!r}: expected X,Y in metres")
     try:
         x, y = (float(p) for p in parts)
     except ValueError:
-        raise ValueError(f"{what} {text!r}: expected X,Y in metres") from None
+        raise Error(f"{what} {text!r}: expected X,Y in metres") from None
     if not (math.isfinite(x) and math.isfinite(y)):
-        raise ValueError(f"{what} {text!r}: coordinates must be finite")
+        raise Error(f"{what} {text!r}: coordinates must be finite")
     return x, y
 
 
