@@ -1,7 +1,8 @@
 """acoga: mobile-robot path planning on grid maps with ant colony optimization (ACA), a genetic
 algorithm (GA) and their hybrids (GA-ACA, ACA-GA), after C. Wang's 2017 thesis.
 
-The public API is re-exported here. Below it: the core types (``grid``, ``paths``, ``planning``
+The public API is re-exported here; every error it raises for bad input is an :class:`Error`
+(a ``ValueError``). Below it: the core types (``grid``, ``paths``, ``planning``
 over the compiled ``_core``), the map formats (``io``), figures (``plots``), animations of a
 run (``animation``), many runs and their
 indexes (``experiments``) and the command line (``cli``); ARCHITECTURE.md draws how they depend.
@@ -9,6 +10,7 @@ indexes (``experiments``) and the command line (``cli``); ARCHITECTURE.md draws 
 
 from ._core import __version__
 from .animation import Animation, animate, write_animation
+from .errors import ArgumentTypeError, Error, FileFormatError, MissingFileError
 from .experiments import indexes
 from .experiments.experiment import Case, load_cases, run_experiment
 from .grid import Grid
@@ -30,6 +32,7 @@ from .planning import (
     Parameter,
     Result,
     Snapshot,
+    Status,
     parameters,
     parse_param,
     plan,
@@ -39,6 +42,10 @@ from .planning import (
 
 __all__ = [
     "__version__",
+    "Error",
+    "FileFormatError",
+    "MissingFileError",
+    "ArgumentTypeError",
     "Grid",
     "DIAGONAL_RULES",
     "DEFAULT_DIAGONAL_RULE",
@@ -56,6 +63,7 @@ __all__ = [
     "resolve_params",
     "Parameter",
     "Result",
+    "Status",
     "History",
     "Snapshot",
     "DEFAULT_SNAPSHOT_MAX_BYTES",

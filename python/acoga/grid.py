@@ -1,14 +1,17 @@
-"""The grid model (thesis 3.1): W x H cells, serial numbers 1..W*H from the bottom-left."""
+"""The grid model (thesis 3.1): W x H cells, serial numbers 1..W*H from the bottom-left; the
+cells a query names, by serial or (x, y), and the maps it is asked on."""
 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Callable, Optional, Tuple
+import operator
+from typing import Any, Callable, Optional, Protocol, Tuple, Union
 
 import numpy as np
 
 from . import _core
-from ._internal import PathLike, as_int
+from ._internal import PathLike, as_int, shown
+from .errors import ArgumentTypeError, Error
 
 # Grid.from_file reads every format that acoga.io knows, and acoga.io builds on Grid: it hands
 # its reader over when it is imported (the package's __init__ imports it), so that the lowest
@@ -35,7 +38,7 @@ class Grid:
 
     Raises
     ------
-    TypeError
+    ArgumentTypeError
         When constructed from anything but the compiled core's grid.
     """
 
@@ -43,7 +46,7 @@ class Grid:
 
     def __init__(self, core: _core.Grid) -> None:
         if not isinstance(core, _core.Grid):
-            raise TypeError("use Grid.from_array or Grid.from_file to make a Grid")
+            raise ArgumentTypeError("use Grid.from_array or Grid.from_file to make a Grid")
         self._core = core
 
     # construction -------------------------------------------------------------------------
@@ -65,17 +68,17 @@ class Grid:
 
         Raises
         ------
-        ValueError
+        Error
             When the array is not 2-D, not boolean or numeric, holds NaN or infinity, has no
             cells, or more than ``MAX_GRID_CELLS`` (2^26).
         """
         a = np.asarray(array)
         if a.ndim != 2:
-            raise ValueError(f"a grid needs a 2-D array, got shape {a.shape}")
+            raise Error(f"a grid needs a 2-D array, got shape {a.shape}")
         if a.dtype.kind not in "biuf":
-            raise ValueError(f"a grid needs a boolean or numeric array, got dtype {a.dtype}")
+            raise Error(f"a grid needs a boolean or numeric array, got dtype {a.dtype}")
         if a.dtype.kind == "f" and not np.all(np.isfinite(a)):
-            raise ValueError("the grid array holds NaN or infinite values")
+            raise Error("the grid array holds NaN or infinite values")
         return cls(_core.Grid(np.ascontiguousarray(a != 0, dtype=np.uint8)))
 
     @classmethod
@@ -102,11 +105,13 @@ class Grid:
 
         Raises
         ------
-        FileNotFoundError
-            When the file (or the image a yaml names) does not exist.
-        ValueError
+        MissingFileError
+            When the file (or the image a yaml names) does not exist (a ``FileNotFoundError``).
+        FileFormatError
             When the file is malformed, too large or of an unknown format: the message starts
             with the file's name (and ``:line`` for text formats).
+        Error
+            When an option is unknown or out of its range.
         RuntimeError
             When ``acoga.grid`` was imported without the package (``import acoga`` registers
             the file formats).
@@ -134,7 +139,7 @@ class Grid:
 
         Raises
         ------
-        ValueError
+        FileFormatError
             When the text is malformed, naming ``source`` and the line.
         """
         return cls(_core.parse_map(text, source))
@@ -213,9 +218,9 @@ class Grid:
 
         Raises
         ------
-        TypeError
+        ArgumentTypeError
             When ``serial`` is not an integer.
-        ValueError
+        Error
             When the serial is off the map.
         """
         return self._core.is_free(as_int(serial, "serial"))
@@ -237,14 +242,16 @@ class Grid:
 
         Raises
         ------
-        TypeError
+        ArgumentTypeError
             When ``x`` or ``y`` is not an integer.
-        ValueError
+        Error
             When the cell is off the map.
         """
-        x, y = as_int(x, "x"), as_int(y, "y")
+        return self._serial(as_int(x, "x"), as_int(y, "y"), "cell")
+
+    def _serial(self, x: int, y: int, what: str) -> int:
         if not (0 <= x < self.width and 0 <= y < self.height):
-            raise ValueError(f"cell ({x}, {y}) is off the {self.width} x {self.height} map")
+            raise Error(f"{what} ({x}, {y}) is off the {self.width} x {self.height} map")
         return y * self.width + x + 1
 
     def xy(self, serial: int) -> Tuple[int, int]:
@@ -262,9 +269,9 @@ class Grid:
 
         Raises
         ------
-        TypeError
+        ArgumentTypeError
             When ``serial`` is not an integer.
-        ValueError
+        Error
             When the serial is off the map.
         """
         s = self._check_serial(serial)
@@ -286,9 +293,9 @@ class Grid:
 
         Raises
         ------
-        TypeError
+        ArgumentTypeError
             When ``serial`` is not an integer.
-        ValueError
+        Error
             When the serial is off the map.
         """
         x, y = self.xy(serial)
@@ -311,9 +318,9 @@ class Grid:
 
         Raises
         ------
-        TypeError
+        ArgumentTypeError
             When ``serial`` is not an integer.
-        ValueError
+        Error
             When the serial is off the map or the rule is unknown.
         """
         return list(_core.neighbors(self._core, self._check_serial(serial), diagonal))
@@ -330,7 +337,7 @@ class Grid:
 
         Raises
         ------
-        ValueError
+        Error
             When the grid has more than ``MAX_DISTANCE_MATRIX_CELLS`` (10,000) cells.
         """
         return _core.distance_matrix(self._core)
@@ -338,7 +345,7 @@ class Grid:
     def _check_serial(self, serial: Any, what: str = "serial") -> int:
         s = as_int(serial, what)
         if not 1 <= s <= self.size:
-            raise ValueError(f"{what} {s} is off the map (serials run from 1 to {self.size})")
+            raise Error(f"{what} {s} is off the map (serials run from 1 to {self.size})")
         return s
 
     # Python protocol ----------------------------------------------------------------------
@@ -353,3 +360,51 @@ class Grid:
 
     def __repr__(self) -> str:
         return f"Grid(width={self.width}, height={self.height}, obstacles={self.obstacle_count})"
+
+
+# the maps and cells a query names ------------------------------------------------------------
+
+
+class HasGrid(Protocol):
+    """Anything that holds a :class:`Grid` as its ``grid``: a :class:`acoga.LoadedMap` (which
+    ``acoga.io`` defines, above this module)."""
+
+    @property
+    def grid(self) -> Grid: ...
+
+
+#: A cell as a query names it: its serial, or its (x, y) pair with y = 0 the bottom row.
+CellLike = Union[int, Tuple[int, int]]
+
+
+def grid_of(m: Union[Grid, HasGrid], what: str = "grid") -> Grid:
+    """The grid of a map argument: a Grid itself, or a LoadedMap's."""
+    if isinstance(m, Grid):
+        return m
+    g = getattr(m, "grid", None)
+    if isinstance(g, Grid):
+        return g
+    raise ArgumentTypeError(f"{what} must be a Grid or a LoadedMap, got {type(m).__name__}")
+
+
+def serial_of(grid: Grid, cell: Any, what: str) -> int:
+    """The serial of a cell given as a serial or as an (x, y) pair counted as
+    :meth:`Grid.serial` counts (a tuple, a list or a numpy array of two integers); errors name
+    ``what``. A serial's range is left to the core, whose message says why (off the map, on an
+    obstacle)."""
+    if isinstance(cell, (bool, np.bool_)):  # True would be serial 1: never what was meant
+        raise ArgumentTypeError(f"{what} must be a serial or an (x, y) pair, got {cell!r}")
+    try:
+        return operator.index(cell)
+    except TypeError:
+        pass
+    if isinstance(cell, (tuple, list, np.ndarray)) and np.ndim(cell) == 1 and len(cell) == 2:
+        x, y = (_coordinate(v, f"{what}'s {axis}") for v, axis in zip(cell, "xy"))
+        return grid._serial(x, y, what)
+    raise ArgumentTypeError(f"{what} must be a serial or an (x, y) pair of integers, got {shown(cell)}")
+
+
+def _coordinate(value: Any, what: str) -> int:
+    if isinstance(value, (bool, np.bool_)):
+        raise ArgumentTypeError(f"{what} must be an integer, got {value!r}")
+    return as_int(value, what)

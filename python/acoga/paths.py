@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import math
-from typing import List, Sequence, Tuple
+from typing import List, Sequence, Tuple, Union
 
 import numpy as np
 
 from . import _core
-from ._internal import as_int
-from .grid import Grid
+from .errors import Error
+from .grid import CellLike, Grid, HasGrid, grid_of, serial_of
 
 DIAGONAL_RULES: Tuple[str, ...] = tuple(_core.DIAGONAL_RULES)
 DEFAULT_DIAGONAL_RULE: str = _core.DEFAULT_DIAGONAL_RULE
@@ -20,24 +20,25 @@ def _serials(path: Sequence[int]) -> np.ndarray:
     if a.size == 0:
         return np.zeros(0, dtype=np.int64)
     if a.ndim != 1 or a.dtype.kind not in "iu":
-        raise ValueError("a path is a 1-D sequence of integer cell serials")
+        raise Error("a path is a 1-D sequence of integer cell serials")
     return a.astype(np.int64, copy=False)
 
 
 def shortest_path(
-    grid: Grid, start: int, goal: int, diagonal: str = DEFAULT_DIAGONAL_RULE
+    grid: Union[Grid, HasGrid], start: CellLike, goal: CellLike, diagonal: str = DEFAULT_DIAGONAL_RULE
 ) -> Tuple[float, List[int]]:
     """The exact optimum c* by A* (octile heuristic), against which the thesis's indexes are
     computed.
 
     Parameters
     ----------
-    grid : Grid
+    grid : Grid or LoadedMap
         The map.
-    start : int
-        The start cell's serial.
-    goal : int
-        The goal cell's serial.
+    start : int or (int, int)
+        The start cell: its serial, or ``(x, y)`` with y = 0 the bottom row, as
+        :func:`acoga.plan` takes it.
+    goal : int or (int, int)
+        The goal cell, as ``start``.
     diagonal : str, optional
         The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
 
@@ -49,31 +50,34 @@ def shortest_path(
 
     Raises
     ------
-    TypeError
-        When start or goal is not an integer.
-    ValueError
+    ArgumentTypeError
+        When the map is neither a Grid nor a LoadedMap, or start or goal is neither an
+        integer nor a pair of them.
+    Error
         When start or goal is off the map or on an obstacle, or the rule is unknown.
     """
+    g = grid_of(grid)
     length, path = _core.shortest_path(
-        grid._core, as_int(start, "start"), as_int(goal, "goal"), diagonal
+        g._core, serial_of(g, start, "start"), serial_of(g, goal, "goal"), diagonal
     )
     return (math.inf if math.isinf(length) else float(length)), path.tolist()
 
 
 def check_path(
-    grid: Grid, start: int, goal: int, path: Sequence[int], diagonal: str = DEFAULT_DIAGONAL_RULE
+    grid: Union[Grid, HasGrid], start: CellLike, goal: CellLike, path: Sequence[int],
+    diagonal: str = DEFAULT_DIAGONAL_RULE,
 ) -> Tuple[bool, str]:
     """Whether a path is valid: from start to goal by legal moves under the rule, through free
     cells, none twice.
 
     Parameters
     ----------
-    grid : Grid
+    grid : Grid or LoadedMap
         The map.
-    start : int
-        The serial the path must begin at.
-    goal : int
-        The serial the path must end at.
+    start : int or (int, int)
+        The cell the path must begin at: a serial or ``(x, y)``, y = 0 the bottom row.
+    goal : int or (int, int)
+        The cell the path must end at, as ``start``.
     path : sequence of int
         The path as serials.
     diagonal : str, optional
@@ -88,18 +92,20 @@ def check_path(
 
     Raises
     ------
-    TypeError
-        When start or goal is not an integer.
-    ValueError
+    ArgumentTypeError
+        When the map is neither a Grid nor a LoadedMap, or start or goal is neither an
+        integer nor a pair of them.
+    Error
         When start or goal is off the map, the rule is unknown, or ``path`` is not a 1-D
         sequence of integers.
     """
+    g = grid_of(grid)
     return _core.check_path(
-        grid._core, as_int(start, "start"), as_int(goal, "goal"), _serials(path), diagonal
+        g._core, serial_of(g, start, "start"), serial_of(g, goal, "goal"), _serials(path), diagonal
     )
 
 
-def path_length(grid: Grid, path: Sequence[int]) -> float:
+def path_length(grid: Union[Grid, HasGrid], path: Sequence[int]) -> float:
     """The length of a path: the sum of the straight-line distances between consecutive cell
     centres, in cells (1 or √2 a move for a path of legal moves).
 
@@ -107,7 +113,7 @@ def path_length(grid: Grid, path: Sequence[int]) -> float:
 
     Parameters
     ----------
-    grid : Grid
+    grid : Grid or LoadedMap
         The map.
     path : sequence of int
         The path as serials; an empty path or a single cell has length 0.
@@ -119,10 +125,10 @@ def path_length(grid: Grid, path: Sequence[int]) -> float:
 
     Raises
     ------
-    ValueError
+    Error
         When a serial is off the map, or ``path`` is not a 1-D sequence of integers.
     """
-    return float(_core.path_length(grid._core, _serials(path)))
+    return float(_core.path_length(grid_of(grid)._core, _serials(path)))
 
 
 def erase_loops(path: Sequence[int]) -> List[int]:
@@ -141,7 +147,7 @@ def erase_loops(path: Sequence[int]) -> List[int]:
 
     Raises
     ------
-    ValueError
+    Error
         When ``path`` is not a 1-D sequence of integers.
     """
     return _core.erase_loops(_serials(path)).tolist()

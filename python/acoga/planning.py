@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import enum
 import math
 import numbers
 import os
@@ -12,7 +13,8 @@ import numpy as np
 
 from . import _core
 from ._internal import as_int, finite_or_none
-from .grid import Grid
+from .errors import ArgumentTypeError, Error
+from .grid import CellLike, Grid, HasGrid, grid_of, serial_of
 from .paths import DEFAULT_DIAGONAL_RULE
 
 ALGORITHMS: Tuple[str, ...] = tuple(_core.ALGORITHMS)
@@ -21,6 +23,18 @@ HISTORY_COLUMNS: Tuple[str, ...] = ("iteration", "best", "iteration_best", "mean
 PHASES: Tuple[str, ...] = ("ga", "aca")
 
 ParamValue = Union[int, float, str]
+
+
+class Status(enum.StrEnum):
+    """How a run ended, as :attr:`Result.status` says it: a string enum, so
+    ``result.status == "solved"`` holds and records hold the plain names."""
+
+    #: A path was found.
+    SOLVED = "solved"
+    #: A* proved the goal cannot be reached from the start; nothing ran.
+    UNREACHABLE = "unreachable"
+    #: The goal is reachable, but no ant or individual ever arrived.
+    NO_PATH = "no_path"
 
 
 @dataclass(frozen=True)
@@ -92,7 +106,7 @@ def resolve_params(preset: str = "default", **params: ParamValue) -> Dict[str, P
 
     Raises
     ------
-    ValueError
+    Error
         When the preset or a parameter name is unknown, or a value is out of its range or of
         the wrong kind; the message names the parameter.
     """
@@ -116,7 +130,7 @@ def parse_param(name: str, text: str) -> ParamValue:
 
     Raises
     ------
-    ValueError
+    Error
         When the name is unknown, or the text is not a value of the parameter's kind or is out
         of its range.
     """
@@ -225,9 +239,10 @@ class Result:
         self._snapshots: Optional[Tuple[Snapshot, ...]] = None
 
     status = property(
-        lambda self: self._core.status,
-        doc='One of "solved" (a path was found), "unreachable" (A* proved the goal cannot be reached; '
-            'nothing ran) or "no_path" (reachable, but no ant or individual ever arrived).')
+        lambda self: Status(self._core.status),
+        doc='A :class:`Status`, equal to its name: "solved" (a path was found), "unreachable" (A* proved '
+            'the goal cannot be reached; nothing ran) or "no_path" (reachable, but no ant or individual '
+            'ever arrived).')
     path = property(
         lambda self: self._core.path,
         doc="The best path found, as serials from start to goal (empty without one); valid under the "
@@ -339,17 +354,17 @@ class Result:
 
 def _check_seed(seed: Any) -> int:
     if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
-        raise TypeError(f"a seed must be an integer, got {type(seed).__name__}")
+        raise ArgumentTypeError(f"a seed must be an integer, got {type(seed).__name__}")
     s = int(seed)
     if not 0 <= s < 2**64:
-        raise ValueError(f"seed {s} is outside [0, 2**64)")
+        raise Error(f"seed {s} is outside [0, 2**64)")
     return s
 
 
 def plan(
-    grid: Grid,
-    start: int,
-    goal: int,
+    grid: Union[Grid, HasGrid],
+    start: CellLike,
+    goal: CellLike,
     algorithm: str,
     seed: int = 0,
     diagonal: str = DEFAULT_DIAGONAL_RULE,
@@ -368,12 +383,14 @@ def plan(
 
     Parameters
     ----------
-    grid : Grid
-        The map.
-    start : int
-        The start cell's serial.
-    goal : int
-        The goal cell's serial.
+    grid : Grid or LoadedMap
+        The map (a :class:`LoadedMap` plans on its grid).
+    start : int or (int, int)
+        The start cell: its serial, or its ``(x, y)`` with y = 0 the bottom row, as
+        :meth:`Grid.serial` counts (a tuple, list or numpy pair). Moving AI counts y from the
+        top: a :class:`Scenario` gives its own serials (:meth:`Scenario.serials`).
+    goal : int or (int, int)
+        The goal cell, as ``start``.
     algorithm : str
         ``"ga"``, ``"aca"``, ``"ga-aca"`` or ``"aca-ga"`` (:data:`acoga.ALGORITHMS`).
     seed : int, optional
@@ -400,27 +417,30 @@ def plan(
     Returns
     -------
     Result
-        The run. An unreachable goal gives status ``"unreachable"``, an empty path and
-        ``length = inf``; a run in which nothing arrived, status ``"no_path"``.
+        The run, its ``start`` and ``goal`` as serials. An unreachable goal gives status
+        ``"unreachable"``, an empty path and ``length = inf``; a run in which nothing arrived,
+        status ``"no_path"``.
 
     Raises
     ------
-    TypeError
-        When start, goal, seed or snapshot_every is not an integer.
-    ValueError
+    ArgumentTypeError
+        When the map is neither a Grid nor a LoadedMap; start or goal is neither an integer
+        nor a pair of them; seed or snapshot_every is not an integer.
+    Error
         When start or goal is off the map or on an obstacle; the algorithm, rule, preset or a
         parameter is unknown; a value is out of its range; the seed is outside [0, 2^64); the
         snapshots' estimate exceeds their limit; or
         the run would need more memory than the machine has (said before anything is
         allocated).
     """
-    start, goal = as_int(start, "start"), as_int(goal, "goal")
+    g = grid_of(grid)
+    start, goal = serial_of(g, start, "start"), serial_of(g, goal, "goal")
     every = as_int(snapshot_every, "snapshot_every")
     if not 0 <= every < 2**31:
-        raise ValueError(f"snapshot_every {every}: a count of history rows, 0 (none) or more")
+        raise Error(f"snapshot_every {every}: a count of history rows, 0 (none) or more")
     limit = DEFAULT_SNAPSHOT_MAX_BYTES if snapshot_max_bytes is None else float(snapshot_max_bytes)
     core = _core.plan(
-        grid._core, start, goal, algorithm, _check_seed(seed), diagonal,
+        g._core, start, goal, algorithm, _check_seed(seed), diagonal,
         preset, params, bool(keep_pheromone), every, limit,
     )
     return Result(core, algorithm, start, goal)
@@ -432,9 +452,9 @@ MAX_PLAN_MANY_RUNS = 1_000_000
 
 
 def plan_many(
-    grid: Grid,
-    start: int,
-    goal: int,
+    grid: Union[Grid, HasGrid],
+    start: CellLike,
+    goal: CellLike,
     algorithm: str,
     seeds: Union[int, Iterable[int]],
     workers: Optional[int] = None,
@@ -451,12 +471,12 @@ def plan_many(
 
     Parameters
     ----------
-    grid : Grid
-        The map.
-    start : int
-        The start cell's serial.
-    goal : int
-        The goal cell's serial.
+    grid : Grid or LoadedMap
+        The map, as :func:`plan` takes it.
+    start : int or (int, int)
+        The start cell: a serial or ``(x, y)``, y = 0 the bottom row, as :func:`plan` takes it.
+    goal : int or (int, int)
+        The goal cell, as ``start``.
     algorithm : str
         ``"ga"``, ``"aca"``, ``"ga-aca"`` or ``"aca-ga"`` (:data:`acoga.ALGORITHMS`).
     seeds : int or iterable of int
@@ -480,9 +500,9 @@ def plan_many(
 
     Raises
     ------
-    TypeError
-        When start, goal, workers or a seed is not an integer.
-    ValueError
+    ArgumentTypeError
+        As :func:`plan` does, and when workers or a seed is not an integer.
+    Error
         As :func:`plan` does; and when there are more than ``MAX_PLAN_MANY_RUNS`` seeds,
         ``workers`` is below 1, or the runs at once would need more memory than the machine
         has.
@@ -490,20 +510,21 @@ def plan_many(
     if isinstance(seeds, numbers.Integral):
         n = int(seeds)
         if not 0 <= n <= MAX_PLAN_MANY_RUNS:  # before the list of them is made
-            raise ValueError(f"seeds={n}: a count of runs from 0 to {MAX_PLAN_MANY_RUNS}")
+            raise Error(f"seeds={n}: a count of runs from 0 to {MAX_PLAN_MANY_RUNS}")
         seed_list = list(range(n))
     else:
         seed_list = [_check_seed(s) for s in seeds]  # type: ignore[union-attr]
         if len(seed_list) > MAX_PLAN_MANY_RUNS:
-            raise ValueError(f"{len(seed_list)} seeds: plan_many runs at most {MAX_PLAN_MANY_RUNS} at once")
+            raise Error(f"{len(seed_list)} seeds: plan_many runs at most {MAX_PLAN_MANY_RUNS} at once")
     if workers is None:
         workers = os.cpu_count() or 1
     workers = as_int(workers, "workers")
     if workers < 1:
-        raise ValueError(f"workers must be at least 1, got {workers}")
-    start, goal = as_int(start, "start"), as_int(goal, "goal")
+        raise Error(f"workers must be at least 1, got {workers}")
+    g = grid_of(grid)
+    start, goal = serial_of(g, start, "start"), serial_of(g, goal, "goal")
     cores = _core.plan_many(
-        grid._core, start, goal, algorithm, seed_list, workers, diagonal,
+        g._core, start, goal, algorithm, seed_list, workers, diagonal,
         preset, params, bool(keep_pheromone),
     )
     return [Result(c, algorithm, start, goal) for c in cores]

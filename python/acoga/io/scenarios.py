@@ -3,19 +3,21 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import List
+from typing import List, Tuple, Union
 
 from .. import _core
 from .._internal import PathLike, require_file
-from ..grid import Grid
+from ..grid import Grid, HasGrid, grid_of
 
 
 class Scenario:
     """One line of a Moving AI scenario file: a query on a map with its optimal length.
 
     ``start_x`` to ``goal_y`` are the file's coordinates (x the column, y the row counted from
-    the top); :meth:`start_serial` and :meth:`goal_serial` give the thesis's serials on the
-    grid the scenario belongs to. Read them with :func:`acoga.read_scenarios`.
+    the top, as Moving AI counts), not the ``(x, y)`` that :func:`acoga.plan` takes (y from the
+    bottom, as :meth:`Grid.serial` counts): :meth:`serials` gives the query's start and goal as
+    serials on the grid the scenario belongs to, ``acoga.plan(m, *sc.serials(m), "aca")``.
+    Read them with :func:`acoga.read_scenarios`.
     """
 
     __slots__ = ("_core",)
@@ -39,45 +41,66 @@ class Scenario:
         doc="Whether the file marks the start and goal as not connected (it writes 0 as their optimum).",
     )
 
-    def start_serial(self, grid: Grid) -> int:
+    def serials(self, grid: Union[Grid, HasGrid]) -> Tuple[int, int]:
+        """The query's start and goal as serials on a grid, which :func:`acoga.plan` takes.
+
+        Parameters
+        ----------
+        grid : Grid or LoadedMap
+            The scenario's map.
+
+        Returns
+        -------
+        tuple of int
+            ``(start, goal)``: :meth:`start_serial` and :meth:`goal_serial`.
+
+        Raises
+        ------
+        Error
+            When the grid's size is not the one the line states.
+        """
+        return self.start_serial(grid), self.goal_serial(grid)
+
+    def start_serial(self, grid: Union[Grid, HasGrid]) -> int:
         """The start's serial on a grid.
 
         Parameters
         ----------
-        grid : Grid
+        grid : Grid or LoadedMap
             The scenario's map.
 
         Returns
         -------
         int
-            The thesis's serial of the start cell (1 the bottom-left).
+            The thesis's serial of the start cell (1 the bottom-left): the file's row from the
+            top turned into the row from the bottom.
 
         Raises
         ------
-        ValueError
+        Error
             When the grid's size is not the one the line states, or the start is off it.
         """
-        return self._core.start_serial(grid._core)
+        return self._core.start_serial(grid_of(grid)._core)
 
-    def goal_serial(self, grid: Grid) -> int:
+    def goal_serial(self, grid: Union[Grid, HasGrid]) -> int:
         """The goal's serial on a grid.
 
         Parameters
         ----------
-        grid : Grid
+        grid : Grid or LoadedMap
             The scenario's map.
 
         Returns
         -------
         int
-            The thesis's serial of the goal cell (1 the bottom-left).
+            The thesis's serial of the goal cell (1 the bottom-left), as :meth:`start_serial`.
 
         Raises
         ------
-        ValueError
+        Error
             When the grid's size is not the one the line states, or the goal is off it.
         """
-        return self._core.goal_serial(grid._core)
+        return self._core.goal_serial(grid_of(grid)._core)
 
     def __repr__(self) -> str:
         return (
@@ -103,9 +126,9 @@ def read_scenarios(path: PathLike) -> List[Scenario]:
 
     Raises
     ------
-    FileNotFoundError
-        When the file does not exist.
-    ValueError
+    MissingFileError
+        When the file does not exist (a ``FileNotFoundError``).
+    FileFormatError
         When a line is malformed, naming the file and the line.
     """
     p = Path(path)
