@@ -26,6 +26,14 @@ def as_int(value: Any, what: str) -> int:
         raise ArgumentTypeError(f"{what} must be an integer, got {type(value).__name__}") from None
 
 
+def as_name(value: Any, what: str) -> str:
+    """A name argument (an algorithm, a rule, a preset); whether it is known is the core's to
+    say, with the names it knows."""
+    if not isinstance(value, str):
+        raise ArgumentTypeError(f"{what} must be a str, got {type(value).__name__}")
+    return value
+
+
 def retold(e: ValueError, message: str) -> Error:
     """An error told again with where it happened (a file's name in front): one of the
     package's keeps its class; any other ValueError, from a library reading a file, becomes a

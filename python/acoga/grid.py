@@ -10,7 +10,7 @@ from typing import Any, Callable, Optional, Protocol, Tuple, Union
 import numpy as np
 
 from . import _core
-from ._internal import PathLike, as_int, shown
+from ._internal import PathLike, as_int, as_name, shown
 from .errors import ArgumentTypeError, Error
 
 # Grid.from_file reads every format that acoga.io knows, and acoga.io builds on Grid: it hands
@@ -323,7 +323,7 @@ class Grid:
         Error
             When the serial is off the map or the rule is unknown.
         """
-        return list(_core.neighbors(self._core, self._check_serial(serial), diagonal))
+        return list(_core.neighbors(self._core, self._check_serial(serial), as_name(diagonal, "diagonal")))
 
     def distance_matrix(self) -> np.ndarray:
         """The thesis's dense n x n DISTANCE matrix (its Definition 3).

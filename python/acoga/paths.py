@@ -8,6 +8,7 @@ from typing import List, Sequence, Tuple, Union
 import numpy as np
 
 from . import _core
+from ._internal import as_name
 from .errors import Error
 from .grid import CellLike, Grid, HasGrid, grid_of, serial_of
 
@@ -51,14 +52,14 @@ def shortest_path(
     Raises
     ------
     ArgumentTypeError
-        When the map is neither a Grid nor a LoadedMap, or start or goal is neither an
-        integer nor a pair of them.
+        When the map is neither a Grid nor a LoadedMap, start or goal is neither an integer
+        nor a pair of them, or the rule is not a str.
     Error
         When start or goal is off the map or on an obstacle, or the rule is unknown.
     """
     g = grid_of(grid)
     length, path = _core.shortest_path(
-        g._core, serial_of(g, start, "start"), serial_of(g, goal, "goal"), diagonal
+        g._core, serial_of(g, start, "start"), serial_of(g, goal, "goal"), as_name(diagonal, "diagonal")
     )
     return (math.inf if math.isinf(length) else float(length)), path.tolist()
 
@@ -93,15 +94,16 @@ def check_path(
     Raises
     ------
     ArgumentTypeError
-        When the map is neither a Grid nor a LoadedMap, or start or goal is neither an
-        integer nor a pair of them.
+        When the map is neither a Grid nor a LoadedMap, start or goal is neither an integer
+        nor a pair of them, or the rule is not a str.
     Error
         When start or goal is off the map, the rule is unknown, or ``path`` is not a 1-D
         sequence of integers.
     """
     g = grid_of(grid)
     return _core.check_path(
-        g._core, serial_of(g, start, "start"), serial_of(g, goal, "goal"), _serials(path), diagonal
+        g._core, serial_of(g, start, "start"), serial_of(g, goal, "goal"), _serials(path),
+        as_name(diagonal, "diagonal"),
     )
 
 

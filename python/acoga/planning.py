@@ -12,7 +12,7 @@ from typing import Any, Dict, Iterable, Iterator, List, Mapping, Optional, Seque
 import numpy as np
 
 from . import _core
-from ._internal import as_int, finite_or_none
+from ._internal import as_int, as_name, finite_or_none
 from .errors import ArgumentTypeError, Error
 from .grid import CellLike, Grid, HasGrid, grid_of, serial_of
 from .paths import DEFAULT_DIAGONAL_RULE
@@ -110,7 +110,7 @@ def resolve_params(preset: str = "default", **params: ParamValue) -> Dict[str, P
         When the preset or a parameter name is unknown, or a value is out of its range or of
         the wrong kind; the message names the parameter.
     """
-    return dict(_core.resolve_params(preset, params))
+    return dict(_core.resolve_params(as_name(preset, "preset"), params))
 
 
 def parse_param(name: str, text: str) -> ParamValue:
@@ -134,7 +134,7 @@ def parse_param(name: str, text: str) -> ParamValue:
         When the name is unknown, or the text is not a value of the parameter's kind or is out
         of its range.
     """
-    return _core.parse_param(name, text)
+    return _core.parse_param(as_name(name, "a parameter name"), as_name(text, f"the text of parameter {name!r}"))
 
 
 class History(Mapping[str, np.ndarray]):
@@ -425,7 +425,8 @@ def plan(
     ------
     ArgumentTypeError
         When the map is neither a Grid nor a LoadedMap; start or goal is neither an integer
-        nor a pair of them; seed or snapshot_every is not an integer.
+        nor a pair of them; seed or snapshot_every is not an integer; the algorithm, rule or
+        preset is not a str.
     Error
         When start or goal is off the map or on an obstacle; the algorithm, rule, preset or a
         parameter is unknown; a value is out of its range; the seed is outside [0, 2^64); the
@@ -438,10 +439,15 @@ def plan(
     every = as_int(snapshot_every, "snapshot_every")
     if not 0 <= every < 2**31:
         raise Error(f"snapshot_every {every}: a count of history rows, 0 (none) or more")
-    limit = DEFAULT_SNAPSHOT_MAX_BYTES if snapshot_max_bytes is None else float(snapshot_max_bytes)
+    if snapshot_max_bytes is None:
+        limit = DEFAULT_SNAPSHOT_MAX_BYTES
+    elif isinstance(snapshot_max_bytes, bool) or not isinstance(snapshot_max_bytes, numbers.Real):
+        raise ArgumentTypeError(f"snapshot_max_bytes must be a number, got {type(snapshot_max_bytes).__name__}")
+    else:
+        limit = float(snapshot_max_bytes)
     core = _core.plan(
-        g._core, start, goal, algorithm, _check_seed(seed), diagonal,
-        preset, params, bool(keep_pheromone), every, limit,
+        g._core, start, goal, as_name(algorithm, "algorithm"), _check_seed(seed), as_name(diagonal, "diagonal"),
+        as_name(preset, "preset"), params, bool(keep_pheromone), every, limit,
     )
     return Result(core, algorithm, start, goal)
 
@@ -501,7 +507,8 @@ def plan_many(
     Raises
     ------
     ArgumentTypeError
-        As :func:`plan` does, and when workers or a seed is not an integer.
+        As :func:`plan` does, and when workers or a seed is not an integer, or seeds neither a
+        count nor an iterable.
     Error
         As :func:`plan` does; and when there are more than ``MAX_PLAN_MANY_RUNS`` seeds,
         ``workers`` is below 1, or the runs at once would need more memory than the machine
@@ -512,10 +519,12 @@ def plan_many(
         if not 0 <= n <= MAX_PLAN_MANY_RUNS:  # before the list of them is made
             raise Error(f"seeds={n}: a count of runs from 0 to {MAX_PLAN_MANY_RUNS}")
         seed_list = list(range(n))
-    else:
-        seed_list = [_check_seed(s) for s in seeds]  # type: ignore[union-attr]
+    elif isinstance(seeds, Iterable):
+        seed_list = [_check_seed(s) for s in seeds]
         if len(seed_list) > MAX_PLAN_MANY_RUNS:
             raise Error(f"{len(seed_list)} seeds: plan_many runs at most {MAX_PLAN_MANY_RUNS} at once")
+    else:
+        raise ArgumentTypeError(f"seeds must be a count or an iterable of seeds, got {type(seeds).__name__}")
     if workers is None:
         workers = os.cpu_count() or 1
     workers = as_int(workers, "workers")
@@ -524,7 +533,7 @@ def plan_many(
     g = grid_of(grid)
     start, goal = serial_of(g, start, "start"), serial_of(g, goal, "goal")
     cores = _core.plan_many(
-        g._core, start, goal, algorithm, seed_list, workers, diagonal,
-        preset, params, bool(keep_pheromone),
+        g._core, start, goal, as_name(algorithm, "algorithm"), seed_list, workers, as_name(diagonal, "diagonal"),
+        as_name(preset, "preset"), params, bool(keep_pheromone),
     )
     return [Result(c, algorithm, start, goal) for c in cores]

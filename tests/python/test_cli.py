@@ -68,6 +68,8 @@ def test_experiment_writes_runs_tables_and_plots(tmp_path):
         (["plan", MAP01, "--param", "ants=many"], "parameter 'ants' must be a whole number, got 'many'"),
         (["plan", MAP01, "--start", "0"], "start 0 is off the map"),
         (["plan", MAP01, "--start", "3,x"], "expected a serial or x,y"),
+        (["plan", MAP01, "--start", "3,400"], "(3, 400) is off the"),
+        (["plan", str(REPO / "tests" / "python" / "conftest.py")], "unknown map format"),
         (["experiment", MAP01, "--out", "/tmp/x", "--algorithms", "pso"], "unknown algorithm 'pso'"),
         (["reproduce", "--out", "/tmp/x", "--presets", "fast"], "unknown preset 'fast'"),
         (["reproduce", "--out", "/tmp/x", "--runs", "0"], "--runs must be at least 1"),
