@@ -240,9 +240,9 @@ class Result:
 
     status = property(
         lambda self: Status(self._core.status),
-        doc='A :class:`Status`, equal to its name: "solved" (a path was found), "unreachable" (A* proved '
-            'the goal cannot be reached; nothing ran) or "no_path" (reachable, but no ant or individual '
-            'ever arrived).')
+        doc='How the run ended, a :class:`Status` equal to its name; "solved" (a path was found), '
+            '"unreachable" (A* proved the goal cannot be reached; nothing ran) or "no_path" (reachable, '
+            'but no ant or individual ever arrived).')
     path = property(
         lambda self: self._core.path,
         doc="The best path found, as serials from start to goal (empty without one); valid under the "
@@ -385,11 +385,11 @@ def plan(
     ----------
     grid : Grid or LoadedMap
         The map (a :class:`LoadedMap` plans on its grid).
-    start : int or (int, int)
+    start : int or tuple of int
         The start cell: its serial, or its ``(x, y)`` with y = 0 the bottom row, as
         :meth:`Grid.serial` counts (a tuple, list or numpy pair). Moving AI counts y from the
         top: a :class:`Scenario` gives its own serials (:meth:`Scenario.serials`).
-    goal : int or (int, int)
+    goal : int or tuple of int
         The goal cell, as ``start``.
     algorithm : str
         ``"ga"``, ``"aca"``, ``"ga-aca"`` or ``"aca-ga"`` (:data:`acoga.ALGORITHMS`).
@@ -479,9 +479,9 @@ def plan_many(
     ----------
     grid : Grid or LoadedMap
         The map, as :func:`plan` takes it.
-    start : int or (int, int)
+    start : int or tuple of int
         The start cell: a serial or ``(x, y)``, y = 0 the bottom row, as :func:`plan` takes it.
-    goal : int or (int, int)
+    goal : int or tuple of int
         The goal cell, as ``start``.
     algorithm : str
         ``"ga"``, ``"aca"``, ``"ga-aca"`` or ``"aca-ga"`` (:data:`acoga.ALGORITHMS`).

@@ -132,7 +132,7 @@ def test_the_check_sees_what_it_should(build: Path) -> None:
     # has its own words, and its members' words are not counted as its own.
     entries = _entries(build)
     assert "A* (octile heuristic)" in entries["acoga.shortest_path"]
-    assert "ValueError" in entries["acoga.shortest_path"]
+    assert "ArgumentTypeError" in entries["acoga.shortest_path"]  # its Raises section
     assert "2-D boolean or numeric array" in entries["acoga.Grid.from_array"]
     assert "2-D boolean or numeric array" not in entries["acoga.Grid"]
     assert entries["acoga.Result.algorithm"] and entries["acoga.LoadedMap.occupancy"]
