@@ -35,10 +35,10 @@ def shortest_path(
     ----------
     grid : Grid or LoadedMap
         The map.
-    start : int or (int, int)
+    start : int or tuple of int
         The start cell: its serial, or ``(x, y)`` with y = 0 the bottom row, as
         :func:`acoga.plan` takes it.
-    goal : int or (int, int)
+    goal : int or tuple of int
         The goal cell, as ``start``.
     diagonal : str, optional
         The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
@@ -75,9 +75,9 @@ def check_path(
     ----------
     grid : Grid or LoadedMap
         The map.
-    start : int or (int, int)
+    start : int or tuple of int
         The cell the path must begin at: a serial or ``(x, y)``, y = 0 the bottom row.
-    goal : int or (int, int)
+    goal : int or tuple of int
         The cell the path must end at, as ``start``.
     path : sequence of int
         The path as serials.
