@@ -54,7 +54,7 @@ Output
 Exit status: 0 when every returned path passed the validity check, 1 when one did not, 2 for
 bad input.
 
-Planners
+The planners (--algorithm NAME)
 )";
 
 // The help: the fixed text, then a line for each planner of the registry.

@@ -85,10 +85,12 @@ TEST(BenchOptions, DefaultsAndEveryOption) {
   EXPECT_EQ(parse_options(with_map({"--progress"})).progress, 1);
 }
 
-TEST(BenchOptions, AllStandsForTheFourPlanners) {
-  EXPECT_EQ(parse_options(with_map({"--algorithm", "all"})).algorithms,
-            (std::vector<std::string>{"ga", "aca", "ga-aca", "aca-ga"}));
-  EXPECT_EQ(parse_options(with_map({"--algorithm", "astar,all"})).algorithms.size(), 5u);
+TEST(BenchOptions, AllStandsForEveryPlannerOfTheRegistry) {
+  std::vector<std::string> every;
+  for (const AlgorithmSpec& s : registry()) every.emplace_back(s.name);
+  EXPECT_EQ(parse_options(with_map({"--algorithm", "all"})).algorithms, every);
+  EXPECT_EQ(parse_options(with_map({"--algorithm", "astar,all"})).algorithms.size(), every.size() + 1);
+  EXPECT_GE(every.size(), 5u);
 }
 
 TEST(BenchOptions, HelpAndListParamsAreActionsNotExits) {
