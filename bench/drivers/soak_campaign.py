@@ -236,7 +236,7 @@ class Soak:
 def main(argv: Optional[List[str]] = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", required=True, help="folder for the campaign, its runs and the report")
-    ap.add_argument("--seeds", type=int, default=1000, help="seeds per case and algorithm (5 cases x 4 algorithms)")
+    ap.add_argument("--seeds", type=int, default=1000, help="seeds per case and planner (5 cases x every planner)")
     ap.add_argument("--chunk", type=int, default=5, help="seeds per task")
     ap.add_argument("--iterations", type=int, default=20, help="iterations of each run (10 ants)")
     ap.add_argument("--workers", type=int, default=3, help="dask worker processes, one thread each")

@@ -1,5 +1,5 @@
 """A short soak of a campaign on a failing Dask cluster (bench/drivers/soak_campaign.py, whose full run
-is in docs/campaigns.md): 1,000 runs on a scheduler and 3 worker processes on 127.0.0.1, two
+is in docs/campaigns.md): 250 runs a planner on a scheduler and 3 worker processes on 127.0.0.1, two
 workers killed with SIGKILL and replaced, the client killed once and resumed; every run must be
 in runs.jsonl once and equal its local-threads twin. The kills come at fixed shares of the runs
 written, so what is asserted does not depend on the machine's speed. Also the reading of a task's
@@ -13,6 +13,7 @@ import sys
 
 import pytest
 
+import acoga
 from acoga.experiments.campaign_run import task_records
 
 from campaign_util import assert_same_runs, lines
@@ -52,8 +53,9 @@ def test_a_short_soak_loses_no_run_and_writes_none_twice(tmp_path):
     report = json.loads((tmp_path / "soak_report.json").read_text())
     log = (tmp_path / "soak.log").read_text()
     assert status == 0, f"{json.dumps(report)}\n{log[-3000:]}"
-    assert (report["runs"], report["written"], report["client_kills"], report["worker_kills"]) == (1000, 1000, 1, 2)
+    runs = 250 * len(acoga.ALGORITHMS)  # 50 seeds x 5 cases, every planner
+    assert (report["runs"], report["written"], report["client_kills"], report["worker_kills"]) == (runs, runs, 1, 2)
     # Checked here too, not only by the script.
     assert_same_runs(lines(tmp_path / "dask" / "runs.jsonl"), lines(tmp_path / "local" / "runs.jsonl"))
-    resumed = re.findall(r"acoga: campaign 'soak': 1000 runs, ([1-9][0-9]*) done", log)
+    resumed = re.findall(rf"acoga: campaign 'soak': {runs} runs, ([1-9][0-9]*) done", log)
     assert resumed, "the second client did not resume from the runs written"
