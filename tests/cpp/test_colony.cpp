@@ -19,7 +19,7 @@ struct Outcome {
 
 Outcome construct(ops::Colony& colony, const Problem& problem, DeadEnd policy, std::uint64_t seed, double beta = 2) {
   ops::PheromoneField tau(problem.grid().size(), {0.1, 1e-6, 1});
-  const ops::Heuristic eta(ops::heuristic_weights(problem, 1, beta));
+  ops::Heuristic eta(ops::heuristic_weights(problem, 1, beta));
   Rng rng(seed);
   Outcome r;
   r.construction = colony.construct(ops::TransitionRule{1, 0.2}, tau, eta, policy, rng,

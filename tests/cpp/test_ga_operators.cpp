@@ -251,7 +251,7 @@ TEST(Population, AColonysWalksAreValidAndUnreachableGivesNone) {
   Rng rng(12);
   long long steps = 0;
   const Params p;  // the defaults: beta 5, dead_end share
-  const auto pop = ops::ColonyPopulation{}(problem, p, 20, rng, steps);
+  const auto pop = ops::ColonyPopulation{}(problem, ops::ColonyWalkConfig::of(p), 20, rng, steps);
   ASSERT_EQ(pop.size(), 20u);
   EXPECT_GT(steps, 0);
   for (const Path& q : pop) {
@@ -260,5 +260,5 @@ TEST(Population, AColonysWalksAreValidAndUnreachableGivesNone) {
   }
   const Grid cut = test::drawn({"..#..", "..#..", "..#.."});
   const Problem none(cut, 0, 4, DiagonalRule::always);
-  EXPECT_TRUE(ops::ColonyPopulation{}(none, p, 5, rng, steps).empty());
+  EXPECT_TRUE(ops::ColonyPopulation{}(none, ops::ColonyWalkConfig::of(p), 5, rng, steps).empty());
 }

@@ -51,7 +51,7 @@ TEST(PheromoneField, AutomaticLevelsFollowTheLowerBound) {
   const Grid g(10, 10);
   const Problem problem(g, 0, 99, DiagonalRule::always);
   Params p;
-  const auto l = ops::resolve_levels(problem, p);
+  const auto l = ops::resolve_levels(problem, ops::LevelsConfig::of(p));
   const double bound = 9 * sqrt2;
   EXPECT_DOUBLE_EQ(l.tau0, 0.1 / bound);
   EXPECT_DOUBLE_EQ(l.tau_max, 1.0 / (0.5 * bound));
@@ -59,11 +59,11 @@ TEST(PheromoneField, AutomaticLevelsFollowTheLowerBound) {
   p.tau0 = 0.3;
   p.tau_min = 0.2;
   p.tau_max = 0.25;
-  const auto fixed = ops::resolve_levels(problem, p);
+  const auto fixed = ops::resolve_levels(problem, ops::LevelsConfig::of(p));
   EXPECT_DOUBLE_EQ(fixed.tau0, 0.25);  // tau0 is held inside the bounds
   p.tau_max = 0;
   p.tau_min = 100;
-  EXPECT_THROW(ops::resolve_levels(problem, p), InvalidArgument);
+  EXPECT_THROW(ops::resolve_levels(problem, ops::LevelsConfig::of(p)), InvalidArgument);
 }
 
 TEST(AcsUpdate, LocalUpdatePerIterationTouchesEachMoveOnceAtTheEnd) {
@@ -78,7 +78,7 @@ TEST(AcsUpdate, LocalUpdatePerIterationTouchesEachMoveOnceAtTheEnd) {
     ops::PheromoneField tau(3, {0.1, 1e-6, 10});
     tau.set(0, 0, 0.9);
     tau.set(1, 0, 0.5);
-    const ops::AcsUpdate update{0.5, 1.0, 1.0, Reinforce::iteration_best, when};
+    ops::AcsUpdate update{0.5, 1.0, 1.0, Reinforce::iteration_best, when};
     update.after_step(tau, ops::StepMoves{step1, 2});
     update.after_step(tau, ops::StepMoves{step2, 1});
     if (when == LocalUpdate::step) {  // east twice (two ants took it), then the next move

@@ -113,7 +113,7 @@ TEST(Snapshots, ColonyRowsHoldTheFieldOneFloatACell) {
     SCOPED_TRACE(std::string(to_string(a)));
     const PlanOutput out = plan_with(problem, a, quick(), 5, snapshot_every(1, true));
     const RunResult& r = out.result;
-    const ops::PheromoneLevels levels = ops::resolve_levels(problem, quick());
+    const ops::PheromoneLevels levels = ops::resolve_levels(problem, ops::LevelsConfig::of(quick()));
     for (const Snapshot& s : r.snapshots.frames) {
       const std::size_t row = static_cast<std::size_t>(s.iteration - 1);
       if (s.phase == Phase::ga) continue;

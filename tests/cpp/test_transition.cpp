@@ -123,7 +123,7 @@ TEST(Heuristic, LazyWeightsAreTheFullOnesWhereverTheAntsCameNear) {
   const Eigen::VectorXd full = ops::heuristic_weights(problem, 1.5, 5.0);
   Rng rng(4);
   for (int trial = 0; trial < 20; ++trial) {
-    const ops::Heuristic lazy = ops::Heuristic::lazy(problem, 1.5, 5.0);
+    ops::Heuristic lazy = ops::Heuristic::lazy(problem, 1.5, 5.0);
     for (int k = 0; k < 30; ++k) {
       const Cell c = static_cast<Cell>(rng.below(static_cast<std::uint64_t>(g.size())));
       lazy.cover(c);
@@ -143,7 +143,7 @@ TEST(Heuristic, BetaZeroIsUniformAndChoosesAsWeightsOfOneDo) {
   EXPECT_TRUE(uniform.is_uniform());
   EXPECT_EQ(uniform.data(), nullptr);
   EXPECT_EQ(uniform[3], 1.0);
-  const ops::Heuristic weighted = ops::make_heuristic(f.problem, 1, 2);
+  ops::Heuristic weighted = ops::make_heuristic(f.problem, 1, 2);
   EXPECT_FALSE(weighted.is_uniform());
   weighted.cover(5);  // a run's weights are computed where its ants go
   EXPECT_EQ(weighted[5], 1.0);  // C / 1, squared

@@ -21,7 +21,7 @@ struct AntColony {
 
   void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result,
            ops::PheromoneArray* final_pheromone) const {
-    ops::CompactPheromoneField tau(problem.grid().size(), ops::resolve_levels(problem, p));
+    ops::CompactPheromoneField tau(problem.grid().size(), ops::resolve_levels(problem, ops::LevelsConfig::of(p)));
     Recorder rec(result, p);
     const ColonySearch<Improve> search{improve};
     Pipeline<ColonySearch<Improve>> pipeline(p, true, search);

@@ -17,7 +17,7 @@ struct CrossBestWithRandomAnt {
   ops::SinglePointCrossover crossover;
   double rate = 0.8;
 
-  bool operator()(const Problem& problem, const ops::Colony& colony, const ops::Construction& c, Path& best,
+  bool operator()(const Problem& problem, ops::Colony& colony, const ops::Construction& c, Path& best,
                   double& best_length, Rng& rng) const {
     if (c.arrived.size() < 2 || !rng.chance(rate)) return false;
     int other = c.arrived[static_cast<std::size_t>(rng.below(c.arrived.size() - 1))];

@@ -21,7 +21,7 @@ namespace acoga::algorithms {
 
 // The planner's own step of plain ACA: leaves the iteration's best as it is.
 struct NoImprovement {
-  bool operator()(const Problem&, const ops::Colony&, const ops::Construction&, Path&, double&, Rng&) const {
+  bool operator()(const Problem&, ops::Colony&, const ops::Construction&, Path&, double&, Rng&) const {
     return false;
   }
 };
@@ -38,18 +38,18 @@ struct ColonySearch {
   void iterate(const Problem& problem, const Params& p, Rng& rng, Field& tau, Recorder& rec, Pipeline& pipeline,
                std::size_t known_moves = 0) const {
     const ops::TransitionRule rule{p.alpha, p.q0};
-    const ops::Heuristic eta_beta = ops::make_heuristic(problem, p.C, p.beta);
+    ops::Heuristic eta_beta = ops::make_heuristic(problem, p.C, p.beta);
     ops::Colony colony(problem, p.ants, p.max_steps);
     const auto limit_walks = [&](std::size_t moves) {
       if (p.walk_limit > 0 && moves > 0) colony.limit_walks(static_cast<long long>(std::ceil(p.walk_limit * double(moves))));
     };
     limit_walks(known_moves);
-    const ops::PheromoneUpdate update = ops::make_pheromone_update(p);
+    ops::PheromoneUpdate update = ops::make_pheromone_update(ops::UpdateConfig::of(p));
     Path best;
     bool arrived = false;  // in the last iteration, for its snapshot
     rec.begin_phase();
     std::visit(
-        [&](const auto& u) {
+        [&](auto& u) {
           for (int it = 0; it < p.iterations && !rec.budget_spent(); ++it) {
             ops::Construction c = colony.construct(
                 rule, tau, eta_beta, p.dead_end, rng, [&](const ops::StepMoves& step) { u.after_step(tau, step); });

@@ -35,8 +35,10 @@ struct GeneticAlgorithm {
                            Recorder& rec, bool relay) const {
     const Grid& grid = problem.grid();
     long long steps = 0;
-    std::vector<Path> pop = p.ga_init == GaInit::colony ? ops::ColonyPopulation{}(problem, p, p.population, rng, steps)
-                                                        : ops::initial_population(problem, p.population, rng);
+    std::vector<Path> pop =
+        p.ga_init == GaInit::colony
+            ? ops::ColonyPopulation{}(problem, ops::ColonyWalkConfig::of(p), p.population, rng, steps)
+            : ops::initial_population(problem, p.population, rng);
     rec.count_steps(steps);
     if (pop.empty()) return pop;
     Pipeline<> pipeline(p, relay);

@@ -34,7 +34,7 @@ struct GaAca {
   // before the GA runs.
   void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result,
            ops::PheromoneArray* final_pheromone) const {
-    const ops::PheromoneLevels levels = ops::resolve_levels(problem, p);
+    const ops::PheromoneLevels levels = ops::resolve_levels(problem, ops::LevelsConfig::of(p));
     Recorder rec(result, p);
     // The GA phase seeds the colony: it does not relay.
     std::vector<Path> population = ga.evolve(problem, p, p.generations, Phase::ga, rng, rec, /*relay=*/false);

@@ -104,7 +104,7 @@ class Pipeline {
       }
       RunResult sub;
       Recorder leg_rec(sub, leg_params);
-      ops::CompactPheromoneField tau(leg.grid().size(), ops::resolve_levels(leg, leg_params));
+      ops::CompactPheromoneField tau(leg.grid().size(), ops::resolve_levels(leg, ops::LevelsConfig::of(leg_params)));
       Pipeline leg_pipeline(leg_params, false, legs_);
       legs_.iterate(leg, leg_params, rng, tau, leg_rec, leg_pipeline, moves);
       rec.count_steps(sub.ant_steps);

@@ -76,8 +76,9 @@ struct SimulatedAnnealing {
     Recorder rec(result, p);
     result.ants = p.sa_moves;
     long long steps = 0;
-    std::vector<Path> first = p.ga_init == GaInit::colony ? ops::ColonyPopulation{}(problem, p, 1, rng, steps)
-                                                          : ops::initial_population(problem, 1, rng);
+    std::vector<Path> first = p.ga_init == GaInit::colony
+                                  ? ops::ColonyPopulation{}(problem, ops::ColonyWalkConfig::of(p), 1, rng, steps)
+                                  : ops::initial_population(problem, 1, rng);
     rec.count_steps(steps);
     if (first.empty()) return;
     Pipeline<> pipeline(p);

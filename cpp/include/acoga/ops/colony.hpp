@@ -96,7 +96,7 @@ class Colony {
   // too (the smaller of this and the constructor's limit; 0: only the constructor's).
   void limit_walks(long long steps) noexcept { walk_limit_ = steps > 0 ? steps : -1; }
   // The ant with its path written out (once an iteration).
-  const Ant& ant(int k) const {
+  const Ant& ant(int k) {
     Ant& a = ants_[static_cast<std::size_t>(k)];
     if (!a.path_written) {
       write_out(a, a.path);
@@ -122,7 +122,7 @@ class Colony {
   // `after_step(const StepMoves&)` runs after every synchronous step. Ants take their
   // turns in ant order within a step, so a seed fixes every draw.
   template <class Field, class AfterStep>
-  Construction construct(const TransitionRule& rule, Field& tau, const Heuristic& eta_beta,
+  Construction construct(const TransitionRule& rule, Field& tau, Heuristic& eta_beta,
                          DeadEnd dead_end, Rng& rng, AfterStep&& after_step) {
     const MoveTable& moves = problem_->moves();
     const Cell start = problem_->start(), goal = problem_->goal();
@@ -203,7 +203,7 @@ class Colony {
   // step").
   template <bool Shared, bool Lazy, class Rule, class Field, class AfterStep>
   [[gnu::noinline]] long long walk(const Rule rule, const MoveTable& moves, const Cell goal, const DeadEnd dead_end, Field& tau,
-                 const Heuristic& eta_beta, Rng& engine, AfterStep& after_step) {
+                 Heuristic& eta_beta, Rng& engine, AfterStep& after_step) {
     PairedUniform rng(engine);
     const std::uint8_t* const legal = moves.masks();
     long long n = 0;
@@ -307,7 +307,7 @@ class Colony {
   // From this size (128 x 128) what a step reads (pheromone 32 bytes a cell, heuristic 8, legal
   // moves 1) passes half a megabyte and no longer stays in a core's L2 cache (1 MB here).
   static constexpr Cell prefetch_cells = 16384;
-  mutable std::vector<Ant> ants_;  // mutable: ant() writes paths out on demand
+  std::vector<Ant> ants_;
   std::vector<Move> step_moves_;
   Path scratch_;  // refine's written-out path
   std::vector<Ant*> active_;  // the ants still walking, in ant order

@@ -18,13 +18,26 @@
 
 namespace acoga::ops {
 
+// The parameters the walks read.
+struct ColonyWalkConfig {
+  double alpha = 1, beta = 5, C = 1, q0 = 0.9;
+  DeadEnd dead_end = DeadEnd::share;
+  long long max_steps = 0;
+  LevelsConfig levels{};
+
+  static ColonyWalkConfig of(const Params& p) noexcept {
+    return {p.alpha, p.beta, p.C, p.q0, p.dead_end, p.max_steps, LevelsConfig::of(p)};
+  }
+};
+
 struct ColonyPopulation {
   static constexpr int max_rounds = 4;
 
   // Adds the ants' steps to `steps`.
-  std::vector<Path> operator()(const Problem& problem, const Params& p, int size, Rng& rng, long long& steps) const {
-    const Heuristic eta = make_heuristic(problem, p.C, p.beta);
-    CompactPheromoneField tau(problem.grid().size(), resolve_levels(problem, p));
+  std::vector<Path> operator()(const Problem& problem, const ColonyWalkConfig& p, int size, Rng& rng,
+                               long long& steps) const {
+    Heuristic eta = make_heuristic(problem, p.C, p.beta);
+    CompactPheromoneField tau(problem.grid().size(), resolve_levels(problem, p.levels));
     const TransitionRule rule{p.alpha, p.q0};
     const DeadEnd dead_end = p.dead_end == DeadEnd::drop ? DeadEnd::backtrack : p.dead_end;
     Colony colony(problem, size, p.max_steps);

@@ -98,7 +98,7 @@ class Heuristic {
 
   bool covers_all() const noexcept { return lo_ == 0 && hi_ >= static_cast<Cell>(weights_.size()); }
   // Makes the weights of c's row and the rows beside it available.
-  void cover(Cell c) const {
+  void cover(Cell c) {
     if (c < lo_ || c >= hi_) extend(c);
   }
 
@@ -108,12 +108,12 @@ class Heuristic {
   static constexpr Cell eager_cells = 4096;  // maps this small are computed at once
 
   // Grows the band of computed rows [row_lo_, row_hi_) to c's neighbours' rows and a margin.
-  void extend(Cell c) const {
+  void extend(Cell c) {
     static constexpr int margin = 8;  // rows added beyond what is needed, so that bands grow in steps
     const int y = grid_->y_of(c);
     extend_to(std::max(0, y - 1 - margin), std::min(grid_->height(), y + 2 + margin));
   }
-  void extend_to(int want_lo, int want_hi) const {
+  void extend_to(int want_lo, int want_hi) {
     const int w = grid_->width(), h = grid_->height();
     if (row_hi_ <= row_lo_) {
       fill_heuristic_rows(weights_.data(), *grid_, goal_, C_, beta_, want_lo, want_hi);
@@ -127,15 +127,15 @@ class Heuristic {
     hi_ = row_hi_ == h ? static_cast<Cell>(h) * w : static_cast<Cell>(row_hi_ - 1) * w;
   }
 
-  mutable Eigen::VectorXd weights_;
+  Eigen::VectorXd weights_;
   bool uniform_ = true;
   // Lazy weights: what they are computed from, and which are. Uniform and full weights cover
   // every cell (lo_ 0, hi_ the map's size), so cover() never extends them.
   const Grid* grid_ = nullptr;
   Cell goal_ = 0;
   double C_ = 1, beta_ = 0;
-  mutable int row_lo_ = 0, row_hi_ = 0;
-  mutable Cell lo_ = 0, hi_ = std::numeric_limits<Cell>::max();
+  int row_lo_ = 0, row_hi_ = 0;
+  Cell lo_ = 0, hi_ = std::numeric_limits<Cell>::max();
 };
 
 inline Heuristic make_heuristic(const Problem& problem, double C, double beta) {

@@ -25,10 +25,17 @@ struct PheromoneLevels {
   double tau0, tau_min, tau_max;
 };
 
+// The parameters the levels are resolved from (0: automatic).
+struct LevelsConfig {
+  double tau0 = 0, tau_min = 0, tau_max = 0, Q = 1, rho = 0.5;
+
+  static LevelsConfig of(const Params& p) noexcept { return {p.tau0, p.tau_min, p.tau_max, p.Q, p.rho}; }
+};
+
 // Resolves the automatic (0) levels against the octile distance from start to goal, a lower
 // bound of every path's length: tau0 = 0.1 / bound, tau_max = Q / (rho * bound), the MMAS
 // bound with the lower bound standing in for the best length, and tau_min = tau_max / 1000.
-inline PheromoneLevels resolve_levels(const Problem& problem, const Params& p) {
+inline PheromoneLevels resolve_levels(const Problem& problem, const LevelsConfig& p) {
   const double bound = std::max(1.0, octile_distance(problem.grid(), problem.start(), problem.goal(), problem.rule()));
   PheromoneLevels l{};
   l.tau0 = p.tau0 > 0 ? p.tau0 : 0.1 / bound;

@@ -61,12 +61,12 @@ struct AcsUpdate {
   LocalUpdate when = LocalUpdate::step;
 
   template <class Field>
-  void after_step(Field& tau, const StepMoves& moves) const {
+  void after_step(Field& tau, const StepMoves& moves) {
     if (when == LocalUpdate::step) return tau.local_update(moves, rho);
     touched.add(moves, tau.cells());
   }
   template <class Field>
-  void after_iteration(Field& tau, const MoveTable& moves, const IterationPaths& it) const {
+  void after_iteration(Field& tau, const MoveTable& moves, const IterationPaths& it) {
     if (when == LocalUpdate::iteration) {
       tau.local_update(touched.moves, rho);
       touched.clear();
@@ -77,7 +77,7 @@ struct AcsUpdate {
 
   // Scratch, kept public so that the update stays an aggregate; an update belongs to one run, so
   // it is never shared between threads.
-  mutable TouchedMoves touched{};
+  TouchedMoves touched{};
 };
 
 struct AntSystemUpdate {
@@ -113,8 +113,20 @@ struct MaxMinUpdate {
 
 using PheromoneUpdate = std::variant<AcsUpdate, AntSystemUpdate, MaxMinUpdate>;
 
-inline PheromoneUpdate make_pheromone_update(const Params& p) {
-  switch (p.pheromone) {
+// The parameters the update models read.
+struct UpdateConfig {
+  PheromoneModel model = PheromoneModel::acs;
+  double rho = 0.5, global_rate = 0.5, Q = 1;
+  Reinforce reinforce = Reinforce::iteration_best;
+  LocalUpdate local_update = LocalUpdate::step;
+
+  static UpdateConfig of(const Params& p) noexcept {
+    return {p.pheromone, p.rho, p.global_rate, p.Q, p.reinforce, p.local_update};
+  }
+};
+
+inline PheromoneUpdate make_pheromone_update(const UpdateConfig& p) {
+  switch (p.model) {
     case PheromoneModel::as: return AntSystemUpdate{p.rho, p.Q};
     case PheromoneModel::mmas: return MaxMinUpdate{p.rho, p.Q, p.reinforce};
     case PheromoneModel::acs: break;
