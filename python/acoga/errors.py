@@ -27,9 +27,17 @@ FileFormatError.__doc__ = """A malformed file: a map, a scenario file, a map_ser
 MissingFileError.__doc__ = """A file that does not exist (a map, the image a yaml names, a
     scenario file). A ``FileNotFoundError`` too."""
 
+def _reduce(self: BaseException) -> tuple:
+    return type(self), self.args
+
+
 # The classes are the package's public names (acoga.Error, ...): tracebacks name them so, and
-# a pickled error (a campaign's worker sends them back) finds its class there.
+# a pickled error (a campaign's worker sends them back) finds its class there. They pickle as
+# their class and arguments: without a __reduce__ of their own, tblib (which Dask installs
+# into pickle) takes a class with two built-in bases for one whose __init__ it cannot call,
+# and fails to rebuild MissingFileError.
 for _cls in (Error, FileFormatError, MissingFileError, ArgumentTypeError):
     _cls.__module__ = "acoga"
+    _cls.__reduce__ = _reduce  # type: ignore[method-assign,assignment]
 
 __all__ = ["ArgumentTypeError", "Error", "FileFormatError", "MissingFileError"]

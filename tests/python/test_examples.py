@@ -65,9 +65,10 @@ def check_compare_planners_on_scenarios(tmp_path):
 def check_small_campaign(tmp_path):
     stdout, out = run("small_campaign.py", tmp_path)
     lines = (out / "run" / "runs.jsonl").read_text().splitlines()
-    # 4 cases (2 maps, 2 scenarios) x 4 algorithms x 2 settings x 2 seeds.
-    assert len(lines) == 64 and all(json.loads(line)["campaign"] == "small" for line in lines)
-    assert "# Campaign `small`" in stdout and "Runs in `runs.jsonl`: 64 of 64." in stdout
+    # 4 cases (2 maps, 2 scenarios) x every planner x 2 settings x 2 seeds.
+    runs = 4 * len(acoga.ALGORITHMS) * 2 * 2
+    assert len(lines) == runs and all(json.loads(line)["campaign"] == "small" for line in lines)
+    assert "# Campaign `small`" in stdout and f"Runs in `runs.jsonl`: {runs} of {runs}." in stdout
     assert (out / "run" / "indexes.csv").stat().st_size > 0
 
 
@@ -78,7 +79,7 @@ def check_results_in_pandas(tmp_path):
     assert f"{runs}: {len(records)} runs" in stdout
     with open(out / "summary.csv") as f:
         rows = list(csv.DictReader(f))
-    assert sorted(r["algorithm"] for r in rows) == ["aca", "aca-ga", "ga", "ga-aca"]
+    assert sorted(r["algorithm"] for r in rows) == sorted(acoga.ALGORITHMS)
     for r in rows:
         mine = [x for x in records if x["algorithm"] == r["algorithm"]]
         gaps = [100 * (x["length"] - x["optimal_length"]) / x["optimal_length"] for x in mine]

@@ -89,7 +89,7 @@ def rejected(results):
 
 def test_no_planner_depends_on_the_maps_orientation():
     results = comparisons(cases())
-    assert len(results) == 7 * 2 * 4 * 7
+    assert len(results) == 7 * 2 * len(acoga.ALGORITHMS) * 7
     assert not rejected(results), "orientation changes the results:\n" + "\n".join(rejected(results))
 
 
