@@ -59,6 +59,16 @@ py::dict params_dict(const Params& p) {
   return d;
 }
 
+// A field's value as Python has it: inf and NaN kept (the properties' view).
+py::object field_object(const FieldValue& v) {
+  return std::visit(
+      [](const auto& x) -> py::object {
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::string_view>) return py::str(x.data(), x.size());
+        else return py::cast(x);
+      },
+      v);
+}
+
 // The run's record fields (record.hpp) with JSON's view of numbers: no infinity or NaN, None.
 py::dict record_dict(const RunResult& r) {
   py::dict d;
@@ -73,6 +83,32 @@ py::dict record_dict(const RunResult& r) {
       d[key] = py::int_(value);
   });
   return d;
+}
+
+// The record's declaration (record.hpp) for the Python side to follow: each field's name, type
+// and doc; each history column's name, dtype and doc.
+py::list record_fields_list() {
+  py::list out;
+  for (const RecordField& f : record_fields) {
+    py::dict d;
+    d["name"] = std::string(f.name);
+    d["type"] = std::string(field_python_types[f.get(RunResult{}).index()]);
+    d["doc"] = std::string(f.doc);
+    out.append(d);
+  }
+  return out;
+}
+
+py::list history_columns_list() {
+  py::list out;
+  for (const HistoryColumn& c : history_columns) {
+    py::dict d;
+    d["name"] = std::string(c.name);
+    d["dtype"] = std::string(column_dtypes[c.member.index()]);
+    d["doc"] = std::string(c.doc);
+    out.append(d);
+  }
+  return out;
 }
 
 // A 1-D array viewing one history column of the result that `owner` holds.
@@ -157,34 +193,37 @@ void register_planners(py::module_& m) {
         py::arg("name"), py::arg("text"),
         "The value command-line text gives a parameter (int, float or str), checked against its range.");
 
-  py::class_<PlanOutput>(m, "RunResult")
-      .def_property_readonly("status", [](const PlanOutput& o) { return std::string(to_string(o.result.status)); })
+  m.def("record_fields", &record_fields_list,
+        "The run record's scalar fields in order, parameters aside: dicts of name, type and doc.");
+  m.def("history_columns", &history_columns_list, "The history's columns in order: dicts of name, dtype and doc.");
+  m.def("relative_gap", &relative_gap, py::arg("length"), py::arg("optimal_length"),
+        "(length - c*) / c*: inf without a path (length inf), NaN when c* is not positive and finite.");
+  m.def("arrival_rate", py::overload_cast<const std::vector<std::int32_t>&, const std::vector<std::uint8_t>&, long long,
+                                          long long>(&arrival_rate),
+        py::arg("arrived"), py::arg("phase"), py::arg("population"), py::arg("ants"),
+        "The mean share of walkers that arrived per history row (GA rows over population, colony rows over "
+        "ants); NaN without rows or walkers.");
+
+  py::class_<PlanOutput> run_result(m, "RunResult");
+  for (const RecordField& f : record_fields) {
+    const std::string name(f.name), doc(f.doc);
+    run_result.def_property_readonly(
+        name.c_str(), [get = f.get](const PlanOutput& o) { return field_object(get(o.result)); }, doc.c_str());
+  }
+  run_result
       .def_property_readonly("path", [](const PlanOutput& o) {
         std::vector<long long> s(o.result.path.size());
         for (std::size_t i = 0; i < s.size(); ++i) s[i] = Grid::serial_of(o.result.path[i]);
         return s;
       })
-      .def_property_readonly("length", [](const PlanOutput& o) { return o.result.length; })
-      .def_property_readonly("optimal_length", [](const PlanOutput& o) { return o.result.optimal_length; })
-      .def_property_readonly("found_iteration", [](const PlanOutput& o) { return o.result.found_iteration; })
-      .def_property_readonly("ga_generations", [](const PlanOutput& o) { return o.result.ga_generations; })
-      .def_property_readonly("ants", [](const PlanOutput& o) { return o.result.ants; })
-      .def_property_readonly("seconds", [](const PlanOutput& o) { return o.result.seconds; })
-      .def_property_readonly("cpu_seconds", [](const PlanOutput& o) { return o.result.cpu_seconds; })
-      .def_property_readonly("ant_steps", [](const PlanOutput& o) { return o.result.ant_steps; })
-      .def_property_readonly("seed", [](const PlanOutput& o) { return o.result.seed; })
-      .def_property_readonly("diagonal", [](const PlanOutput& o) { return std::string(to_string(o.result.rule)); })
       .def_property_readonly("params", [](const PlanOutput& o) { return params_dict(o.result.params); })
       .def("record", [](const PlanOutput& o) { return record_dict(o.result); },
            "The run's record fields, in order; infinite or NaN numbers as None.")
       .def("history", [](const py::object& self) {
-        const History& h = self.cast<const PlanOutput&>().result.history;
         py::dict d;
-        d["best"] = column(h.best, self);
-        d["iteration_best"] = column(h.iteration_best, self);
-        d["mean"] = column(h.mean, self);
-        d["arrived"] = column(h.arrived, self);
-        d["phase"] = column(h.phase, self);
+        visit_history(self.cast<const PlanOutput&>().result.history, [&](std::string_view name, const auto& values) {
+          d[py::str(name.data(), name.size())] = column(values, self);
+        });
         return d;
       }, "History columns as numpy views on the result.")
       .def("pheromone", [](const py::object& self) -> py::object {

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 import numbers
 import os
 from dataclasses import dataclass
@@ -17,7 +16,8 @@ from .paths import DEFAULT_DIAGONAL_RULE
 
 ALGORITHMS: Tuple[str, ...] = tuple(_core.ALGORITHMS)
 PRESETS: Tuple[str, ...] = tuple(_core.PRESETS)
-HISTORY_COLUMNS: Tuple[str, ...] = ("iteration", "best", "iteration_best", "mean", "arrived", "phase")
+# The row number, then the C++ History's columns (record.hpp).
+HISTORY_COLUMNS: Tuple[str, ...] = ("iteration", *(c["name"] for c in _core.history_columns()))
 PHASES: Tuple[str, ...] = ("ga", "aca")
 
 ParamValue = Union[int, float, str]
@@ -126,13 +126,10 @@ def parse_param(name: str, text: str) -> ParamValue:
 class History(Mapping[str, np.ndarray]):
     """A run's per-iteration record: a read-only mapping of column name to a numpy array with
     one row per iteration (views of the C++ arrays, no copies).
+    ``pandas.DataFrame(dict(history))`` makes a table of it. The columns
+    (:data:`acoga.HISTORY_COLUMNS`), lengths in cells:
 
-    The columns (:data:`acoga.HISTORY_COLUMNS`): ``iteration`` (1-based), ``best`` (the
-    best-so-far length, in cells), ``iteration_best`` (the iteration's best length),
-    ``mean`` (the mean length of the paths that reached the goal; NaN when none did),
-    ``arrived`` (how many did: ants or GA individuals), ``phase`` (0 = GA, 1 = colony; a
-    GA-ACA run's GA generations come first). Lengths are ``inf`` while nothing has arrived.
-    ``pandas.DataFrame(dict(history))`` makes a table of it.
+{columns}
 
     Raises
     ------
@@ -167,6 +164,12 @@ class History(Mapping[str, np.ndarray]):
         return f"History({self.iterations} iterations, columns: {', '.join(self._columns)})"
 
 
+# The columns' meanings are record.hpp's, filled in rather than written here again.
+History.__doc__ = (History.__doc__ or "").format(columns="\n".join(
+    f"    - ``{c['name']}`` ({c['dtype']}): {c['doc']}"
+    for c in [{"name": "iteration", "dtype": "int64", "doc": "The 1-based row number."}, *_core.history_columns()]))
+
+
 # What a run's snapshots may hold unless the caller says otherwise (C++ SnapshotOptions).
 DEFAULT_SNAPSHOT_MAX_BYTES: float = 256e6
 
@@ -199,6 +202,26 @@ class Snapshot:
         return PHASES[self.phase]
 
 
+def relative_gap(length: float, optimal_length: float) -> float:
+    """How much longer than the optimum c* a path is, relative: ``(length - c*) / c*``; the one
+    definition (C++ ``acoga::relative_gap``), which acoga-bench's ``gap`` field is too.
+
+    Parameters
+    ----------
+    length : float
+        The path's length (any unit, c*'s).
+    optimal_length : float
+        c*, in the same unit.
+
+    Returns
+    -------
+    float
+        0 at the optimum; inf when ``length`` is (no path); NaN when c* is not positive and
+        finite (start and goal the same cell, or unreachable).
+    """
+    return _core.relative_gap(float(length), float(optimal_length))
+
+
 class Result:
     """One run of a planner, as :func:`plan` and :func:`plan_many` return it: what it found
     (``path``, ``length``, ``status``, ``history``), against the optimum (``optimal_length``,
@@ -224,33 +247,86 @@ class Result:
         self._history: Optional[History] = None
         self._snapshots: Optional[Tuple[Snapshot, ...]] = None
 
-    status = property(
-        lambda self: self._core.status,
-        doc='One of "solved" (a path was found), "unreachable" (A* proved the goal cannot be reached; '
-            'nothing ran) or "no_path" (reachable, but no ant or individual ever arrived).')
-    path = property(
-        lambda self: self._core.path,
-        doc="The best path found, as serials from start to goal (empty without one); valid under the "
-            "run's rule.")
-    length = property(lambda self: self._core.length, doc="The best path's length in cells (inf without a path).")
-    optimal_length = property(
-        lambda self: self._core.optimal_length, doc="The exact optimum c* by A*, in cells (inf when unreachable).")
-    found_iteration = property(
-        lambda self: self._core.found_iteration,
-        doc="The 1-based history row at which length was first reached; 0 if never.")
-    ga_generations = property(
-        lambda self: self._core.ga_generations,
-        doc="How many rows at the head of the history are GA generations (GA-ACA's GA phase; all of the GA's).")
-    ants = property(lambda self: self._core.ants, doc="Ants (or GA individuals) per iteration.")
-    seconds = property(lambda self: self._core.seconds, doc="Wall time of the run, in seconds.")
-    cpu_seconds = property(lambda self: self._core.cpu_seconds, doc="CPU time of the thread that ran it, in seconds.")
-    ant_steps = property(
-        lambda self: self._core.ant_steps, doc="The ants' moves and backtracks over the run (0 for the GA).")
-    seed = property(lambda self: self._core.seed, doc="The seed the run is a function of.")
-    diagonal = property(lambda self: self._core.diagonal, doc="The diagonal rule the run planned under.")
-    params = property(
-        lambda self: self._core.params,
-        doc="Every parameter's value the run used, by name (the preset with the call's parameters applied).")
+    # BEGIN record fields: tools/gen_record.py writes these lines from _core.record_fields()
+    @property
+    def seed(self) -> int:
+        """The seed the run is a function of."""
+        return self._core.seed
+
+    @property
+    def diagonal(self) -> str:
+        """The diagonal rule the run planned under."""
+        return self._core.diagonal
+
+    @property
+    def status(self) -> str:
+        """One of "solved" (a path was found), "unreachable" (A* proved the goal cannot be reached;
+        nothing ran) or "no_path" (reachable, but no ant or individual ever arrived)."""
+        return self._core.status
+
+    @property
+    def length(self) -> float:
+        """The best path's length in cells (inf without a path)."""
+        return self._core.length
+
+    @property
+    def optimal_length(self) -> float:
+        """The exact optimum c* by A*, in cells (inf when unreachable)."""
+        return self._core.optimal_length
+
+    @property
+    def found_iteration(self) -> int:
+        """The 1-based history row at which length was first reached; 0 if never."""
+        return self._core.found_iteration
+
+    @property
+    def iterations(self) -> int:
+        """The history's rows: the iterations run, GA generations included."""
+        return self._core.iterations
+
+    @property
+    def ga_generations(self) -> int:
+        """How many rows at the head of the history are GA generations (GA-ACA's GA phase; all of
+        the GA's)."""
+        return self._core.ga_generations
+
+    @property
+    def ants(self) -> int:
+        """Ants (or GA individuals) per iteration."""
+        return self._core.ants
+
+    @property
+    def ant_steps(self) -> int:
+        """The ants' moves, backtracks and drops over the run (0 for the GA)."""
+        return self._core.ant_steps
+
+    @property
+    def seconds(self) -> float:
+        """Wall time of the run, in seconds."""
+        return self._core.seconds
+
+    @property
+    def cpu_seconds(self) -> float:
+        """CPU time of the thread that ran it, in seconds (NaN where not measured)."""
+        return self._core.cpu_seconds
+
+    @property
+    def stopped_by(self) -> str:
+        """What ended the run's last phase: "iterations", "time_limit" or "stall"."""
+        return self._core.stopped_by
+
+    # END record fields
+    @property
+    def path(self) -> List[int]:
+        """The best path found, as serials from start to goal (empty without one); valid under the
+        run's rule."""
+        return self._core.path
+
+    @property
+    def params(self) -> Dict[str, ParamValue]:
+        """Every parameter's value the run used, by name (the preset with the call's parameters
+        applied)."""
+        return self._core.params
 
     @property
     def history(self) -> History:
@@ -288,13 +364,12 @@ class Result:
 
     @property
     def gap(self) -> float:
-        """The relative gap to the optimum, ``(length - c*) / c*``.
+        """The relative gap to the optimum, ``(length - c*) / c*``
+        (:func:`acoga.planning.relative_gap`).
 
         0 when the optimum was reached, inf without a path, NaN when c* is 0 or not finite.
         """
-        if not self.path or not math.isfinite(self.optimal_length) or self.optimal_length == 0:
-            return math.nan if self.path else math.inf
-        return (self.length - self.optimal_length) / self.optimal_length
+        return relative_gap(self.length, self.optimal_length)
 
     def to_dict(self, history: bool = True) -> Dict[str, Any]:
         """The run as one flat, JSON-ready record.
@@ -322,11 +397,8 @@ class Result:
                                   **self._core.record(), "path": self.path}
         if history:
             h = self.history
-            record["history"] = {
-                **{c: [finite_or_none(v) for v in h[c].tolist()] for c in ("best", "iteration_best", "mean")},
-                "arrived": h["arrived"].tolist(),
-                "phase": h["phase"].tolist(),
-            }
+            record["history"] = {c: [finite_or_none(v) for v in h[c].tolist()] if h[c].dtype.kind == "f"
+                                 else h[c].tolist() for c in HISTORY_COLUMNS[1:]}
         return record
 
     def __repr__(self) -> str:

@@ -12,7 +12,7 @@ from .._core import __version__
 from ..animation import DEFAULT_DPI, DEFAULT_FPS, DEFAULT_MAX_BYTES, DEFAULT_MAX_FRAMES
 from ..grid import Grid
 from ..paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES, check_path, shortest_path
-from ..planning import ALGORITHMS, PRESETS, ParamValue, parameters, parse_param, plan
+from ..planning import ALGORITHMS, PRESETS, ParamValue, parameters, parse_param, plan, relative_gap
 from . import maps as cli_maps
 
 
@@ -117,7 +117,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     if not path:
         print(f"no path: {record['status']}")
         return 1
-    gap = "" if args.algorithm == "astar" else f" (optimum {optimum:.4f}, gap {100 * (length - optimum) / optimum:.2f}%)"
+    gap = "" if args.algorithm == "astar" else f" (optimum {optimum:.4f}, gap {100 * relative_gap(length, optimum):.2f}%)"
     print(f"length {length:.4f}{gap}, {len(path)} cells")
     print("path " + "-".join(map(str, path)))
     print(ascii_map(grid, path))

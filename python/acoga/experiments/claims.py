@@ -11,6 +11,7 @@ from typing import Any, Dict, List, Mapping, Sequence, Tuple
 
 import numpy as np
 
+from ..planning import relative_gap
 from . import indexes
 from .stats import bootstrap_interval
 
@@ -71,7 +72,8 @@ class Runs:
     def of(cls, records: Sequence[Mapping[str, Any]]) -> "Runs":
         optimum = float(records[0]["optimal_length"])
         m = [indexes.run_measures(r, optimum) for r in records]
-        gap = np.array([(x["length"] - optimum) / optimum if math.isfinite(x["length"]) else math.nan for x in m])
+        gap = np.array([relative_gap(x["length"], optimum) for x in m])
+        gap[np.isinf(gap)] = math.nan  # no path: out of the resampled gaps
         return cls(optimum, gap, np.array([x["found_run"] is not None for x in m], dtype=float),
                    np.array([x["stable_colony"] if x["stable_colony"] is not None else x["iterations_colony"]
                              for x in m], dtype=float),

@@ -37,7 +37,9 @@ from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence
 
 import numpy as np
 
+from .. import _core
 from .._internal import floats
+from ..planning import relative_gap
 
 __all__ = [
     "CONVERGENCE_TOL", "CONVERGENCE_WINDOW", "OPTIMUM_TOL",
@@ -278,12 +280,12 @@ def arrival_share(record: Mapping[str, Any]) -> Optional[float]:
     rows) over the ``param_population`` individuals, so that GA-ACA's GA generations do not count
     40 of 20; ``None`` for a run without rows or walkers."""
     h = record["history"]
-    arrived = h["arrived"]
+    arrived = list(h["arrived"])
     ga_rows = int(record.get("ga_generations") or 0)
-    phases = h.get("phase") or [0] * ga_rows + [1] * (len(arrived) - ga_rows)
+    phases = list(h.get("phase") or [0] * ga_rows + [1] * (len(arrived) - ga_rows))
     population = record.get("param_population") or record["ants"]
-    shares = [a / (population if ph == 0 else record["ants"]) for a, ph in zip(arrived, phases)]
-    return statistics.mean(shares) if shares and record["ants"] else None
+    rate = _core.arrival_rate(arrived, phases, int(population), int(record["ants"]))  # acoga-bench's arrival_rate
+    return None if math.isnan(rate) else rate
 
 
 def _quartiles(values: List[float]) -> Dict[str, Optional[float]]:
@@ -358,8 +360,8 @@ def summarize(records: Iterable[Mapping[str, Any]], tol: float = CONVERGENCE_TOL
         "mean_length": c_a,
         "worst_length": max(lengths) if lengths else math.inf,
         "std_length": statistics.pstdev(lengths) if len(lengths) > 1 else 0.0,
-        "best_pct": _pct((c_b - optimum) / optimum) if lengths else math.inf,
-        "robustness_pct": _pct((c_a - optimum) / optimum) if lengths else math.inf,
+        "best_pct": _pct(relative_gap(c_b, optimum)) if lengths else math.inf,
+        "robustness_pct": _pct(relative_gap(c_a, optimum)) if lengths else math.inf,
         "timing_pct": _pct(t),
         "seconds_per_iteration": float(np.nanmean([x["seconds_per_iteration"] for x in m])),
         "success_rate": _pct(len(hits("found_run")) / len(recs)),

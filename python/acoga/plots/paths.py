@@ -9,7 +9,7 @@ diagonal rule) as a dashed line, and a legend with both lengths and the gap in p
 
 from __future__ import annotations
 
-from typing import Any, Dict, List, Optional, Sequence, Union
+from typing import Any, List, Mapping, Optional, Sequence, Union
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -22,6 +22,7 @@ from ..grid import Grid
 from ..io.maps import LoadedMap
 from ..io.world import MapInfo
 from ..paths import DEFAULT_DIAGONAL_RULE, shortest_path
+from ..planning import relative_gap
 from .common import COLORS, save
 from .mapview import MapView, map_view
 
@@ -32,7 +33,8 @@ PATH_COLOR = "tab:orange"
 
 
 def gap_percent(length: float, optimum: float) -> float:
-    """How much longer than the optimum a path is, in per cent: ``100 (length - optimum) / optimum``.
+    """How much longer than the optimum a path is, in per cent: ``100 (length - optimum) / optimum``
+    (:func:`acoga.planning.relative_gap` in per cent).
 
     Parameters
     ----------
@@ -47,7 +49,7 @@ def gap_percent(length: float, optimum: float) -> float:
         The gap in per cent, 0 for an optimal path, and 0 when the optimum is not positive
         (start = goal).
     """
-    return 100.0 * (length - optimum) / optimum if optimum > 0 else 0.0
+    return 100.0 * relative_gap(length, optimum) if optimum > 0 else 0.0
 
 
 def _optimum(view: MapView, start: Optional[int], goal: Optional[int], diagonal: str) -> List[int]:
@@ -167,7 +169,7 @@ def plot_path(grid: MapLike, path: Sequence[int], file: Optional[PathLike] = Non
     return save(fig, file)
 
 
-def plot_paths_grid(grid: MapLike, paths: Dict[str, Sequence[int]], file: Optional[PathLike] = None,
+def plot_paths_grid(grid: MapLike, paths: Mapping[str, Sequence[int]], file: Optional[PathLike] = None,
                     title: str = "", *, info: Optional[MapInfo] = None,
                     occupancy: Optional[np.ndarray] = None, diagonal: str = DEFAULT_DIAGONAL_RULE,
                     start: Optional[int] = None, goal: Optional[int] = None,
