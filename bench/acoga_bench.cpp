@@ -139,17 +139,8 @@ int run(const Options& o) {
       for (const RunResult& r : results) {
         const bool valid = r.path.empty() || check_path(grid, problem.moves(), c.start, c.goal, r.path).valid;
         invalid += !valid;
-        const double gap = r.path.empty() || !(r.optimal_length > 0) ? std::nan("") : (r.length - r.optimal_length) / r.optimal_length;
-        double arrival = std::nan("");
-        if (!r.history.arrived.empty()) {
-          // Per walker of each row's phase: GA rows count individuals, colony rows ants.
-          double total = 0, walkers = 0;
-          for (std::size_t i = 0; i < r.history.arrived.size(); ++i) {
-            total += r.history.arrived[i];
-            walkers += r.history.phase[i] == static_cast<std::uint8_t>(Phase::ga) ? r.params.population : r.params.ants;
-          }
-          if (walkers > 0) arrival = total / walkers;
-        }
+        const double gap = relative_gap(r.length, r.optimal_length);
+        const double arrival = arrival_rate(r);
         Record rec;
         rec.add("tool", "acoga-bench").add("version", version).add("git_commit", git_commit())
             .add("host", host).add("cpu", cpu).add("date", date).add("map", o.map).add("scen", o.scen)
@@ -163,8 +154,11 @@ int run(const Options& o) {
         visit_record(r, [&](std::string_view key, const auto& value) { rec.add(std::string(key), value); });
         rec.add("gap", gap).add("listed_optimal_length", c.listed_optimum.value_or(std::nan("")))
             .add("arrival_rate", arrival).add("valid", valid).add("peak_rss_mb", peak_rss_mb());
-        if (o.history) rec.add_array("history_best", r.history.best).add_array("history_mean", r.history.mean)
-                          .add_array("history_arrived", r.history.arrived);
+        if (o.history) {
+          Record columns;
+          visit_history(r.history, [&](std::string_view key, const auto& column) { columns.add_array(std::string(key), column); });
+          rec.add_record("history", columns);
+        }
         if (o.path) {
           std::vector<long long> serials;
           for (Cell c : r.path) serials.push_back(Grid::serial_of(c));

@@ -1,5 +1,7 @@
-// A minimal writer for one flat JSON object per line (JSON Lines) or one CSV row: the same
-// fields in the same order either way, so pandas reads both without a custom parser.
+// A minimal writer for one JSON object per line (JSON Lines) or one CSV row: the same fields in
+// the same order either way, so pandas reads both without a custom parser. A nested record (the
+// history) is an object in JSON and its fields' columns, named "key.field", in CSV, as
+// pandas.json_normalize names them.
 #pragma once
 
 #include <cmath>
@@ -35,6 +37,14 @@ class Record {
     }
     return raw(key, json + "]", csv);
   }
+  Record& add_record(const std::string& key, const Record& fields) {
+    std::string json = "{";
+    for (std::size_t i = 0; i < fields.fields_.size(); ++i)
+      json += (i ? "," : "") + quote(fields.fields_[i].key) + ':' + fields.fields_[i].json;
+    raw(key, json + "}", {});
+    fields_.back().parts = fields.fields_;
+    return *this;
+  }
 
   void write_json(std::ostream& out) const {
     out << '{';
@@ -42,12 +52,10 @@ class Record {
     out << "}\n";
   }
   void write_csv_header(std::ostream& out) const {
-    for (std::size_t i = 0; i < fields_.size(); ++i) out << (i ? "," : "") << fields_[i].key;
-    out << '\n';
+    write_csv_cells(out, [](const Field& f, const std::string& prefix) { return csv_cell(prefix + f.key); });
   }
   void write_csv(std::ostream& out) const {
-    for (std::size_t i = 0; i < fields_.size(); ++i) out << (i ? "," : "") << csv_cell(fields_[i].csv);
-    out << '\n';
+    write_csv_cells(out, [](const Field& f, const std::string&) { return csv_cell(f.csv); });
   }
 
   static std::string quote(const std::string& s) {
@@ -70,9 +78,26 @@ class Record {
  private:
   struct Field {
     std::string key, json, csv;
+    std::vector<Field> parts;  // a nested record's fields: its CSV columns
   };
+  // One cell a field, a nested record's fields in its place.
+  template <class Cell>
+  void write_csv_cells(std::ostream& out, Cell cell) const {
+    bool first = true;
+    for (const Field& f : fields_) {
+      if (f.parts.empty()) {
+        out << (first ? "" : ",") << cell(f, std::string());
+        first = false;
+      }
+      for (const Field& part : f.parts) {
+        out << (first ? "" : ",") << cell(part, f.key + ".");
+        first = false;
+      }
+    }
+    out << '\n';
+  }
   Record& raw(const std::string& key, std::string json, std::string csv) {
-    fields_.push_back({key, std::move(json), std::move(csv)});
+    fields_.push_back({key, std::move(json), std::move(csv), {}});
     return *this;
   }
   // JSON has no infinity or NaN: they are written as null (CSV: empty).

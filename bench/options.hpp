@@ -44,7 +44,8 @@ Planners
 Output
   --format F          jsonl (default) or csv
   --output FILE       write the records to FILE instead of stdout
-  --history           add the per-iteration best-so-far and mean lengths to each record
+  --history           add the history (per iteration: best-so-far, best and mean lengths,
+                      arrivals, phase) to each record, as one object
   --path              add the returned path (serials, start to goal) to each record
   --progress          a progress line on stderr (default: only when stderr is a terminal)
   --list-params       print every parameter with its range, default and meaning, and exit

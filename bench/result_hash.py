@@ -35,7 +35,10 @@ MAPS = REPO / "maps"
 MOVINGAI = MAPS / "benchmarks" / "movingai"
 
 RESULT_FIELDS = ("status", "path", "length", "optimal_length", "found_iteration", "iterations",
-                 "ga_generations", "ant_steps", "history_best", "history_mean", "history_arrived")
+                 "ga_generations", "ant_steps")
+# The history columns hashed after them, from the record's "history" object (records written
+# before it was nested hold them as history_best, ...: those hash the same).
+HISTORY_COLUMNS = ("best", "mean", "arrived")
 KEY_FIELDS = ("map", "scen", "scenario_index", "start", "goal", "diagonal", "algorithm", "preset", "seed")
 
 THESIS_CASES = [("map01", 1, 100), ("map02", 1, 100), ("map03", 1, 100), ("map04", 1, 100),
@@ -88,10 +91,11 @@ def params_of(keys: Iterable[str]) -> Set[str]:
 
 
 def hash_of(rec: dict) -> str:
-    missing = [f for f in RESULT_FIELDS if f not in rec]
+    history = rec.get("history") or {c: rec[f"history_{c}"] for c in HISTORY_COLUMNS if f"history_{c}" in rec}
+    missing = [f for f in RESULT_FIELDS if f not in rec] + [f"history.{c}" for c in HISTORY_COLUMNS if c not in history]
     if missing:
         raise SystemExit(f"a record lacks {', '.join(missing)}: run acoga-bench with --history --path")
-    blob = json.dumps([rec[f] for f in RESULT_FIELDS], separators=(",", ":"))
+    blob = json.dumps([rec[f] for f in RESULT_FIELDS] + [history[c] for c in HISTORY_COLUMNS], separators=(",", ":"))
     return hashlib.sha256(blob.encode()).hexdigest()[:20]
 
 

@@ -3,6 +3,7 @@
 import csv
 import json
 import os
+import re
 import subprocess
 from pathlib import Path
 
@@ -36,11 +37,46 @@ def test_cli_and_python_agree_run_for_run(algorithm):
         assert rec["length"] == r.length  # numbers are written with 17 digits: bit-identical
         assert rec["found_iteration"] == r.found_iteration
         assert rec["valid"] is True and rec["status"] == "solved"
-        np.testing.assert_array_equal(rec["history_best"], r.history["best"])
-        mean = np.array([np.nan if v is None else v for v in rec["history_mean"]], dtype=float)
+        np.testing.assert_array_equal(rec["history"]["best"], r.history["best"])
+        mean = np.array([np.nan if v is None else v for v in rec["history"]["mean"]], dtype=float)
         np.testing.assert_array_equal(mean, r.history["mean"])
-        assert rec["history_arrived"] == r.history["arrived"].tolist()
+        assert rec["history"]["arrived"] == r.history["arrived"].tolist()
         assert rec["param_beta"] == 2.5 and rec["param_iterations"] == 20
+
+
+def _bench_only_fields():
+    """The fields docs/api.md lists as acoga-bench's alone, from its table."""
+    text = (REPO / "docs" / "api.md").read_text()
+    table = text[text.index("<!-- acoga-bench-only fields"):].split("\n\n")[0]
+    return {name for row in table.splitlines()[3:] for name in re.findall(r"`(\w+)`", row.split("|")[1])}
+
+
+def test_cli_record_and_to_dict_are_one_schema(tmp_path):
+    """acoga-bench's record and Result.to_dict of the same run: the same keys for the same fields,
+    equal values but for the timing, and the fields only acoga-bench writes are the docs' table."""
+    args = ["--map", str(REPO / "maps" / "map03.map"), "--start", "1", "--goal", "100", "--diagonal", "always",
+            "--algorithm", "ga-aca", "--runs", "1", "--seed", "5", "--history", "--path", "--no-progress",
+            "--param", "iterations=12", "--param", "generations=5"]
+    out = _bench(*args)
+    assert out.returncode == 0, out.stderr
+    (bench,) = [json.loads(line) for line in out.stdout.splitlines()]
+    grid = acoga.Grid.from_file(REPO / "maps" / "map03.map")
+    r = acoga.plan(grid, 1, 100, "ga-aca", seed=5, diagonal="always", iterations=12, generations=5)
+    record = r.to_dict()
+    assert set(record) <= set(bench)
+    assert set(bench) - set(record) == _bench_only_fields()
+    timing = {"seconds", "cpu_seconds"}
+    assert {k: bench[k] for k in set(record) - timing} == {k: record[k] for k in set(record) - timing}
+    assert list(bench["history"]) == [c["name"] for c in acoga._core.history_columns()]
+    assert all(bench[k] >= 0 and record[k] >= 0 for k in timing)
+    assert bench["gap"] == r.gap and bench["arrival_rate"] == pytest.approx(acoga.indexes.arrival_share(record))
+    csv_path = tmp_path / "run.csv"
+    assert _bench(*args, "--format", "csv", "--output", str(csv_path)).returncode == 0
+    with open(csv_path, newline="") as f:
+        (row,) = list(csv.DictReader(f))
+    history = [f"history.{c}" for c in bench["history"]]
+    assert [k for k in row if k.startswith("history")] == history
+    assert [int(v) for v in row["history.phase"].split()] == bench["history"]["phase"]
 
 
 def test_cli_bad_input_is_one_line_and_exit_2(tmp_path):
