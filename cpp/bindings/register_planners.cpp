@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cmath>
 #include <algorithm>
 #include <string>
@@ -85,27 +86,16 @@ py::dict record_dict(const RunResult& r) {
   return d;
 }
 
-// The record's declaration (record.hpp) for the Python side to follow: each field's name, type
-// and doc; each history column's name, dtype and doc.
-py::list record_fields_list() {
+// A record.hpp table for the Python side to follow: one dict a row, its name, doc and, under
+// `type_key`, what type_of says of it.
+template <class Row, std::size_t N, class TypeOf>
+py::list declaration(const std::array<Row, N>& rows, const char* type_key, TypeOf type_of) {
   py::list out;
-  for (const RecordField& f : record_fields) {
+  for (const Row& row : rows) {
     py::dict d;
-    d["name"] = std::string(f.name);
-    d["type"] = std::string(field_python_types[f.get(RunResult{}).index()]);
-    d["doc"] = std::string(f.doc);
-    out.append(d);
-  }
-  return out;
-}
-
-py::list history_columns_list() {
-  py::list out;
-  for (const HistoryColumn& c : history_columns) {
-    py::dict d;
-    d["name"] = std::string(c.name);
-    d["dtype"] = std::string(column_dtypes[c.member.index()]);
-    d["doc"] = std::string(c.doc);
+    d["name"] = std::string(row.name);
+    d[type_key] = std::string(type_of(row));
+    d["doc"] = std::string(row.doc);
     out.append(d);
   }
   return out;
@@ -193,9 +183,12 @@ void register_planners(py::module_& m) {
         py::arg("name"), py::arg("text"),
         "The value command-line text gives a parameter (int, float or str), checked against its range.");
 
-  m.def("record_fields", &record_fields_list,
-        "The run record's scalar fields in order, parameters aside: dicts of name, type and doc.");
-  m.def("history_columns", &history_columns_list, "The history's columns in order: dicts of name, dtype and doc.");
+  m.def("record_fields", [] {
+    return declaration(record_fields, "type", [](const RecordField& f) { return field_python_types[f.get(RunResult{}).index()]; });
+  }, "The run record's scalar fields in order, parameters aside: dicts of name, type and doc.");
+  m.def("history_columns", [] {
+    return declaration(history_columns, "dtype", [](const HistoryColumn& c) { return column_dtypes[c.member.index()]; });
+  }, "The history's columns in order: dicts of name, dtype and doc.");
   m.def("relative_gap", &relative_gap, py::arg("length"), py::arg("optimal_length"),
         "(length - c*) / c*: inf without a path (length inf), NaN when c* is not positive and finite.");
   m.def("arrival_rate", py::overload_cast<const std::vector<std::int32_t>&, const std::vector<std::uint8_t>&, long long,

@@ -1,5 +1,5 @@
 """Private helpers that several parts of the package share: argument checks, JSON's missing
-numbers, TOML files and progress bars. Nothing here is public API."""
+numbers, docstring parts, TOML files and progress bars. Nothing here is public API."""
 
 from __future__ import annotations
 
@@ -7,11 +7,13 @@ import errno
 import math
 import operator
 import os
+import re
 import reprlib
 import stat
+import textwrap
 import tomllib
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Sequence, Union
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, TypeVar, Union
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -55,6 +57,32 @@ def finite_or_none(x: float) -> Optional[float]:
 def floats(values: Sequence[Optional[float]]) -> List[float]:
     """JSON writes NaN as null; read it back as NaN."""
     return [math.nan if v is None else float(v) for v in values]
+
+
+_Documented = TypeVar("_Documented")
+_PART = re.compile(r"^(\s*)\{(\w+)\}$")
+
+
+def shared_doc(parts: Mapping[str, str]) -> Callable[[_Documented], _Documented]:
+    """A decorator that puts shared docstring text in place: a docstring line that is only
+    ``{name}`` becomes ``parts[name]``, indented as that line. For the parameters and returns
+    that several functions describe alike, written once; Sphinx reads the filled docstring."""
+
+    def fill(obj: _Documented) -> _Documented:
+        lines = []
+        for line in (obj.__doc__ or "").splitlines():
+            m = _PART.match(line)
+            if m is None:
+                lines.append(line)
+                continue
+            if m.group(2) not in parts:
+                raise KeyError(f"{getattr(obj, '__qualname__', obj)}: no docstring part {m.group(2)!r}")
+            part = textwrap.dedent(parts[m.group(2)]).strip("\n")
+            lines += [m.group(1) + text if text else text for text in part.splitlines()]
+        obj.__doc__ = "\n".join(lines)
+        return obj
+
+    return fill
 
 
 def path_kind(path: Path) -> str:

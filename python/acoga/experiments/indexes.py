@@ -38,7 +38,7 @@ from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence
 import numpy as np
 
 from .. import _core
-from .._internal import floats
+from .._internal import floats, shared_doc
 from ..planning import relative_gap
 
 __all__ = [
@@ -195,6 +195,15 @@ def colony_start(record: Mapping[str, Any]) -> int:
     return 0
 
 
+# The convergence parameters of the measures of runs, as ``{tol_window}`` in their docstrings.
+_measures_doc = shared_doc({"tol_window": """
+    tol : float, optional
+        The convergence band, relative.
+    window : int, optional
+        Iterations of the trailing moving average."""})
+
+
+@_measures_doc
 def run_measures(record: Mapping[str, Any], optimum: float, tol: float = CONVERGENCE_TOL,
                  window: int = CONVERGENCE_WINDOW) -> Dict[str, Any]:
     """What the indexes take from one run.
@@ -210,10 +219,7 @@ def run_measures(record: Mapping[str, Any], optimum: float, tol: float = CONVERG
         A run record (:meth:`acoga.Result.to_dict`) with its history.
     optimum : float
         c*, in cells.
-    tol : float, optional
-        The convergence band, relative.
-    window : int, optional
-        Iterations of the trailing moving average.
+    {tol_window}
 
     Returns
     -------
@@ -299,6 +305,7 @@ def _pct(x: float) -> float:
     return 100.0 * x
 
 
+@_measures_doc
 def summarize(records: Iterable[Mapping[str, Any]], tol: float = CONVERGENCE_TOL,
               window: int = CONVERGENCE_WINDOW) -> Dict[str, Any]:
     """The indexes of one case and algorithm from its runs' records.
@@ -313,10 +320,7 @@ def summarize(records: Iterable[Mapping[str, Any]], tol: float = CONVERGENCE_TOL
     records : iterable of mapping
         The runs' records (:meth:`acoga.Result.to_dict`), all of the same case; c* is the
         first one's ``optimal_length``.
-    tol : float, optional
-        The convergence band, relative.
-    window : int, optional
-        Iterations of the trailing moving average.
+    {tol_window}
 
     Returns
     -------

@@ -23,7 +23,7 @@ from ..io.maps import LoadedMap
 from ..io.world import MapInfo
 from ..paths import DEFAULT_DIAGONAL_RULE, shortest_path
 from ..planning import relative_gap
-from .common import COLORS, save
+from .common import COLORS, figure_doc, save
 from .mapview import MapView, map_view
 
 MapLike = Union[Grid, LoadedMap]
@@ -104,6 +104,7 @@ def _figure_size(view: MapView, width: float, paths: Sequence[Sequence[int]]) ->
     return min(2.0 * width, max(0.4 * width, width * (y1 - y0) / (x1 - x0)))
 
 
+@figure_doc
 def plot_path(grid: MapLike, path: Sequence[int], file: Optional[PathLike] = None, title: str = "",
               serials: bool = False, start: Optional[int] = None, goal: Optional[int] = None, *,
               info: Optional[MapInfo] = None, occupancy: Optional[np.ndarray] = None,
@@ -122,11 +123,7 @@ def plot_path(grid: MapLike, path: Sequence[int], file: Optional[PathLike] = Non
         it in the world.
     path : sequence of int
         The path, as serials from start to goal; may be empty (no path found).
-    file : PathLike, optional
-        Where to write the figure (format from the suffix: ``.png``, ``.pdf``, ``.svg``); it
-        is then closed. None: only returned.
-    title : str, optional
-        The figure's title.
+    {file_title}
     serials : bool, optional
         Write each cell's serial number (maps up to 400 cells).
     start : int, optional
@@ -134,24 +131,14 @@ def plot_path(grid: MapLike, path: Sequence[int], file: Optional[PathLike] = Non
         path is empty, to mark both and draw the optimum.
     goal : int, optional
         The goal's serial; by default the path's last cell.
-    info : acoga.MapInfo, optional
-        Where the map lies; overrides the loaded map's (see :func:`acoga.plots.map_view`).
-    occupancy : numpy.ndarray, optional
-        map_server's occupancy, (H, W), row 0 the top row, -1 unknown; overrides the loaded
-        map's. After :meth:`acoga.LoadedMap.inflated`, which drops it, pass the raw map's to
-        keep the unknown cells.
-    diagonal : str, optional
-        The rule the paths were planned under (one of :data:`acoga.DIAGONAL_RULES`), for the
-        optimum.
+    {info_occupancy}
+    {diagonal}
     label : str, optional
         The planner's name in the legend.
     optimum : bool, optional
         Draw the optimum (False leaves it and the gap out).
 
-    Returns
-    -------
-    matplotlib.figure.Figure
-        The figure (closed when written to ``file``).
+    {returns}
 
     Raises
     ------
@@ -169,6 +156,7 @@ def plot_path(grid: MapLike, path: Sequence[int], file: Optional[PathLike] = Non
     return save(fig, file)
 
 
+@figure_doc
 def plot_paths_grid(grid: MapLike, paths: Mapping[str, Sequence[int]], file: Optional[PathLike] = None,
                     title: str = "", *, info: Optional[MapInfo] = None,
                     occupancy: Optional[np.ndarray] = None, diagonal: str = DEFAULT_DIAGONAL_RULE,
@@ -186,19 +174,9 @@ def plot_paths_grid(grid: MapLike, paths: Mapping[str, Sequence[int]], file: Opt
     paths : dict of str to sequence of int
         The paths by algorithm (``{"aca": serials, ...}``), one panel each in order; an
         algorithm's name picks its colour.
-    file : PathLike, optional
-        Where to write the figure (format from the suffix); it is then closed.
-    title : str, optional
-        The figure's title.
-    info : acoga.MapInfo, optional
-        Where the map lies; overrides the loaded map's (see :func:`acoga.plots.map_view`).
-    occupancy : numpy.ndarray, optional
-        map_server's occupancy, (H, W), row 0 the top row, -1 unknown; overrides the loaded
-        map's. After :meth:`acoga.LoadedMap.inflated`, which drops it, pass the raw map's to
-        keep the unknown cells.
-    diagonal : str, optional
-        The rule the paths were planned under (one of :data:`acoga.DIAGONAL_RULES`), for the
-        optimum.
+    {file_title}
+    {info_occupancy}
+    {diagonal}
     start : int, optional
         The start's serial, for a panel whose path is empty; otherwise the path's first cell.
     goal : int, optional
@@ -206,10 +184,7 @@ def plot_paths_grid(grid: MapLike, paths: Mapping[str, Sequence[int]], file: Opt
     optimum : bool, optional
         Draw the optimum in each panel.
 
-    Returns
-    -------
-    matplotlib.figure.Figure
-        The figure (closed when written to ``file``).
+    {returns}
 
     Raises
     ------
@@ -236,6 +211,7 @@ def plot_paths_grid(grid: MapLike, paths: Mapping[str, Sequence[int]], file: Opt
     return save(fig, file)
 
 
+@figure_doc
 def plot_pheromone(grid: Grid, pheromone: np.ndarray, file: Optional[PathLike] = None, title: str = "",
                    path: Sequence[int] = ()) -> Figure:
     """A heat map of the final pheromone field: each cell coloured by the largest pheromone on
@@ -248,17 +224,11 @@ def plot_pheromone(grid: Grid, pheromone: np.ndarray, file: Optional[PathLike] =
     pheromone : numpy.ndarray
         The field, (cells, 8), row = serial - 1, as :attr:`acoga.Result.pheromone` gives it
         (a run with ``keep_pheromone=True``), whose values are positive.
-    file : PathLike, optional
-        Where to write the figure (format from the suffix); it is then closed.
-    title : str, optional
-        The figure's title.
+    {file_title}
     path : sequence of int, optional
         A path to draw on top, as serials.
 
-    Returns
-    -------
-    matplotlib.figure.Figure
-        The figure (closed when written to ``file``).
+    {returns}
 
     Raises
     ------

@@ -10,8 +10,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from .._internal import PathLike, floats
-from .common import COLORS, save
+from .._internal import PathLike, floats, shared_doc
+from .common import COLORS, FIGURE_DOCS, save
+
+# The figures of runs take the same arguments and return alike.
+_runs_doc = shared_doc({"arguments": "\n        Parameters\n        ----------" + "".join(
+    FIGURE_DOCS[k] for k in ("records_by_algorithm", "file_title", "optimum")) + "\n" + FIGURE_DOCS["returns"]})
 
 
 def _bands(histories: List[List[float]]) -> Optional[np.ndarray]:
@@ -28,6 +32,7 @@ def _bands(histories: List[List[float]]) -> Optional[np.ndarray]:
             return np.nanpercentile(a, [25, 50, 75], axis=0)
 
 
+@_runs_doc
 def plot_evolution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]]],
                    file: Optional[PathLike] = None, title: str = "",
                    optimum: Optional[float] = None) -> Figure:
@@ -36,22 +41,7 @@ def plot_evolution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]
     quartiles, one line per algorithm. Lengths in cells; runs of unequal length are cut to
     the shortest.
 
-    Parameters
-    ----------
-    records_by_algorithm : mapping of str to sequence of mapping
-        The runs' records (:meth:`acoga.Result.to_dict`, or the lines of ``runs.jsonl``) by
-        algorithm; an algorithm's name picks its colour.
-    file : PathLike, optional
-        Where to write the figure (format from the suffix); it is then closed.
-    title : str, optional
-        The figure's title.
-    optimum : float, optional
-        The optimum c*, in cells, drawn as a dotted line (left out when None or not finite).
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-        The figure (closed when written to ``file``).
+    {arguments}
 
     Raises
     ------
@@ -81,28 +71,14 @@ def plot_evolution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]
     return save(fig, file)
 
 
+@_runs_doc
 def plot_distribution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]]],
                       file: Optional[PathLike] = None, title: str = "",
                       optimum: Optional[float] = None) -> Figure:
     """The spread of the runs' best lengths: a box per algorithm (quartiles, whiskers at 1.5
     IQR), in cells, with c* drawn; runs without a length are left out.
 
-    Parameters
-    ----------
-    records_by_algorithm : mapping of str to sequence of mapping
-        The runs' records (:meth:`acoga.Result.to_dict`, or the lines of ``runs.jsonl``) by
-        algorithm; an algorithm's name picks its colour.
-    file : PathLike, optional
-        Where to write the figure (format from the suffix); it is then closed.
-    title : str, optional
-        The figure's title.
-    optimum : float, optional
-        The optimum c*, in cells, drawn as a dotted line (left out when None or not finite).
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-        The figure (closed when written to ``file``).
+    {arguments}
     """
     fig, ax = plt.subplots(figsize=(6, 4))
     names = list(records_by_algorithm)
