@@ -281,7 +281,7 @@ class Result:
 
     @property
     def iterations(self) -> int:
-        """The history's rows: the iterations run, GA generations included."""
+        """The history's rows, one an iteration run, GA generations included."""
         return self._core.iterations
 
     @property
@@ -312,7 +312,7 @@ class Result:
 
     @property
     def stopped_by(self) -> str:
-        """What ended the run's last phase: "iterations", "time_limit" or "stall"."""
+        """What ended the run's last phase, one of "iterations", "time_limit" or "stall"."""
         return self._core.stopped_by
 
     # END record fields

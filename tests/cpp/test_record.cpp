@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -83,4 +84,39 @@ TEST(Record, ValuesAreTheRunsOwn) {
   EXPECT_EQ(field(fs, "ants").number, 6);
   EXPECT_EQ(field(fs, "ant_steps").number, double(r.ant_steps));
   EXPECT_EQ(field(fs, "seconds").number, r.seconds);
+}
+
+TEST(Record, HistoryColumnsAreVisitedInTheTablesOrder) {
+  History h;
+  h.best = {3, 2};
+  h.iteration_best = {3, 2.5};
+  h.mean = {4, std::nan("")};
+  h.arrived = {5, 0};
+  h.phase = {0, 1};
+  std::vector<std::string> names;
+  std::vector<std::size_t> sizes;
+  visit_history(h, [&](std::string_view name, const auto& column) {
+    names.emplace_back(name);
+    sizes.push_back(column.size());
+  });
+  EXPECT_EQ(names, (std::vector<std::string>{"best", "iteration_best", "mean", "arrived", "phase"}));
+  EXPECT_EQ(sizes, (std::vector<std::size_t>(5, 2)));
+}
+
+TEST(Record, RelativeGapAndItsEdges) {
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(relative_gap(3, 2), 0.5);
+  EXPECT_EQ(relative_gap(2, 2), 0);
+  EXPECT_EQ(relative_gap(inf, 2), inf);    // no path
+  EXPECT_EQ(relative_gap(inf, inf), inf);  // unreachable: no path either
+  EXPECT_TRUE(std::isnan(relative_gap(0, 0)));
+  EXPECT_TRUE(std::isnan(relative_gap(2, inf)));
+}
+
+TEST(Record, ArrivalRateIsPerRowOverThatRowsWalkers) {
+  // A GA row over the population (20), colony rows over the ants (10).
+  EXPECT_DOUBLE_EQ(arrival_rate({10, 5, 10}, {0, 1, 1}, 20, 10), (0.5 + 0.5 + 1.0) / 3);
+  EXPECT_TRUE(std::isnan(arrival_rate({}, {}, 20, 10)));
+  EXPECT_TRUE(std::isnan(arrival_rate({3}, {1}, 20, 0)));
+  EXPECT_TRUE(std::isnan(arrival_rate({3, 4}, {1}, 20, 10)));
 }

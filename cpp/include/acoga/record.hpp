@@ -51,7 +51,7 @@ inline constexpr std::array<RecordField, 13> record_fields{{
      [](const RunResult& r) -> FieldValue { return r.optimal_length; }},
     {"found_iteration", "The 1-based history row at which length was first reached; 0 if never.",
      [](const RunResult& r) -> FieldValue { return static_cast<long long>(r.found_iteration); }},
-    {"iterations", "The history's rows: the iterations run, GA generations included.",
+    {"iterations", "The history's rows, one an iteration run, GA generations included.",
      [](const RunResult& r) -> FieldValue { return static_cast<long long>(r.history.size()); }},
     {"ga_generations",
      "How many rows at the head of the history are GA generations (GA-ACA's GA phase; all of the GA's).",
@@ -63,7 +63,7 @@ inline constexpr std::array<RecordField, 13> record_fields{{
     {"seconds", "Wall time of the run, in seconds.", [](const RunResult& r) -> FieldValue { return r.seconds; }},
     {"cpu_seconds", "CPU time of the thread that ran it, in seconds (NaN where not measured).",
      [](const RunResult& r) -> FieldValue { return r.cpu_seconds; }},
-    {"stopped_by", "What ended the run's last phase: \"iterations\", \"time_limit\" or \"stall\".",
+    {"stopped_by", "What ended the run's last phase, one of \"iterations\", \"time_limit\" or \"stall\".",
      [](const RunResult& r) -> FieldValue { return to_string(r.stopped_by); }},
 }};
 
