@@ -372,7 +372,8 @@ class Result:
         return relative_gap(self.length, self.optimal_length)
 
     def to_dict(self, history: bool = True) -> Dict[str, Any]:
-        """The run as one flat, JSON-ready record.
+        """The run as one JSON-ready record, in the schema ``acoga-bench`` writes too (the same
+        keys for the same fields; see "A run's record" in the API reference).
 
         Experiments, campaigns and the command line write this record, each with its own
         fields added.
@@ -386,12 +387,11 @@ class Result:
         -------
         dict
             The query (``algorithm``, ``start``, ``goal``), then the fields the C++ core
-            defines for every run (``seed``, ``diagonal``, every parameter as ``param_NAME``,
-            ``status``, ``length``, ``optimal_length``, ``found_iteration``, ``iterations``,
-            ``ga_generations``, ``ants``, ``ant_steps``, ``seconds``, ``cpu_seconds``,
-            ``stopped_by``: ``"iterations"``, ``"time_limit"`` or ``"stall"``; NaN and infinity
-            as None), the ``path`` and, unless ``history=False``, the ``history`` columns
-            ``best``, ``iteration_best``, ``mean``, ``arrived`` and ``phase`` as lists.
+            declares for every run, in its order: ``seed``, ``diagonal``, every parameter as
+            ``param_NAME``, then ``status`` to ``stopped_by``, each as the property of its name
+            (NaN and infinity as None); the ``path`` and, unless ``history=False``, the
+            ``history``: each column of :data:`acoga.HISTORY_COLUMNS` but ``iteration``, as a
+            list.
         """
         record: Dict[str, Any] = {"algorithm": self.algorithm, "start": self.start, "goal": self.goal,
                                   **self._core.record(), "path": self.path}
