@@ -272,10 +272,10 @@ class Result:
         return self._core.diagonal
 
     @property
-    def status(self) -> str:
+    def status(self) -> Status:
         """One of "solved" (a path was found), "unreachable" (A* proved the goal cannot be reached;
         nothing ran) or "no_path" (reachable, but no ant or individual ever arrived)."""
-        return self._core.status
+        return Status(self._core.status)
 
     @property
     def length(self) -> float:
