@@ -1,22 +1,42 @@
 #!/usr/bin/env bash
-# Sets up and runs every test: installs what they need (GoogleTest, clang and its runtime from
-# Debian when missing, Eigen and the package with its test and dask extras from PyPI), builds and runs
-# the C++ suite under ctest, again built with AddressSanitizer and UndefinedBehaviorSanitizer,
-# again built with ThreadSanitizer (with the extension, under Python threads), runs the parser fuzz
-# target for a short while, then runs the Python suite under pytest (the Python loaders' fuzz targets
-# and a short soak of a failing Dask cluster among it). The
-# README's test command; CI runs it too. FUZZ_SECONDS (default 45) sets the fuzz run's length.
+# Sets up and runs every test. It installs only what is missing: GoogleTest, and clang with its
+# runtime (for the fuzz build), from Debian; the Python packages of pyproject.toml's build
+# requirements, dependencies and test and dask extras that are not installed at a version it
+# allows, from PyPI. acoga itself it reinstalls every time (it is what is under test), without
+# its dependencies and built in build/pip, so that only what changed is compiled again.
+# Then it builds and runs the C++ suite under ctest, compares the planners' results with
+# bench/results/result_hashes.json (bench/result_hash.py, about a minute), runs the C++ suite
+# again built with AddressSanitizer and UndefinedBehaviorSanitizer, again built with
+# ThreadSanitizer (with the extension, under Python threads), runs the parser fuzz target for a
+# short while, then runs the Python suite under pytest (the Python loaders' fuzz targets and a
+# short soak of a failing Dask cluster among it). The README's test command; CI runs it too
+# (.ci/run, without flags: everything). FUZZ_SECONDS (default 45) sets the fuzz run's length.
+#
+#   bash tests/run_all.sh            # everything (CI)
+#   bash tests/run_all.sh --quick    # local work: the C++ suite, then the Python suite with
+#                                    # pytest -x (it stops at the first failure); no result
+#                                    # hashes, no sanitizer, TSan or fuzz build, no clang needed
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
 export PIP_ROOT_USER_ACTION=ignore PIP_DISABLE_PIP_VERSION_CHECK=1
 
+quick=0
+for arg in "$@"; do
+  case "$arg" in
+    --quick) quick=1 ;;
+    -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
+    *) echo "usage: bash tests/run_all.sh [--quick]" >&2; exit 2 ;;
+  esac
+done
+
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 apt_packages=()
 [ -f /usr/include/gtest/gtest.h ] || apt_packages+=(libgtest-dev)
-# libFuzzer comes with clang's runtime (Debian: libclang-rt-<version>-dev).
-if ! command -v clang++ >/dev/null || [ ! -f "$(clang++ -print-resource-dir)/lib/linux/libclang_rt.fuzzer-x86_64.a" ]; then
+# libFuzzer comes with clang's runtime (Debian: libclang-rt-<version>-dev); --quick builds no fuzzer.
+if [ "$quick" -eq 0 ] && { ! command -v clang++ >/dev/null ||
+    [ ! -f "$(clang++ -print-resource-dir)/lib/linux/libclang_rt.fuzzer-x86_64.a" ]; }; then
   apt_packages+=(clang libclang-rt-dev)
 fi
 if [ ${#apt_packages[@]} -gt 0 ]; then
@@ -25,9 +45,51 @@ if [ ${#apt_packages[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q "${apt_packages[@]}" >/dev/null
 fi
 
-echo "== installing acoga and its test dependencies"
-"$PY" -m pip install -q cmeel-eigen pybind11
-"$PY" -m pip install -q ".[test,dask]"
+# The requirements of pyproject.toml (as written there) that the environment does not meet: not
+# installed, installed at a version outside their range, or without what an extra of theirs
+# brings (dask[distributed]: distributed). Only those go to pip.
+missing=$("$PY" - <<'EOF'
+import importlib.metadata as md
+import tomllib
+
+try:
+    from packaging.requirements import Requirement
+except ImportError:  # pip carries a copy
+    from pip._vendor.packaging.requirements import Requirement
+
+with open("pyproject.toml", "rb") as f:
+    project = tomllib.load(f)
+wanted = (project["build-system"]["requires"] + project["project"]["dependencies"]
+          + [r for extra in ("test", "dask") for r in project["project"]["optional-dependencies"][extra]])
+
+
+def met(text, extra="", seen=frozenset()):
+    r = Requirement(text)
+    if r.marker is not None and not r.marker.evaluate({"extra": extra}):
+        return True  # not for this platform, or for an extra not asked for
+    try:
+        version = md.version(r.name)
+    except md.PackageNotFoundError:
+        return False
+    if not r.specifier.contains(version, prereleases=True):
+        return False
+    return all(met(dep, e, seen | {(r.name, e)}) for e in r.extras if (r.name, e) not in seen
+               for dep in md.requires(r.name) or [])
+
+
+for r in wanted:
+    if not met(r):
+        print(r)
+EOF
+)
+if [ -n "$missing" ]; then
+  mapfile -t missing_list <<<"$missing"
+  echo "== installing ${missing_list[*]} with pip"
+  "$PY" -m pip install -q "${missing_list[@]}"
+fi
+echo "== installing acoga from this tree (built in build/pip)"
+# Without build isolation: the build requirements are those installed above, not fetched again.
+"$PY" -m pip install -q --no-deps --no-build-isolation --config-settings=build-dir=build/pip .
 
 echo "== building the C++ tests and acoga-bench"
 generator=()
@@ -37,6 +99,15 @@ cmake --build build/cpp -j 2
 
 echo "== C++ tests (ctest)"
 ctest --test-dir build/cpp --output-on-failure -j 2
+
+if [ "$quick" -eq 1 ]; then
+  echo "== Python tests (pytest -x; --quick: no result hashes, sanitizer, TSan or fuzz builds)"
+  "$PY" -m pytest -q -x -p no:cacheprovider tests/python
+  exit 0
+fi
+
+echo "== the planners' results against bench/results/result_hashes.json (bench/result_hash.py)"
+"$PY" bench/result_hash.py compare bench/results/result_hashes.json --bench build/cpp/bench/acoga-bench
 
 echo "== C++ tests built with AddressSanitizer + UndefinedBehaviorSanitizer (build/asan)"
 cmake -S . -B build/asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACOGA_SANITIZE=ON \

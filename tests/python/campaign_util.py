@@ -1,18 +1,20 @@
-"""Small campaigns for the campaign tests, and the comparison of their records."""
+"""Small campaigns for the campaign tests, the comparison of their records, and a campaign
+held mid-way for a test to interrupt or kill."""
 
 import json
+import os
+import re
+import subprocess
+import threading
 from pathlib import Path
 
-from conftest import REPO
+from acoga.experiments.campaign_run import TEST_HOLD_AFTER
+
+from conftest import HANG_SECONDS, REPO
 
 MAPS = REPO / "maps"
 # Moving AI coordinates (y from the top) on map01: (0, 9) is serial 1, (9, 0) serial 100.
 SCEN = "version 1\n0\tmap01.map\t10\t10\t0\t9\t9\t0\t14.48528137\n1\tmap01.map\t10\t10\t0\t0\t9\t9\t14.48528137\n"
-
-
-# Params for runs that take a while (about 0.1 s a chunk of 5 seeds): 40 ants and every one of
-# `{}` iterations (no stall limit), for the tests that kill or interrupt a campaign mid-way.
-LONG_RUNS = "ants = 40\nstall = 0\niterations = {}\n"
 
 
 def write_campaign(directory: Path, seeds: int = 6, chunk: int = 2, params: str = "ants = 10\niterations = 15\n"
@@ -83,3 +85,63 @@ def assert_same_runs(got: list, want: list) -> None:
     assert sorted(g) == sorted(w), "not the same runs"
     for k in w:  # every field: lengths, paths, found_iteration, the whole history
         assert g[k] == w[k], f"run {k} differs"
+
+
+HOLD_LINE = re.compile(r"acoga: test hold: (\d+) runs in ")
+
+
+class HeldCampaign:
+    """``acoga campaign`` (``command``) started with campaign_run's test hook: once its file holds
+    ``after`` runs it says so and takes no more results until signalled. The constructor returns
+    when it is holding, with ``runs`` the runs then in the file; ``stop`` signals it. So a test
+    interrupts or kills a campaign provably mid-way, on a fast machine or a loaded one.
+    A process that never gets there (or hangs) is killed after HANG_SECONDS."""
+
+    def __init__(self, command: list, after: int) -> None:
+        self.p = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.PIPE, text=True, env={**os.environ, TEST_HOLD_AFTER: str(after)})
+        self.hung = False
+        self.watchdog = threading.Timer(HANG_SECONDS, self._kill_hung)
+        self.watchdog.start()
+        self.err = ""
+        try:
+            for line in self.p.stderr:  # blocks until the campaign writes: no polling, no timing
+                self.err += line
+                m = HOLD_LINE.match(line)
+                if m:
+                    self.runs = int(m.group(1))
+                    return
+            self.p.wait()
+            raise AssertionError(f"the campaign ended (status {self.p.returncode}) before it held at {after} runs"
+                                 + self._hung_text() + f":\n{self.err}")
+        except BaseException:
+            self.close()
+            raise
+
+    def _kill_hung(self) -> None:
+        self.hung = True
+        self.p.kill()
+
+    def _hung_text(self) -> str:
+        return f" (killed: still running after {HANG_SECONDS} s)" if self.hung else ""
+
+    def stop(self, sig: int) -> tuple:
+        """Send ``sig``; wait for the process to end: (its exit status, its whole stderr)."""
+        self.p.send_signal(sig)
+        self.err += self.p.stderr.read()
+        self.p.wait()
+        assert not self.hung, f"the campaign did not stop after signal {sig}" + self._hung_text() + f":\n{self.err}"
+        return self.p.returncode, self.err
+
+    def close(self) -> None:
+        self.watchdog.cancel()
+        if self.p.poll() is None:
+            self.p.kill()
+            self.p.wait()
+        self.p.stderr.close()
+
+    def __enter__(self) -> "HeldCampaign":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

@@ -1,8 +1,19 @@
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, settings
+
+# Every property test sees the same examples on every run and no clock: examples from a hash of
+# the test (derandomize, which also means no example database), no deadline, and not the health
+# check that times input generation. A test's own @settings inherit this; one that lists its
+# suppressed health checks lists too_slow too.
+settings.register_profile("acoga", derandomize=True, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("acoga")
 
 REPO = Path(__file__).resolve().parents[2]
+# A safety net against a hang only, for the tests' subprocesses and waits: far beyond what any of
+# them takes on a loaded machine, so reaching it means something hangs, never that it is slow.
+HANG_SECONDS = 600
 BENCHMARKS = REPO / "maps" / "benchmarks"
 MOVINGAI = BENCHMARKS / "movingai"
 

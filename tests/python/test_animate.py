@@ -13,7 +13,7 @@ from PIL import Image
 
 import acoga
 from acoga.animation import MIN_DPI, _Frames, gif_frames, snapshot_stride, thin
-from conftest import REPO
+from conftest import HANG_SECONDS, REPO
 
 MAP04 = REPO / "maps" / "map04.map"
 QUICK = dict(ants=5, iterations=6, population=6, generations=3, stall=0)
@@ -25,7 +25,7 @@ def grid():
 
 
 def acoga_cli(*args):
-    return subprocess.run([sys.executable, "-m", "acoga", *args], capture_output=True, text=True, timeout=300)
+    return subprocess.run([sys.executable, "-m", "acoga", *args], capture_output=True, text=True, timeout=HANG_SECONDS)
 
 
 def run_record(r):

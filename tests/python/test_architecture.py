@@ -10,7 +10,7 @@ import grimp
 import pytest
 from importlinter.cli import lint_imports
 
-from conftest import REPO
+from conftest import HANG_SECONDS, REPO
 
 PYPROJECT = REPO / "pyproject.toml"
 
@@ -46,7 +46,7 @@ def test_nothing_below_the_facade_imports_it():
 def test_importing_acoga_leaves_the_matplotlib_backend_alone():
     code = ("import matplotlib; matplotlib.use('svg'); import acoga, acoga.plots, acoga.experiments.report; "
             "assert matplotlib.get_backend() == 'svg', matplotlib.get_backend()")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=HANG_SECONDS)
     assert r.returncode == 0, r.stderr
 
 
@@ -56,4 +56,4 @@ def test_the_command_line_stops_quietly_when_its_reader_goes(extra):
                           "always", *extra], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     p.stdout.close()  # before acoga writes a byte: its first write fails with EPIPE
     err = p.stderr.read().decode()
-    assert p.wait(timeout=120) == 0 and err == ""
+    assert p.wait(timeout=HANG_SECONDS) == 0 and err == ""

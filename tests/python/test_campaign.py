@@ -5,7 +5,6 @@ import csv
 import signal
 import subprocess
 import sys
-import time
 
 import pytest
 
@@ -17,11 +16,11 @@ from acoga.experiments.records import read_jsonl
 from acoga.experiments.tables import index_rows
 from acoga.experiments.runlog import RunLog
 
-from campaign_util import LONG_RUNS, MAPS, assert_same_runs, by_key, key, lines, write_campaign, written
+from campaign_util import HANG_SECONDS, MAPS, HeldCampaign, assert_same_runs, by_key, key, lines, write_campaign, written
 from conftest import REPO
 
 
-def acoga_cli(*args, timeout=120):
+def acoga_cli(*args, timeout=HANG_SECONDS):
     return subprocess.run([sys.executable, "-m", "acoga", *args], capture_output=True, text=True, timeout=timeout)
 
 
@@ -150,8 +149,10 @@ def test_a_file_of_another_campaign_is_not_mixed_in(tmp_path):
 
 def test_interrupted_and_killed_campaigns_resume_exactly_once(tmp_path):
     """SIGINT (Ctrl-C) and then SIGKILL stop `acoga campaign` mid-way; the same command then
-    completes it: every run once, each the same as in an uninterrupted run."""
-    toml = write_campaign(tmp_path / "c", seeds=12, chunk=2, params=LONG_RUNS.format(50))
+    completes it: every run once, each the same as in an uninterrupted run. Each signal goes to
+    a campaign held by the test hook with 30 more runs in the file, so it is mid-way however
+    fast or slow the machine."""
+    toml = write_campaign(tmp_path / "c", seeds=12, chunk=2)
     c = load_campaign(toml)
     reference = tmp_path / "reference"
     run_campaign(c, reference, workers=2, progress=False)
@@ -161,27 +162,19 @@ def test_interrupted_and_killed_campaigns_resume_exactly_once(tmp_path):
 
     seen = 0
     for sig in (signal.SIGINT, signal.SIGKILL):
-        p = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        try:
-            deadline = time.monotonic() + 60
-            while written(out / "runs.jsonl") < seen + 30:
-                assert p.poll() is None, "the campaign ended before it could be interrupted"
-                assert time.monotonic() < deadline, "no runs written in time"
-                time.sleep(0.01)
-            p.send_signal(sig)
-            _, err = p.communicate(timeout=30)
-        finally:
-            p.kill()
+        with HeldCampaign(command, after=seen + 30) as held:
+            assert seen + 30 <= held.runs < c.runs
+            status, err = held.stop(sig)
         if sig == signal.SIGINT:
-            assert p.returncode == 130 and "the same command resumes" in err, err
+            assert status == 130 and "the same command resumes" in err, err
         else:
-            assert p.returncode == -signal.SIGKILL
+            assert status == -signal.SIGKILL
         now = written(out / "runs.jsonl")
-        assert seen < now < c.runs, "not stopped mid-way"
+        assert now == held.runs, "runs were written after the campaign was held"
         seen = now
     done = acoga_cli(*command[3:])
     assert done.returncode == 0, done.stderr
-    assert "runs, 0 done" not in done.stderr
+    assert f"{c.runs} runs, {seen} done" in done.stderr, done.stderr
     assert_same_runs(lines(out / "runs.jsonl"), lines(reference / "runs.jsonl"))
 
 
@@ -241,7 +234,7 @@ def test_a_single_machine_needs_no_dask(tmp_path):
             "from acoga.experiments.campaign_run import run_campaign; "
             f"run_campaign(load_campaign({str(toml)!r}), Path({str(tmp_path / 'out')!r}), progress=False); "
             "assert not {'dask', 'distributed'} & set(sys.modules), 'dask imported'")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=HANG_SECONDS)
     assert r.returncode == 0, r.stderr
 
 
@@ -250,7 +243,7 @@ def test_without_the_dask_extra_a_scheduler_is_a_clear_error(tmp_path):
     code = ("import sys; sys.modules['distributed'] = None; from acoga.cli import main; "  # as if not installed
             f"sys.exit(main(['campaign', {str(toml)!r}, '--out', {str(tmp_path / 'out')!r}, "
             "'--scheduler', 'tcp://127.0.0.1:1', '--no-progress']))")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=HANG_SECONDS)
     assert r.returncode == 2 and "acoga: error: --scheduler needs dask.distributed: pip install 'acoga[dask]'" in r.stderr
 
 

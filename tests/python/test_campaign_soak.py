@@ -16,7 +16,7 @@ import pytest
 from acoga.experiments.campaign_run import task_records
 
 from campaign_util import assert_same_runs, lines
-from conftest import REPO
+from conftest import HANG_SECONDS, REPO
 
 distributed = pytest.importorskip("distributed", reason="the [dask] extra is not installed")
 
@@ -47,7 +47,8 @@ def test_a_short_soak_loses_no_run_and_writes_none_twice(tmp_path):
     sys.modules["soak_campaign"] = soak  # its dataclasses look their module up
     spec.loader.exec_module(soak)
     status = soak.main(["--out", str(tmp_path), "--seeds", "50", "--workers", "3", "--kill-every", "0",
-                        "--worker-kills-at", "0.3,0.6", "--client-kills-at", "0.5", "--max-seconds", "100"])
+                        "--worker-kills-at", "0.3,0.6", "--client-kills-at", "0.5",
+                        "--max-seconds", str(HANG_SECONDS)])  # a hang guard: it takes 10 to 60 s
     report = json.loads((tmp_path / "soak_report.json").read_text())
     log = (tmp_path / "soak.log").read_text()
     assert status == 0, f"{json.dumps(report)}\n{log[-3000:]}"

@@ -6,12 +6,12 @@ import sys
 
 import pytest
 
-from conftest import REPO
+from conftest import HANG_SECONDS, REPO
 
 MAP01 = str(REPO / "maps" / "map01.map")
 
 
-def acoga(*args, timeout=300):
+def acoga(*args, timeout=HANG_SECONDS):
     return subprocess.run([sys.executable, "-m", "acoga", *args], capture_output=True, text=True, timeout=timeout)
 
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import acoga
-from conftest import MOVINGAI, REPO
+from conftest import HANG_SECONDS, MOVINGAI, REPO
 
 BENCH = Path(os.environ.get("ACOGA_BENCH", REPO / "build" / "cpp" / "bench" / "acoga-bench"))
 
@@ -18,7 +18,7 @@ BENCH = Path(os.environ.get("ACOGA_BENCH", REPO / "build" / "cpp" / "bench" / "a
 def _bench(*args: str) -> subprocess.CompletedProcess:
     if not BENCH.exists():
         pytest.skip(f"acoga-bench is not built at {BENCH} (tests/run_all.sh builds it)")
-    return subprocess.run([str(BENCH), *args], capture_output=True, text=True, timeout=120)
+    return subprocess.run([str(BENCH), *args], capture_output=True, text=True, timeout=HANG_SECONDS)
 
 
 @pytest.mark.parametrize("algorithm", acoga.ALGORITHMS)

@@ -23,6 +23,7 @@ from sphinx import addnodes
 
 import acoga
 from acoga import plots
+from conftest import HANG_SECONDS
 
 REPO = Path(__file__).resolve().parents[2]
 DOCS = REPO / "docs"
@@ -34,7 +35,7 @@ def build(tmp_path_factory: pytest.TempPathFactory) -> Path:
     proc = subprocess.run(
         [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html",
          "-d", str(out / "doctrees"), str(DOCS), str(out / "html")],
-        capture_output=True, text=True, timeout=120, cwd=out,
+        capture_output=True, text=True, timeout=HANG_SECONDS, cwd=out,
     )
     assert proc.returncode == 0, f"sphinx-build -W failed:\n{proc.stderr}{proc.stdout}"
     return out

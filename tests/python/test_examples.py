@@ -11,7 +11,7 @@ import pytest
 
 from acoga import load_map, shortest_path
 
-from conftest import BENCHMARKS, REPO
+from conftest import BENCHMARKS, HANG_SECONDS, REPO
 
 EXAMPLES = REPO / "examples"
 TB3 = BENCHMARKS / "ros" / "turtlebot3_navigation2" / "map.yaml"
@@ -19,7 +19,7 @@ TB3 = BENCHMARKS / "ros" / "turtlebot3_navigation2" / "map.yaml"
 
 def run(name, tmp_path, *extra):
     out = subprocess.run([sys.executable, str(EXAMPLES / name), "--out", str(tmp_path / "out"), "--quick", *extra],
-                         capture_output=True, text=True, timeout=120, cwd=tmp_path)
+                         capture_output=True, text=True, timeout=HANG_SECONDS, cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     return out.stdout, tmp_path / "out"
 

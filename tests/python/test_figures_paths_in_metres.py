@@ -5,7 +5,7 @@ import re
 import subprocess
 import sys
 
-from conftest import REPO
+from conftest import HANG_SECONDS, REPO
 
 SCRIPT = REPO / "docs" / "figures" / "paths_in_metres.py"
 IMAGES = ("plan_turtlebot3.png", "experiment_turtlebot3_paths.png")
@@ -14,7 +14,7 @@ MAX_BYTES = 150_000
 
 def test_the_script_writes_the_figures(tmp_path):
     out = subprocess.run([sys.executable, str(SCRIPT), "--out", str(tmp_path), "--quick"],
-                         capture_output=True, text=True, timeout=120)
+                         capture_output=True, text=True, timeout=HANG_SECONDS)
     assert out.returncode == 0, out.stderr
     length, optimum = map(float, re.search(r"ACA-GA ([\d.]+) m, optimum ([\d.]+) m", out.stdout).groups())
     assert length >= optimum > 3.5  # the arena query: a little over 4 m

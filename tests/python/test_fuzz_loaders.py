@@ -1,8 +1,10 @@
 """The Python loaders' fuzz targets (tests/fuzz/fuzz_loaders.py): every kept finding
 (tests/data/fuzz/TARGET/) replayed through the target's check, the findings' messages, and a
-short, seeded atheris run of every target from the repository's maps and campaign files."""
+short, seeded atheris run of every target from the repository's maps and campaign files.
+Bounds on how long a load takes are on CPU time, which a loaded machine does not stretch."""
 
 import importlib.util
+import re
 import subprocess
 import sys
 import time
@@ -13,7 +15,7 @@ import pytest
 from acoga import load_map, read_scenarios
 from acoga.experiments.campaign import MAX_CAMPAIGN_RUNS, load_campaign
 
-from conftest import REPO
+from conftest import HANG_SECONDS, REPO
 
 spec = importlib.util.spec_from_file_location("fuzz_loaders", REPO / "tests" / "fuzz" / "fuzz_loaders.py")
 fuzz_loaders = importlib.util.module_from_spec(spec)
@@ -35,9 +37,9 @@ def test_every_target_has_kept_inputs():
 
 @pytest.mark.parametrize("target,path", kept, ids=[f"{t}/{p.name}" for t, p in kept])
 def test_a_kept_input_keeps_the_promise(workspace, target, path):
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     workspace.check(target, path.read_bytes())  # raises Finding if not
-    assert time.perf_counter() - t0 < 10, "a kept input took more than the fuzzer's timeout"
+    assert time.process_time() - t0 < 10, "a kept input took more CPU time than the fuzzer's timeout"
 
 
 def test_the_oracle_can_fail(workspace, tmp_path):
@@ -67,10 +69,10 @@ def test_a_campaign_file_not_in_utf8_names_its_line(tmp_path):
 
 @pytest.mark.parametrize("seeds", ["3000000000", "{first = 5, count = 3000000000}"])
 def test_a_campaign_of_too_many_seeds_is_refused_before_they_are_listed(tmp_path, seeds):
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     with pytest.raises(ValueError, match=f"seeds: 3000000000 seeds is more than the limit of {MAX_CAMPAIGN_RUNS}"):
         load_campaign(campaign_file(tmp_path, f"seeds = {seeds}\n"))
-    assert time.perf_counter() - t0 < 5
+    assert time.process_time() - t0 < 5
 
 
 def test_a_campaign_of_too_many_runs_is_refused(tmp_path):
@@ -138,15 +140,16 @@ def test_a_billion_laughs_yaml_is_refused_quickly_with_a_short_message(tmp_path,
     p = tmp_path / "m.yaml"
     (tmp_path / "m.pgm").write_bytes(b"P5\n1 1\n255\n\xff")
     p.write_text(laughs(last + "".join(v + "\n" for k, v in fields.items() if not last.startswith(k))))
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     with pytest.raises(ValueError, match=message) as e:
         load_map(p)
-    assert time.perf_counter() - t0 < 2 and len(str(e.value)) < 1000
+    assert time.process_time() - t0 < 2 and len(str(e.value)) < 1000
 
 
 # short fuzz runs ------------------------------------------------------------------------------
 
 # Executions a target runs in the suite: a few seconds each on the project's 2-core VM.
+# libFuzzer may run a few more than it is told (it stops between batches): at least these.
 RUNS = {"ros": 1500, "pgm": 4000, "png": 4000, "npy": 4000, "movingai": 2000, "text": 4000, "scen": 1500,
         "campaign": 4000}
 
@@ -158,12 +161,20 @@ def test_a_short_fuzz_run_finds_nothing(tmp_path, target):
     corpus = tmp_path / "corpus"
     corpus.mkdir()
     dirs = [str(corpus), str(seeds)] + ([str(KEPT / target)] if (KEPT / target).is_dir() else [])
-    # Seeded and bounded by a count of executions: the same inputs every time.
+    # Seeded and bounded by a count of executions: the same inputs every time. libFuzzer's
+    # -timeout is on the wall clock, so here it is a hang guard (60 s for inputs that take well
+    # under a second of CPU); what a kept slow input costs is held above, in CPU time.
+    artifacts = tmp_path / "artifacts"
+    artifacts.mkdir()
     command = [sys.executable, str(REPO / "tests" / "fuzz" / "fuzz_loaders.py"), "run", target, "-seed=1",
-               f"-runs={RUNS[target]}", "-timeout=10", "-rss_limit_mb=3072", "-max_len=65536",
-               f"-dict={REPO / 'tests' / 'fuzz' / 'loaders.dict'}", f"-artifact_prefix={tmp_path}/", *dirs]
-    done = subprocess.run(command, capture_output=True, text=True, timeout=120)
+               f"-runs={RUNS[target]}", "-timeout=60", "-rss_limit_mb=3072", "-max_len=65536",
+               f"-dict={REPO / 'tests' / 'fuzz' / 'loaders.dict'}", f"-artifact_prefix={artifacts}/", *dirs]
+    done = subprocess.run(command, capture_output=True, text=True, timeout=HANG_SECONDS)
     findings = [line for line in done.stderr.splitlines() if line.startswith("Finding:")][:1]
     tail = "\n".join(findings + done.stderr.splitlines()[-12:])
     assert done.returncode == 0, f"the fuzzer found an input that breaks the promise:\n{tail}"
-    assert f"Done {RUNS[target]} runs" in done.stderr, tail
+    # What libFuzzer writes for a crash, a timeout, memory or a leak (a slow-unit- file is none).
+    found = [p.name for p in artifacts.iterdir() if p.name.startswith(("crash-", "timeout-", "oom-", "leak-"))]
+    assert not found, f"the fuzzer wrote {found}:\n{tail}"
+    ran = re.findall(r"^Done (\d+) runs", done.stderr, re.MULTILINE)
+    assert ran and int(ran[-1]) >= RUNS[target], tail

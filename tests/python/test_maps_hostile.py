@@ -358,7 +358,7 @@ PREFIXES = [b"", b"P5\n", b"P2\n", b"P5\n4 3\n255\n", b"\x89PNG\r\n\x1a\n", b"\x
             b"0 1 0\n", GOOD_YAML.encode()[:60]]
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
 @given(prefix=st.sampled_from(PREFIXES), tail=st.binary(max_size=200), suffix=st.sampled_from([".pgm", ".png", ".npy", ".txt", ".yaml"]))
 def test_random_files_give_value_errors_only(tmp_path, prefix, tail, suffix):
     p = tmp_path / f"fuzz{suffix}"

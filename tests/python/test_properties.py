@@ -28,7 +28,7 @@ def problems(draw):
     return Grid.from_array(blocked), start, goal, rule
 
 
-@settings(max_examples=60, deadline=5000, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(problem=problems(), algorithm=st.sampled_from(acoga.ALGORITHMS), seed=st.integers(0, 2**64 - 1),
        dead_end=st.sampled_from(["drop", "backtrack"]), pheromone=st.sampled_from(["acs", "as", "mmas"]),
        relay=st.sampled_from([0, 2, 4]))

@@ -1,6 +1,13 @@
 """Running a campaign: its tasks on local threads (the default) or on a Dask cluster; each
 finished chunk is appended to ``DIR/runs.jsonl`` by this process alone (``runlog``), so a
 campaign stopped in any way resumes with the same call. Dask is imported only when asked for.
+
+For tests only: ``ACOGA_TEST_HOLD_AFTER=N`` in the environment makes a campaign whose file holds
+N runs or more (counted after each chunk written) say so once on stderr (``acoga: test hold: M
+runs in FILE``) and then take no more results until the file named by ``ACOGA_TEST_HOLD_UNTIL``
+exists, or until it is signalled when that is not set. The suite interrupts and kills campaigns
+there, provably mid-way whatever the machine's speed (tests/python/campaign_util.py). Unset (the
+default), it does nothing.
 """
 
 from __future__ import annotations
@@ -24,6 +31,8 @@ from .runlog import RunLog
 
 RUNS = "runs.jsonl"
 Consume = Callable[[List[Dict[str, Any]]], None]
+TEST_HOLD_AFTER = "ACOGA_TEST_HOLD_AFTER"  # for tests only: see the module's docstring
+TEST_HOLD_UNTIL = "ACOGA_TEST_HOLD_UNTIL"
 
 
 @dataclass(frozen=True)
@@ -74,6 +83,7 @@ def run_campaign(campaign: Campaign, out: Path, scheduler: Optional[str] = None,
     total)`` is called after each chunk is on disk."""
     if scheduler:
         _dask()  # fail before touching DIR
+    hold = _test_hold()
     out.mkdir(parents=True, exist_ok=True)
     threads = workers or os.cpu_count() or 1
     where = f"Dask cluster {scheduler}" if scheduler else f"{threads} local thread{'s' * (threads > 1)}"
@@ -98,6 +108,8 @@ def run_campaign(campaign: Campaign, out: Path, scheduler: Optional[str] = None,
             bar.update(len(new))
             if on_chunk is not None:
                 on_chunk(len(log.keys), campaign.runs)
+            if hold is not None:
+                hold(len(log.keys), log.path)
 
         t0 = time.perf_counter()
         try:
@@ -113,6 +125,32 @@ def run_campaign(campaign: Campaign, out: Path, scheduler: Optional[str] = None,
         finally:
             bar.close()
         return RunStats(campaign.runs, done_before, ran, time.perf_counter() - t0, where)
+
+
+def _test_hold() -> Optional[Callable[[int, Path], None]]:
+    """The test hook of the module's docstring, or None when ACOGA_TEST_HOLD_AFTER is unset."""
+    after = os.environ.get(TEST_HOLD_AFTER)
+    if not after:
+        return None
+    try:
+        n = int(after)
+    except ValueError:
+        raise ValueError(f"{TEST_HOLD_AFTER}={after!r}: expected a number of runs") from None
+    until = os.environ.get(TEST_HOLD_UNTIL)
+    held = False
+
+    def hold(done: int, path: Path) -> None:
+        nonlocal held
+        if held or done < n:
+            return
+        held = True
+        print(f"acoga: test hold: {done} runs in {path}; waiting for " + (until or "a signal"),
+              file=sys.stderr, flush=True)
+        # Short sleeps, not one blocking call: a signal is acted on at once, whichever thread got it.
+        while not (until and os.path.exists(until)):
+            time.sleep(0.01)
+
+    return hold
 
 
 def _run_local(campaign: Campaign, tasks: Sequence[Task], threads: int, consume: Consume) -> None:
