@@ -94,7 +94,10 @@ echo "== installing acoga from this tree (built in build/pip)"
 echo "== building the C++ tests and acoga-bench"
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
-cmake -S . -B build/cpp "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE="$(command -v "$PY")" >/dev/null
+# Eigen's CMake config where pip put cmeel-eigen: a venv made with --system-site-packages sees it
+# in the system's site-packages, where the CMakeLists's own hint (this Python's) does not look.
+eigen=(-DCMAKE_PREFIX_PATH="$("$PY" -c 'import importlib.metadata as m; print(m.distribution("cmeel-eigen").locate_file("cmeel.prefix"))')")
+cmake -S . -B build/cpp "${generator[@]}" "${eigen[@]}" -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE="$(command -v "$PY")" >/dev/null
 cmake --build build/cpp -j 2
 
 echo "== C++ tests (ctest)"
@@ -110,7 +113,7 @@ echo "== the planners' results against bench/results/result_hashes.json (bench/r
 "$PY" bench/result_hash.py compare bench/results/result_hashes.json --bench build/cpp/bench/acoga-bench
 
 echo "== C++ tests built with AddressSanitizer + UndefinedBehaviorSanitizer (build/asan)"
-cmake -S . -B build/asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACOGA_SANITIZE=ON \
+cmake -S . -B build/asan "${generator[@]}" "${eigen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACOGA_SANITIZE=ON \
   -DPython3_EXECUTABLE="$(command -v "$PY")" >/dev/null
 cmake --build build/asan -j 2 --target acoga_tests
 # Any report fails the test that triggered it (-fno-sanitize-recover=all aborts on UB too).
@@ -119,7 +122,7 @@ UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j 2
 
 echo "== C++ tests and the extension built with ThreadSanitizer (build/tsan)"
-cmake -S . -B build/tsan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACOGA_TSAN=ON -DACOGA_PYTHON_MODULE=ON \
+cmake -S . -B build/tsan "${generator[@]}" "${eigen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACOGA_TSAN=ON -DACOGA_PYTHON_MODULE=ON \
   -Dpybind11_DIR="$("$PY" -m pybind11 --cmakedir)" -DPython3_EXECUTABLE="$(command -v "$PY")" >/dev/null
 cmake --build build/tsan -j 2 --target acoga_tests _core tsan_canary
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1  # any report fails the test or script
@@ -152,7 +155,7 @@ unset TSAN_OPTIONS
 echo "TSan: no report from the C++ tests or the extension; both canaries reported"
 
 echo "== fuzzing the .map / .scen parsers for ${FUZZ_SECONDS:-45} s (build/fuzz, clang + libFuzzer)"
-cmake -S . -B build/fuzz "${generator[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S . -B build/fuzz "${generator[@]}" "${eigen[@]}" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DACOGA_FUZZ=ON -DBUILD_TESTING=OFF -DPython3_EXECUTABLE="$(command -v "$PY")" >/dev/null
 cmake --build build/fuzz -j 2 --target fuzz_movingai
 mkdir -p build/fuzz/corpus build/fuzz/artifacts

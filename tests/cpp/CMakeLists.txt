@@ -8,4 +8,6 @@ target_include_directories(acoga_tests PRIVATE "${PROJECT_SOURCE_DIR}/bench")
 # Tests find the repository's maps, the benchmark maps among them (maps/benchmarks/).
 target_compile_definitions(acoga_tests PRIVATE ACOGA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
-gtest_discover_tests(acoga_tests DISCOVERY_TIMEOUT 60)
+# Listing the tests takes well under a second; the limit guards against a hang only, also for a
+# sanitizer build on a loaded machine.
+gtest_discover_tests(acoga_tests DISCOVERY_TIMEOUT 600)
