@@ -5,7 +5,7 @@
 # allows, from PyPI. acoga itself it reinstalls every time (it is what is under test), without
 # its dependencies and built in build/pip, so that only what changed is compiled again.
 # Then it builds and runs the C++ suite under ctest, compares the planners' results with
-# bench/results/result_hashes.json (bench/result_hash.py, about a minute), runs the C++ suite
+# bench/results/result_hash/result_hashes.json (bench/result_hash.py, about a minute), runs the C++ suite
 # again built with AddressSanitizer and UndefinedBehaviorSanitizer, again built with
 # ThreadSanitizer (with the extension, under Python threads), runs the parser fuzz target for a
 # short while, then runs the Python suite under pytest (the Python loaders' fuzz targets and a
@@ -109,8 +109,8 @@ if [ "$quick" -eq 1 ]; then
   exit 0
 fi
 
-echo "== the planners' results against bench/results/result_hashes.json (bench/result_hash.py)"
-"$PY" bench/result_hash.py compare bench/results/result_hashes.json --bench build/cpp/bench/acoga-bench
+echo "== the planners' results against bench/results/result_hash/result_hashes.json (bench/result_hash.py)"
+"$PY" bench/result_hash.py compare bench/results/result_hash/result_hashes.json --bench build/cpp/bench/acoga-bench
 
 echo "== C++ tests built with AddressSanitizer + UndefinedBehaviorSanitizer (build/asan)"
 cmake -S . -B build/asan "${generator[@]}" "${eigen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACOGA_SANITIZE=ON \
