@@ -38,6 +38,7 @@ from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence
 import numpy as np
 
 from .._internal import floats
+from ..errors import Error
 
 __all__ = [
     "CONVERGENCE_TOL", "CONVERGENCE_WINDOW", "OPTIMUM_TOL",
@@ -107,7 +108,7 @@ def convergence_iteration(
         When ``tol`` is negative or NaN, or ``window`` is below 1.
     """
     if not tol >= 0 or window < 1:
-        raise ValueError(f"convergence needs tol >= 0 and window >= 1, got tol={tol}, window={window}")
+        raise Error(f"convergence needs tol >= 0 and window >= 1, got tol={tol}, window={window}")
     s = smoothed(mean, window)
     if s.size == 0 or np.isnan(s[-1]):
         return None
@@ -338,7 +339,7 @@ def summarize(records: Iterable[Mapping[str, Any]], tol: float = CONVERGENCE_TOL
     """
     recs = list(records)
     if not recs:
-        raise ValueError("no runs to summarize")
+        raise Error("no runs to summarize")
     optimum = float(recs[0]["optimal_length"])
     m = [run_measures(r, optimum, tol, window) for r in recs]
     lengths = [x["length"] for x in m if math.isfinite(x["length"])]

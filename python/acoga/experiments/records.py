@@ -7,6 +7,7 @@ import json
 from typing import Any, Dict, Iterable, List, Mapping
 
 from .._internal import PathLike
+from ..errors import FileFormatError
 
 def write_jsonl(records: Iterable[Mapping[str, Any]], path: PathLike) -> None:
     with open(path, "w") as f:
@@ -24,5 +25,5 @@ def read_jsonl(path: PathLike) -> List[Dict[str, Any]]:
             try:
                 out.append(json.loads(line))
             except json.JSONDecodeError as e:
-                raise ValueError(f"{path}:{n}: not a JSON record ({e.msg})") from None
+                raise FileFormatError(f"{path}:{n}: not a JSON record ({e.msg})") from None
     return out

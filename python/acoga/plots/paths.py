@@ -18,6 +18,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from .._internal import PathLike
+from ..errors import Error
 from ..grid import Grid
 from ..io.maps import LoadedMap
 from ..io.world import MapInfo
@@ -265,7 +266,7 @@ def plot_pheromone(grid: Grid, pheromone: np.ndarray, file: Optional[PathLike] =
     """
     tau = np.asarray(pheromone, dtype=float)
     if tau.shape != (grid.size, 8):
-        raise ValueError(f"a pheromone field for this map has shape ({grid.size}, 8), got {tau.shape}")
+        raise Error(f"a pheromone field for this map has shape ({grid.size}, 8), got {tau.shape}")
     level = tau.max(axis=1).reshape(grid.height, grid.width)[::-1]  # row 0 = the top row
     blocked = grid.to_array().astype(bool)
     shown = np.ma.masked_array(np.log10(level), mask=blocked)
