@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from ._internal import PathLike, as_int
+from .errors import Error, MissingFileError
 from .grid import Grid
 from .io.maps import LoadedMap
 from .paths import DEFAULT_DIAGONAL_RULE
@@ -64,14 +65,14 @@ def snapshot_stride(rows: int, phases: int, max_frames: int) -> int:
     rows in ``phases`` phases (each phase adds its last row). ``max_frames`` must exceed
     ``phases``."""
     if max_frames <= phases:
-        raise ValueError(f"max_frames {max_frames}: must be more than {phases} (each phase's last row is a frame)")
+        raise Error(f"max_frames {max_frames}: must be more than {phases} (each phase's last row is a frame)")
     return max(1, math.ceil(rows / (max_frames - phases)))
 
 
 def thin(count: int, max_frames: int) -> List[int]:
     """Indices of at most ``max_frames`` of ``count`` frames, evenly strided, the last kept."""
     if max_frames < 2:
-        raise ValueError(f"max_frames {max_frames}: an animation needs at least 2")
+        raise Error(f"max_frames {max_frames}: an animation needs at least 2")
     if count <= max_frames:
         return list(range(count))
     step = math.ceil(count / (max_frames - 1))
@@ -85,19 +86,19 @@ def _check_file(file: PathLike) -> Path:
     out = Path(file)
     suffix = out.suffix.lower()
     if suffix not in FORMATS:
-        raise ValueError(f"{out}: an animation is written as .gif or .mp4, not {suffix or 'a name without a suffix'!r}")
+        raise Error(f"{out}: an animation is written as .gif or .mp4, not {suffix or 'a name without a suffix'!r}")
     if not out.parent.is_dir():
-        raise ValueError(f"{out}: the directory {out.parent} does not exist")
+        raise MissingFileError(f"{out}: the directory {out.parent} does not exist")
     if suffix == ".mp4" and shutil.which("ffmpeg") is None:
-        raise ValueError(f"{out}: writing MP4 needs ffmpeg, which is not on PATH; write a .gif instead "
-                         "(or install ffmpeg)")
+        raise Error(f"{out}: writing MP4 needs ffmpeg, which is not on PATH; write a .gif instead "
+                    "(or install ffmpeg)")
     return out
 
 
 def _positive(value: float, what: str) -> float:
     v = float(value)
     if not (math.isfinite(v) and v > 0):
-        raise ValueError(f"{what} must be a positive number, got {value!r}")
+        raise Error(f"{what} must be a positive number, got {value!r}")
     return v
 
 
@@ -254,14 +255,15 @@ def write_animation(
 
     Raises
     ------
-    ValueError
+    MissingFileError
+        When the file's directory does not exist (a ``FileNotFoundError``).
+    Error
         When the result has no snapshots (planned without ``snapshot_every``, or unreachable),
         the snapshots are of another map's size, the file's suffix is neither ``.gif`` nor
-        ``.mp4``, its directory does not exist, ``.mp4`` is asked without ffmpeg, an option is
-        out of range, or even two frames at ``MIN_DPI`` exceed ``max_bytes`` (the file is then
-        removed).
-    TypeError
-        When ``max_frames`` is not an integer.
+        ``.mp4``, ``.mp4`` is asked without ffmpeg, an option is out of range, or even two
+        frames at ``MIN_DPI`` exceed ``max_bytes`` (the file is then removed).
+    ArgumentTypeError
+        When ``max_frames`` is not an integer (a ``TypeError``).
     """
     out = _check_file(file)
     loaded = grid if isinstance(grid, LoadedMap) else None
@@ -273,10 +275,10 @@ def write_animation(
     if not snaps:
         why = ("the goal is unreachable from the start, so nothing ran" if result.status == "unreachable"
                else "plan it with snapshot_every=N")
-        raise ValueError(f"the result has no snapshots to animate ({why})")
+        raise Error(f"the result has no snapshots to animate ({why})")
     first = snaps[0].pheromone if snaps[0].pheromone is not None else None
     if first is not None and first.shape != (g.size,):
-        raise ValueError(f"the snapshots hold {first.shape[0]} cells, the map {g.size}: not the run's map")
+        raise Error(f"the snapshots hold {first.shape[0]} cells, the map {g.size}: not the run's map")
     shown = [snaps[i] for i in thin(len(snaps), max_frames)]
     frames = _Frames(result, g, shown, loaded.info.resolution if loaded is not None else None)
     try:
@@ -290,8 +292,8 @@ def write_animation(
                 shown = [shown[i] for i in thin(len(shown), max(2, len(shown) // 2))]
             else:
                 out.unlink(missing_ok=True)
-                raise ValueError(f"{out}: even 2 frames at {MIN_DPI:g} dpi take {size} bytes, over max_bytes "
-                                 f"{limit:g}: raise the size limit (max_bytes; --max-kb on the command line)")
+                raise Error(f"{out}: even 2 frames at {MIN_DPI:g} dpi take {size} bytes, over max_bytes "
+                            f"{limit:g}: raise the size limit (max_bytes; --max-kb on the command line)")
     finally:
         frames.fig.clear()
 
@@ -366,13 +368,15 @@ def animate(
 
     Raises
     ------
-    ValueError
+    MissingFileError
+        When the file's directory does not exist (a ``FileNotFoundError``).
+    Error
         For a bad file name or option (as :func:`write_animation`), an ``every`` below 1, an
         unknown algorithm, rule, preset or parameter, a value out of its range, a start or goal
         off the map or blocked, an unreachable goal (nothing to animate), or snapshots whose
         estimate exceeds ``snapshot_max_bytes``.
-    TypeError
-        When start, goal, seed, every or max_frames is not an integer.
+    ArgumentTypeError
+        When start, goal, seed, every or max_frames is not an integer (a ``TypeError``).
     """
     out = _check_file(file)  # before the run: a bad name should not cost one
     grid = source.grid if isinstance(source, LoadedMap) else source
@@ -385,7 +389,7 @@ def animate(
     if every is None:
         every = snapshot_stride(spec.rows(resolved), len(spec.phases), max_frames)
     elif as_int(every, "every") < 1:
-        raise ValueError(f"every {every}: the snapshot interval must be 1 or more rows")
+        raise Error(f"every {every}: the snapshot interval must be 1 or more rows")
     result = plan(grid, start, goal, algorithm, seed, diagonal, preset=preset, snapshot_every=every,
                   snapshot_max_bytes=snapshot_max_bytes, **params)  # type: ignore[arg-type]
     written = write_animation(result, source, out, max_frames=max_frames, max_bytes=max_bytes, fps=fps, dpi=dpi)

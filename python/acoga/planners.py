@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from typing import Mapping, Tuple
 
 from . import _core
+from .errors import Error
 
 #: The kinds of history row, by the value of the history's ``phase`` column: 0 rows of paths
 #: (GA generations; a population, or a single path), 1 colony rows (with a pheromone field).
@@ -74,10 +75,10 @@ def planner(name: str) -> Planner:
 
     Raises
     ------
-    ValueError
+    Error
         When no planner has that name; the message lists those that do.
     """
     for p in PLANNERS:
         if p.name == name:
             return p
-    raise ValueError(f"unknown algorithm {name!r} (expected one of: {', '.join(ALGORITHMS)})")
+    raise Error(f"unknown algorithm {name!r} (expected one of: {', '.join(ALGORITHMS)})")

@@ -10,6 +10,12 @@ import pytest
 
 import acoga
 from acoga import ArgumentTypeError, Error, FileFormatError, MissingFileError
+from acoga.experiments.campaign import load_campaign, run_key
+from acoga.experiments.records import read_jsonl
+from acoga.experiments.runlog import RunLog
+from acoga.experiments.symmetry import transformed
+from acoga.plots import plot_pheromone
+from acoga.plots.mapview import map_view
 from conftest import MOVINGAI, REPO
 
 PACKAGE = REPO / "python" / "acoga"
@@ -18,7 +24,7 @@ QUICK = dict(ants=4, iterations=3, population=4, generations=2)
 BUILTINS = {"ValueError", "TypeError", "FileNotFoundError", "OSError", "IndexError", "LookupError"}
 # Modules whose bad-input errors are still built-in ValueErrors and TypeErrors, to become
 # acoga.Error when they are next worked on. Every other module raises the package's classes.
-NOT_YET = ("experiments/", "plots/", "animation.py")
+NOT_YET: tuple = ()
 
 
 @pytest.fixture(scope="module")
@@ -165,3 +171,54 @@ def test_the_package_raises_its_own_classes_not_built_in_ones():
     # The list of modules still to convert must not outlive their conversion.
     for prefix in NOT_YET:
         assert any(_raises_of_builtins(p) for p in modules if str(p.relative_to(PACKAGE)).startswith(prefix)), prefix
+
+
+def _bad_files(tmp_path: Path) -> dict:
+    """One bad file of each kind the experiments read: a case file without a goal, run records
+    with a broken second line, a campaign naming a map that is not there."""
+    cases = tmp_path / "cases.toml"
+    cases.write_text(f'[[case]]\nid = "a"\nmap = "{MAP04}"\nstart = 1\n')
+    runs = tmp_path / "runs.jsonl"
+    runs.write_text('{"case": "a", "algorithm": "aca", "setting": "s", "seed": 0}\n{"case"\n')
+    campaign = tmp_path / "c.toml"
+    campaign.write_text('seeds = 2\n[[case]]\nid = "a"\nmap = "nope.map"\nstart = 1\ngoal = 2\n')
+    return {"cases": cases, "runs": runs, "campaign": campaign}
+
+
+def _run_log(path: Path) -> None:
+    RunLog(path, run_key).close()
+
+
+def _result_without_snapshots(grid) -> acoga.Result:
+    return acoga.plan(grid, 1, 100, "aca", seed=0, **QUICK)
+
+
+@pytest.mark.parametrize("call, cls, message", [
+    (lambda f, g: acoga.load_cases(f["cases"]), FileFormatError, r"cases\.toml: case 1: has no 'goal'"),
+    (lambda f, g: acoga.load_cases(f["cases"].parent / "none.toml"), MissingFileError, "no such file"),
+    (lambda f, g: read_jsonl(f["runs"]),
+     FileFormatError, r"runs\.jsonl:2: not a JSON record"),
+    (lambda f, g: _run_log(f["runs"]), FileFormatError, r"runs\.jsonl:2: not a JSON record"),
+    # The campaign file is what is wrong: loading one never raises a FileNotFoundError.
+    (lambda f, g: load_campaign(f["campaign"]),
+     FileFormatError, r"c\.toml: case 'a'\.map: no such file"),
+    (lambda f, g: acoga.run_experiment(acoga.load_cases()[0], ["aca"], runs=0), Error, "runs must be at least 1"),
+    (lambda f, g: acoga.indexes.summarize([]), Error, "no runs to summarize"),
+    (lambda f, g: acoga.indexes.convergence_iteration(np.ones(3), tol=-1), Error, "convergence needs tol >= 0"),
+    (lambda f, g: transformed(g, "spin"),
+     Error, "unknown symmetry 'spin'"),
+    (lambda f, g: acoga.planner("pso"), Error, "unknown algorithm 'pso'"),
+    (lambda f, g: plot_pheromone(g, np.ones((3, 8))), Error, "has shape"),
+    (lambda f, g: map_view("m"), ArgumentTypeError, "Grid or a LoadedMap"),
+    (lambda f, g: acoga.write_animation(_result_without_snapshots(g), g, f["runs"].parent / "no" / "a.gif"),
+     MissingFileError, "the directory .* does not exist"),
+    (lambda f, g: acoga.write_animation(_result_without_snapshots(g), g, f["runs"].parent / "a.png"),
+     Error, "written as .gif or .mp4"),
+    (lambda f, g: acoga.write_animation(_result_without_snapshots(g), g, f["runs"].parent / "a.gif"),
+     Error, "no snapshots to animate"),
+])
+def test_experiments_plots_and_animations_raise_the_package_s_classes(tmp_path, grid, call, cls, message):
+    with pytest.raises(cls, match=message) as e:
+        call(_bad_files(tmp_path), grid)
+    assert isinstance(e.value, Error)
+    assert isinstance(e.value, FileNotFoundError) == (cls is MissingFileError)

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any, Dict, Iterable, Iterator, List, Mapping, Sequence, Set, Tuple
 
 from .._internal import PathLike, read_toml, shown
+from ..errors import Error, FileFormatError
 from ..grid import Grid
 from ..io.scenarios import read_scenarios
 from ..paths import DEFAULT_DIAGONAL_RULE
@@ -102,13 +103,17 @@ def run_key(record: Mapping[str, Any]) -> RunKey:
 
 
 class _Where:
-    """Error messages that name the file and the key."""
+    """Error messages that name the file and the key.
+
+    Every one is a FileFormatError, even for a map or scenario file the campaign names that does
+    not exist: the campaign file is what is wrong, and loading one never raises a
+    FileNotFoundError (tests/fuzz/fuzz_loaders.py holds the loader to that)."""
 
     def __init__(self, path: Path) -> None:
         self.path = path
 
-    def error(self, where: str, message: str) -> ValueError:
-        return ValueError(f"{self.path}: {where}: {message}" if where else f"{self.path}: {message}")
+    def error(self, where: str, message: str) -> FileFormatError:
+        return FileFormatError(f"{self.path}: {where}: {message}" if where else f"{self.path}: {message}")
 
 
 def load_campaign(path: PathLike) -> Campaign:
@@ -289,7 +294,7 @@ def _cell(w: _Where, where: str, grid: Grid, value: Any) -> int:
         elif isinstance(value, int) and not isinstance(value, bool):
             serial = grid._check_serial(value)
         else:
-            raise ValueError(f"expected a serial or [x, y], got {value!r}")
+            raise Error(f"expected a serial or [x, y], got {value!r}")
     except (ValueError, TypeError) as e:
         raise w.error(where, str(e)) from None
     if not grid.is_free(serial):
@@ -378,15 +383,15 @@ def check_records(campaign: Campaign, records: Iterable[Mapping[str, Any]], wher
     for r in records:
         key = run_key(r)
         if key not in keys:
-            raise ValueError(f"{where} holds run {_key_text(key)}, which this campaign does not have; "
-                             "use another --out for a different campaign")
+            raise Error(f"{where} holds run {_key_text(key)}, which this campaign does not have; "
+                        "use another --out for a different campaign")
         case, (preset, params) = cases[key[0]], settings[key[2]]
         expected: Dict[str, Any] = {"start": case.start, "goal": case.goal, "diagonal": case.diagonal,
                                     "preset": preset, **{f"param_{k}": v for k, v in params.items()}}
         for k, v in expected.items():
             if r.get(k) != v:  # 5 == 5.0: TOML's int for a float parameter is the same value
-                raise ValueError(f"{where}: run {_key_text(key)} has {k} = {r.get(k)!r}, the campaign now "
-                                 f"gives {v!r}; use another --out for a different campaign")
+                raise Error(f"{where}: run {_key_text(key)} has {k} = {r.get(k)!r}, the campaign now "
+                            f"gives {v!r}; use another --out for a different campaign")
 
 
 def _key_text(key: RunKey) -> str:

@@ -16,6 +16,7 @@ from typing import Any, Callable, Dict, List, Optional, Sequence
 
 from .._core import __version__
 from .._internal import progress_bar
+from ..errors import Error
 from ..grid import Grid
 from ..planning import Result, plan_many
 from .campaign import Campaign, Task, check_records, run_key
@@ -140,7 +141,7 @@ def _dask() -> Any:
         import distributed
         import distributed.scheduler
     except ImportError:
-        raise ValueError("--scheduler needs dask.distributed: pip install 'acoga[dask]'") from None
+        raise Error("--scheduler needs dask.distributed: pip install 'acoga[dask]'") from None
     return distributed
 
 
@@ -201,11 +202,11 @@ def _check_workers(client: Any, address: str) -> None:
     try:
         versions = client.run(worker_version)
     except Exception as e:  # a worker that cannot import acoga fails to unpickle the call
-        raise ValueError(f"the workers of {address} cannot run acoga ({type(e).__name__}: {e}); "
-                         "install it in their environment") from None
+        raise Error(f"the workers of {address} cannot run acoga ({type(e).__name__}: {e}); "
+                    "install it in their environment") from None
     wrong = {w: v for w, v in versions.items() if v != __version__}
     if wrong:
         w, v = next(iter(wrong.items()))
-        raise ValueError(f"worker {w} runs acoga {v}, this client {__version__}: results would differ")
+        raise Error(f"worker {w} runs acoga {v}, this client {__version__}: results would differ")
     if not versions:
         print(f"acoga: no workers at {address} yet; the tasks wait for them", file=sys.stderr)

@@ -10,6 +10,7 @@ import statistics
 from pathlib import Path
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
+from ..errors import Error
 from .campaign import Campaign, describe, sort_records
 from .campaign_run import RUNS, RunStats
 from .machine import machine_info
@@ -23,7 +24,7 @@ def write_summary(campaign: Campaign, out: Path, stats: Optional[RunStats] = Non
     """Write the summary of the runs in ``out``; returns the path of ``summary.md``."""
     records = sort_records(campaign, read_jsonl(out / RUNS))
     if not records:
-        raise ValueError(f"{out / RUNS} holds no runs")
+        raise Error(f"{out / RUNS} holds no runs")
     rows = index_rows(records, by=BY)
     write_table_csv(rows, out / "indexes.csv")
     figures = _plots(campaign, records, out) if plots else []

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import AbstractSet, Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
 from .._internal import PathLike, progress_bar, read_toml
+from ..errors import Error, FileFormatError
 from ..grid import Grid
 from ..paths import DIAGONAL_RULES
 from ..planning import ParamValue, Result, plan_many, resolve_params
@@ -72,13 +73,13 @@ def case_from_table(table: Mapping[str, Any], base: Path, where: str, known: Abs
 
     ``map`` is relative to ``base`` (the file's folder); ``cell`` reads ``start`` and ``goal``
     on the map (a campaign's also take ``[x, y]`` and check the cell); without it they are
-    serials. Errors are ``ValueError`` starting with ``where`` (the file and the case)."""
+    serials. Errors are ``FileFormatError`` starting with ``where`` (the file and the case)."""
     unknown = sorted(set(table) - set(known))
     if unknown:
-        raise ValueError(f"{where}: unknown key {unknown[0]!r} (known: {', '.join(sorted(known))})")
+        raise FileFormatError(f"{where}: unknown key {unknown[0]!r} (known: {', '.join(sorted(known))})")
     for k in ("id", "map", "start", "goal"):
         if k not in table:
-            raise ValueError(f"{where}: has no {k!r}")
+            raise FileFormatError(f"{where}: has no {k!r}")
     map_path = file_near(base, table["map"], f"{where}.map")
     rule = rule_of(table, default_rule, where)
     read = cell or (lambda _map, _key, value: int(value))
@@ -92,7 +93,7 @@ def case_from_table(table: Mapping[str, Any], base: Path, where: str, known: Abs
 def file_near(base: Path, name: Any, where: str) -> Path:
     """A file named relative to a TOML file's folder, without the ``..`` (records show it)."""
     if not isinstance(name, str) or not name:
-        raise ValueError(f"{where}: expected a file name, got {name!r}")
+        raise FileFormatError(f"{where}: expected a file name, got {name!r}")
     return Path(os.path.normpath(base / name))
 
 
@@ -100,7 +101,7 @@ def rule_of(table: Mapping[str, Any], default: str, where: str) -> str:
     """A case table's diagonal rule (``rule``, else ``default``), one of :data:`acoga.DIAGONAL_RULES`."""
     rule = table.get("rule", default)
     if rule not in DIAGONAL_RULES:
-        raise ValueError(f"{where}.rule: unknown rule {rule!r} (known: {', '.join(DIAGONAL_RULES)})")
+        raise FileFormatError(f"{where}.rule: unknown rule {rule!r} (known: {', '.join(DIAGONAL_RULES)})")
     return str(rule)
 
 
@@ -124,9 +125,9 @@ def load_cases(path: PathLike = THESIS_CASES) -> List[Case]:
 
     Raises
     ------
-    FileNotFoundError
-        When the file does not exist.
-    ValueError
+    MissingFileError
+        When the file does not exist (a ``FileNotFoundError``).
+    FileFormatError
         When the file is not valid TOML, has no ``[[case]]`` tables, or a case lacks a key, has
         one not named above or an unknown rule (naming the file, the case and the key).
     """
@@ -134,7 +135,7 @@ def load_cases(path: PathLike = THESIS_CASES) -> List[Case]:
     doc = read_toml(p)
     cases = [case_from_table(c, p.parent, f"{p}: case {i}") for i, c in enumerate(doc.get("case", []), 1)]
     if not cases:
-        raise ValueError(f"{p}: no [[case]] tables")
+        raise FileFormatError(f"{p}: no [[case]] tables")
     return cases
 
 
@@ -204,7 +205,7 @@ class Experiment:
 
         Raises
         ------
-        ValueError
+        Error
             When the algorithm has no runs here.
         """
         return indexes.summarize(self.by_algorithm(algorithm))
@@ -253,14 +254,16 @@ def run_experiment(
 
     Raises
     ------
-    FileNotFoundError
-        When the case's map file does not exist.
-    ValueError
+    MissingFileError
+        When the case's map file does not exist (a ``FileNotFoundError``).
+    FileFormatError
+        When the case's map file is malformed.
+    Error
         When ``runs`` is below 1, the preset, an algorithm or a parameter is unknown or out of
         range, or the start or goal is off the map or on an obstacle.
     """
     if runs < 1:
-        raise ValueError(f"runs must be at least 1, got {runs}")
+        raise Error(f"runs must be at least 1, got {runs}")
     resolve_params(preset, **params)  # fail on a bad parameter before any run
     grid = case.grid()
     exp = Experiment(case, preset, dict(params))

@@ -14,6 +14,8 @@ import os
 from pathlib import Path
 from typing import Any, Callable, Dict, Generic, Hashable, Iterable, List, Mapping, Optional, TypeVar
 
+from ..errors import Error, FileFormatError
+
 try:
     import fcntl
 except ImportError:  # pragma: no cover - not POSIX: no lock, one writer is then the user's care
@@ -39,7 +41,7 @@ class RunLog(Generic[K]):
                 try:
                     fcntl.flock(self._f.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
                 except BlockingIOError:
-                    raise ValueError(f"{self.path} is being written by another acoga process") from None
+                    raise Error(f"{self.path} is being written by another acoga process") from None
             self.dropped_tail = 0  # bytes of a partial last line cut off
             self.records = self._recover()
         except BaseException:
@@ -64,13 +66,13 @@ class RunLog(Generic[K]):
                 r = json.loads(line)
                 k = self._key(r)
             except (json.JSONDecodeError, UnicodeDecodeError) as e:
-                raise ValueError(f"{self.path}:{n}: not a JSON record ({e})") from None
+                raise FileFormatError(f"{self.path}:{n}: not a JSON record ({e})") from None
             except KeyError as e:
-                raise ValueError(f"{self.path}:{n}: not a run record of a campaign (no {e})") from None
+                raise FileFormatError(f"{self.path}:{n}: not a run record of a campaign (no {e})") from None
             except (TypeError, ValueError) as e:
-                raise ValueError(f"{self.path}:{n}: not a run record of a campaign ({e})") from None
+                raise FileFormatError(f"{self.path}:{n}: not a run record of a campaign ({e})") from None
             if k in seen:
-                raise ValueError(f"{self.path}:{n}: the run of line {seen[k]} again")
+                raise FileFormatError(f"{self.path}:{n}: the run of line {seen[k]} again")
             seen[k] = n
             records.append(self._keep(r) if self._keep else r)
         return records

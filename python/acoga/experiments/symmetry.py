@@ -8,6 +8,7 @@ from typing import Callable, Dict, Tuple
 
 import numpy as np
 
+from ..errors import Error
 from ..grid import Grid
 
 # Each acts on an image-oriented array (row 0 the top row); "rot90" turns the map a quarter
@@ -30,7 +31,7 @@ def transformed(grid: Grid, symmetry: str) -> Tuple[Grid, np.ndarray]:
     try:
         f = SYMMETRIES[symmetry]
     except KeyError:
-        raise ValueError(f"unknown symmetry {symmetry!r} (known: {', '.join(SYMMETRIES)})") from None
+        raise Error(f"unknown symmetry {symmetry!r} (known: {', '.join(SYMMETRIES)})") from None
     h, w = grid.height, grid.width
     # Each array cell holds its serial: row r (from the top), column x is serial (h-1-r)*w + x + 1.
     serial_of = (np.arange(h)[::-1, None] * w + np.arange(w)[None, :] + 1)

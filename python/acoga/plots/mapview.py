@@ -23,6 +23,7 @@ import numpy as np
 from matplotlib.patches import Patch
 from matplotlib.transforms import Affine2D
 
+from ..errors import ArgumentTypeError, Error
 from ..grid import Grid
 from ..io.maps import LoadedMap
 from ..io.world import MapInfo
@@ -200,10 +201,10 @@ def map_view(m: Union[Grid, LoadedMap], info: Optional[MapInfo] = None,
 
     Raises
     ------
-    ValueError
+    Error
         When the info's size or the occupancy's shape is not the grid's.
-    TypeError
-        When ``m`` is neither a Grid nor a LoadedMap.
+    ArgumentTypeError
+        When ``m`` is neither a Grid nor a LoadedMap (a ``TypeError``).
     """
     if isinstance(m, LoadedMap):
         grid = m.grid
@@ -212,13 +213,13 @@ def map_view(m: Union[Grid, LoadedMap], info: Optional[MapInfo] = None,
     elif isinstance(m, Grid):
         grid = m
     else:
-        raise TypeError(f"a map to draw is a Grid or a LoadedMap, got {type(m).__name__}")
+        raise ArgumentTypeError(f"a map to draw is a Grid or a LoadedMap, got {type(m).__name__}")
     if info is not None and (info.width, info.height) != (grid.width, grid.height):
-        raise ValueError(f"the map info is for {info.width} x {info.height} cells, the grid has "
-                         f"{grid.width} x {grid.height}")
+        raise Error(f"the map info is for {info.width} x {info.height} cells, the grid has "
+                    f"{grid.width} x {grid.height}")
     if occupancy is not None:
         occupancy = np.asarray(occupancy)
         if occupancy.shape != (grid.height, grid.width):
-            raise ValueError(f"the occupancy has shape {occupancy.shape}, the grid needs "
-                             f"({grid.height}, {grid.width}) (rows, columns)")
+            raise Error(f"the occupancy has shape {occupancy.shape}, the grid needs "
+                        f"({grid.height}, {grid.width}) (rows, columns)")
     return MapView(grid, info, occupancy)
