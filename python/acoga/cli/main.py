@@ -6,7 +6,7 @@ import argparse
 import os
 import sys
 from pathlib import Path
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 from .._core import __version__
 from ..animation import DEFAULT_DPI, DEFAULT_FPS, DEFAULT_MAX_BYTES, DEFAULT_MAX_FRAMES
@@ -146,6 +146,15 @@ def _cmd_animate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_case_arguments(p: argparse.ArgumentParser, seed_help: str = "random seed (default 0)") -> None:
+    """The map, start, goal and seed of the commands that plan on one map (plan, animate,
+    experiment): one wording, so that their help says the same of the same option."""
+    p.add_argument("map", help="map file: ROS .yaml, PGM / PNG, .npy, Moving AI .map, 0/1 text")
+    p.add_argument("--start", help="start cell: serial (1 = bottom-left) or x,y (default 1)")
+    p.add_argument("--goal", help="goal cell: serial or x,y (default the last serial, top-right)")
+    p.add_argument("--seed", type=int, default=0, help=seed_help)
+
+
 def _add_planner_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--diagonal", default=DEFAULT_DIAGONAL_RULE, choices=DIAGONAL_RULES,
                    help=f"when a diagonal move may pass an obstacle corner (default {DEFAULT_DIAGONAL_RULE}; "
@@ -241,6 +250,14 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
     return 0
 
 
+def _command(sub: "argparse._SubParsersAction[argparse.ArgumentParser]", run: Callable[[argparse.Namespace], int],
+             name: str, help: str, description: str) -> argparse.ArgumentParser:
+    """A subcommand's parser, tied to the function that runs it (``main`` calls ``args.run``)."""
+    p = sub.add_parser(name, help=help, description=description)
+    p.set_defaults(run=run)
+    return p
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="acoga",
@@ -249,29 +266,25 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"acoga {__version__}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
-    plan = sub.add_parser(
-        "plan",
+    plan = _command(
+        sub, _cmd_plan, "plan",
         help="plan one path on a map and print it",
         description="Plan one path on a map and print it with a picture of the map.",
     )
-    plan.add_argument("map", help="map file: ROS .yaml, PGM / PNG, .npy, Moving AI .map, 0/1 text")
-    plan.add_argument("--start", help="start cell: serial (1 = bottom-left) or x,y (default 1)")
-    plan.add_argument("--goal", help="goal cell: serial or x,y (default the last serial, top-right)")
+    _add_case_arguments(plan)
     plan.add_argument(
         "--algorithm",
         default="aca-ga",
         choices=("astar",) + ALGORITHMS,
         help="planner (default aca-ga; astar gives the exact optimum)",
     )
-    plan.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     _add_planner_options(plan)
     plan.add_argument("--json", action="store_true", help="print one JSON object (--output-format json)")
     plan.add_argument("--plot", metavar="FILE", help="also draw the path on the map into FILE (PNG)")
     cli_maps.add_map_arguments(plan)
-    plan.set_defaults(run=_cmd_plan)
 
-    anim = sub.add_parser(
-        "animate",
+    anim = _command(
+        sub, _cmd_animate, "animate",
         help="draw one run as a GIF: the pheromone field and the paths, iteration by iteration",
         description="Plans one run with snapshots every N iterations and writes them as an animation: "
                     "per frame the pheromone field (log colour scale, obstacles grey), the iteration's best "
@@ -280,13 +293,10 @@ def _parser() -> argparse.ArgumentParser:
                     "small: N is chosen so that at most --max-frames frames come out, and a file over "
                     "--max-kb is drawn again at a lower resolution, then with fewer frames.",
     )
-    anim.add_argument("map", help="map file: ROS .yaml, PGM / PNG, .npy, Moving AI .map, 0/1 text")
-    anim.add_argument("--start", help="start cell: serial (1 = bottom-left) or x,y (default 1)")
-    anim.add_argument("--goal", help="goal cell: serial or x,y (default the last serial, top-right)")
+    _add_case_arguments(anim)
     anim.add_argument("--out", required=True, metavar="FILE",
                       help="the animation: FILE.gif, or FILE.mp4 where ffmpeg is installed")
     anim.add_argument("--algorithm", default="aca", choices=ALGORITHMS, help="planner (default aca)")
-    anim.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     anim.add_argument("--every", type=int, metavar="N",
                       help="a frame every N iterations, and the last of each phase (default: the smallest N "
                            "that keeps to --max-frames)")
@@ -299,29 +309,24 @@ def _parser() -> argparse.ArgumentParser:
                       help=f"resolution to draw at, lowered to meet --max-kb (default {DEFAULT_DPI:g})")
     _add_planner_options(anim)
     cli_maps.add_map_arguments(anim, output_format=False)
-    anim.set_defaults(run=_cmd_animate)
 
-    exp = sub.add_parser(
-        "experiment",
+    exp = _command(
+        sub, _cmd_experiment, "experiment",
         help="many seeded runs of several algorithms on one case, with indexes and plots",
         description="Runs each algorithm RUNS times (seeds SEED..SEED+RUNS-1) on one map and writes "
                     "DIR/runs.jsonl (one run a line), DIR/indexes.csv and .md (the thesis's indexes and "
                     "more), and the plots.",
     )
-    exp.add_argument("map", help="map file")
-    exp.add_argument("--start", help="start cell: serial or x,y (default 1)")
-    exp.add_argument("--goal", help="goal cell: serial or x,y (default the last serial)")
+    _add_case_arguments(exp, seed_help="first seed (default 0)")
     exp.add_argument("--algorithms", default=",".join(ALGORITHMS),
                      help="comma-separated planners (default: every planner)")
     exp.add_argument("--runs", type=int, default=100, help="seeded runs per algorithm (default 100)")
-    exp.add_argument("--seed", type=int, default=0, help="first seed (default 0)")
     exp.add_argument("--workers", type=int, default=None, help="threads (default: every core)")
     exp.add_argument("--out", required=True, metavar="DIR", help="output directory")
     _add_planner_options(exp)
-    exp.set_defaults(run=_cmd_experiment)
 
-    rep = sub.add_parser(
-        "reproduce",
+    rep = _command(
+        sub, _cmd_reproduce, "reproduce",
         help="rerun the thesis's experiments and write a report beside its numbers",
         description="Runs every thesis case (maps/thesis.toml) with the thesis's four algorithms under the thesis "
                     "preset and the documented defaults, and writes DIR/report.md with tables beside the "
@@ -335,10 +340,9 @@ def _parser() -> argparse.ArgumentParser:
                           "orientations and the thesis's open readings (default 100; 0 skips it)")
     rep.add_argument("--workers", type=int, default=None, help="threads (default: every core)")
     rep.add_argument("--no-progress", action="store_true", help="no progress bar")
-    rep.set_defaults(run=_cmd_reproduce)
 
-    camp = sub.add_parser(
-        "campaign",
+    camp = _command(
+        sub, _cmd_campaign, "campaign",
         help="run a campaign (cases x algorithms x settings x seeds, a TOML file) locally or on Dask",
         description="Runs every case x algorithm x parameter setting x seed of a campaign file, in tasks of "
                     "CHUNK seeds, on local threads or on a Dask cluster (--scheduler). Runs are appended to "
@@ -355,12 +359,10 @@ def _parser() -> argparse.ArgumentParser:
     camp.add_argument("--check", action="store_true", help="check the file and say what it holds; run nothing")
     camp.add_argument("--no-plots", action="store_true", help="summary tables only")
     camp.add_argument("--no-progress", action="store_true", help="no progress bar")
-    camp.set_defaults(run=_cmd_campaign)
 
-    params = sub.add_parser("params", help="list the planner parameters",
-                            description="Every planner parameter: range, default, thesis value, meaning.")
+    params = _command(sub, _cmd_params, "params", help="list the planner parameters",
+                      description="Every planner parameter: range, default, thesis value, meaning.")
     params.add_argument("--markdown", action="store_true", help="as the Markdown table of docs/parameters.md")
-    params.set_defaults(run=_cmd_params)
     return p
 
 
