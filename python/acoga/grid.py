@@ -24,6 +24,31 @@ def set_file_reader(reader: Callable[..., "Grid"]) -> None:
     _file_reader = reader
 
 
+# The thesis's numbering, said once for a Grid and for a MapInfo (io.world, which has the size
+# but no cells): the same arithmetic and the same errors for the same cell.
+
+
+def checked_serial(serial: Any, size: int, what: str = "serial") -> int:
+    """A serial on a map of ``size`` cells; not an integer or off the map, an error naming ``what``."""
+    s = as_int(serial, what)
+    if not 1 <= s <= size:
+        raise Error(f"{what} {s} is off the map (serials run from 1 to {size})")
+    return s
+
+
+def cell_of_serial(serial: Any, width: int, height: int) -> Tuple[int, int]:
+    """The ``(x, y)`` of a serial on a width x height map, y = 0 the bottom row."""
+    s = checked_serial(serial, width * height)
+    return (s - 1) % width, (s - 1) // width
+
+
+def serial_of_cell(x: int, y: int, width: int, height: int, what: str = "cell") -> int:
+    """The serial of cell ``(x, y)`` (integers) on a width x height map; off it, an error naming ``what``."""
+    if not (0 <= x < width and 0 <= y < height):
+        raise Error(f"{what} ({x}, {y}) is off the {width} x {height} map")
+    return y * width + x + 1
+
+
 class Grid:
     """A map of free and blocked cells, read-only once made.
 
@@ -247,12 +272,7 @@ class Grid:
         Error
             When the cell is off the map.
         """
-        return self._serial(as_int(x, "x"), as_int(y, "y"), "cell")
-
-    def _serial(self, x: int, y: int, what: str) -> int:
-        if not (0 <= x < self.width and 0 <= y < self.height):
-            raise Error(f"{what} ({x}, {y}) is off the {self.width} x {self.height} map")
-        return y * self.width + x + 1
+        return serial_of_cell(as_int(x, "x"), as_int(y, "y"), self.width, self.height)
 
     def xy(self, serial: int) -> Tuple[int, int]:
         """The column and row of a serial, the inverse of :meth:`serial`.
@@ -274,8 +294,7 @@ class Grid:
         Error
             When the serial is off the map.
         """
-        s = self._check_serial(serial)
-        return (s - 1) % self.width, (s - 1) // self.width
+        return cell_of_serial(serial, self.width, self.height)
 
     def centre(self, serial: int) -> Tuple[float, float]:
         """The thesis's rectangular coordinates of a cell: its centre.
@@ -323,7 +342,7 @@ class Grid:
         Error
             When the serial is off the map or the rule is unknown.
         """
-        return list(_core.neighbors(self._core, self._check_serial(serial), as_name(diagonal, "diagonal")))
+        return list(_core.neighbors(self._core, checked_serial(serial, self.size), as_name(diagonal, "diagonal")))
 
     def distance_matrix(self) -> np.ndarray:
         """The thesis's dense n x n DISTANCE matrix (its Definition 3).
@@ -341,12 +360,6 @@ class Grid:
             When the grid has more than ``MAX_DISTANCE_MATRIX_CELLS`` (10,000) cells.
         """
         return _core.distance_matrix(self._core)
-
-    def _check_serial(self, serial: Any, what: str = "serial") -> int:
-        s = as_int(serial, what)
-        if not 1 <= s <= self.size:
-            raise Error(f"{what} {s} is off the map (serials run from 1 to {self.size})")
-        return s
 
     # Python protocol ----------------------------------------------------------------------
 
@@ -400,7 +413,7 @@ def serial_of(grid: Grid, cell: Any, what: str) -> int:
         pass
     if isinstance(cell, (tuple, list, np.ndarray)) and np.ndim(cell) == 1 and len(cell) == 2:
         x, y = (_coordinate(v, f"{what}'s {axis}") for v, axis in zip(cell, "xy"))
-        return grid._serial(x, y, what)
+        return serial_of_cell(x, y, grid.width, grid.height, what)
     raise ArgumentTypeError(f"{what} must be a serial or an (x, y) pair of integers, got {shown(cell)}")
 
 

@@ -17,7 +17,7 @@ from typing import Any, Dict, Iterable, Iterator, List, Mapping, Sequence, Set, 
 
 from .._internal import PathLike, read_toml, shown
 from ..errors import Error, FileFormatError
-from ..grid import Grid
+from ..grid import Grid, checked_serial
 from ..io.scenarios import read_scenarios
 from ..paths import DEFAULT_DIAGONAL_RULE
 from ..planning import ALGORITHMS, PRESETS, ParamValue, resolve_params
@@ -292,7 +292,7 @@ def _cell(w: _Where, where: str, grid: Grid, value: Any) -> int:
         if isinstance(value, list) and len(value) == 2:
             serial = grid.serial(*value)
         elif isinstance(value, int) and not isinstance(value, bool):
-            serial = grid._check_serial(value)
+            serial = checked_serial(value, grid.size)
         else:
             raise Error(f"expected a serial or [x, y], got {value!r}")
     except (ValueError, TypeError) as e:

@@ -17,6 +17,7 @@ from typing import Iterable, List, Sequence, Tuple
 
 from .._internal import as_int, check_factor, finite_number
 from ..errors import Error
+from ..grid import cell_of_serial, serial_of_cell
 
 Point = Tuple[float, float]
 
@@ -96,8 +97,7 @@ class MapInfo:
             When the cell is off the map.
         """
         x, y = as_int(x, "x"), as_int(y, "y")
-        if not (0 <= x < self.width and 0 <= y < self.height):
-            raise Error(f"cell ({x}, {y}) is off the {self.width} x {self.height} map")
+        serial_of_cell(x, y, self.width, self.height)  # checked as Grid.serial checks a cell
         dx, dy = self._rotate((x + 0.5) * self.resolution, (y + 0.5) * self.resolution, 1.0)
         return self.origin[0] + dx, self.origin[1] + dy
 
@@ -151,8 +151,7 @@ class MapInfo:
         Error
             When the point is off the map, or a coordinate is not a finite number.
         """
-        x, y = self.cell_at(wx, wy)
-        return y * self.width + x + 1
+        return serial_of_cell(*self.cell_at(wx, wy), self.width, self.height)
 
     def serial_centre(self, serial: int) -> Point:
         """The world coordinates of the centre of the cell with a serial.
@@ -174,12 +173,7 @@ class MapInfo:
         Error
             When the serial is off the map.
         """
-        s = as_int(serial, "serial")
-        if not 1 <= s <= self.width * self.height:
-            raise Error(
-                f"serial {s} is off the map (serials run from 1 to {self.width * self.height})"
-            )
-        return self.cell_centre((s - 1) % self.width, (s - 1) // self.width)
+        return self.cell_centre(*cell_of_serial(serial, self.width, self.height))
 
     def path_to_world(self, path: Iterable[int]) -> List[Point]:
         """A path of serials as the world coordinates of its cell centres.
