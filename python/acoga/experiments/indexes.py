@@ -39,6 +39,7 @@ import numpy as np
 
 from .. import _core
 from .._internal import floats, shared_doc
+from ..errors import Error
 from ..planning import relative_gap
 
 __all__ = [
@@ -109,7 +110,7 @@ def convergence_iteration(
         When ``tol`` is negative or NaN, or ``window`` is below 1.
     """
     if not tol >= 0 or window < 1:
-        raise ValueError(f"convergence needs tol >= 0 and window >= 1, got tol={tol}, window={window}")
+        raise Error(f"convergence needs tol >= 0 and window >= 1, got tol={tol}, window={window}")
     s = smoothed(mean, window)
     if s.size == 0 or np.isnan(s[-1]):
         return None
@@ -344,7 +345,7 @@ def summarize(records: Iterable[Mapping[str, Any]], tol: float = CONVERGENCE_TOL
     """
     recs = list(records)
     if not recs:
-        raise ValueError("no runs to summarize")
+        raise Error("no runs to summarize")
     optimum = float(recs[0]["optimal_length"])
     m = [run_measures(r, optimum, tol, window) for r in recs]
     lengths = [x["length"] for x in m if math.isfinite(x["length"])]
