@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pytest
 
+import acoga
 from acoga import load_map, read_scenarios
 from acoga.experiments.campaign import MAX_CAMPAIGN_RUNS, load_campaign
 
@@ -78,9 +79,10 @@ def test_a_campaign_of_too_many_seeds_is_refused_before_they_are_listed(tmp_path
 def test_a_campaign_of_too_many_runs_is_refused(tmp_path):
     grid = "[grid]\n" + "".join(f"{n} = [{', '.join(str(v / 10) for v in range(1, 11))}]\n"
                                 for n in ("alpha", "rho", "q0", "global_rate"))
-    # 10^4 settings, each run by 4 algorithms for 100 seeds: refused before the grid is expanded
+    # 10^4 settings, each run by every planner for 100 seeds: refused before the grid is expanded
     # (a long fuzz run's find: 10^6 settings were checked one by one, 9 s, before the total was).
-    with pytest.raises(ValueError, match=r"c\.toml: grid: 10 x 10 x 10 x 10 settings x 400 runs each \(algorithms x seeds\)"):
+    each = 100 * len(acoga.ALGORITHMS)
+    with pytest.raises(ValueError, match=rf"c\.toml: grid: 10 x 10 x 10 x 10 settings x {each} runs each \(algorithms x seeds\)"):
         load_campaign(campaign_file(tmp_path, grid))
     huge = "[grid]\n" + "".join(f"{n} = [{', '.join(str(v / 100) for v in range(1, 41))}]\n"
                                 for n in ("alpha", "rho", "q0", "global_rate"))
