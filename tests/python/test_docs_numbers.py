@@ -46,9 +46,9 @@ def test_a_broken_or_unknown_block_is_an_error(text):
 
 def test_the_large_map_table_has_a_row_for_each_planner_in_the_records():
     recs = common.read_jsonl_gz(REPO / "bench" / "results" / "large_maps" / "Berlin_0_256.jsonl.gz")
-    renamed = [dict(r, algorithm="sa") for r in recs if r["algorithm"] == "aca"]  # a planner no list names
+    renamed = [dict(r, algorithm="made-up") for r in recs if r["algorithm"] == "aca"]  # a planner no list names
     astar = [r for r in recs if r["algorithm"] == "astar"]
     rows = large_maps.summary_table({"Berlin_0_256": recs + renamed})
     planners = [line.split("|")[1].strip() for line in rows[2:] if line.startswith("| ")]
-    assert planners == [*dict.fromkeys(r["algorithm"] for r in recs if r["algorithm"] != "astar"), "sa"]
-    assert large_maps.summary_table({"Berlin_0_256": renamed + astar})[2].startswith("| sa | ")
+    assert planners == [*dict.fromkeys(r["algorithm"] for r in recs if r["algorithm"] != "astar"), "made-up"]
+    assert large_maps.summary_table({"Berlin_0_256": renamed + astar})[2].startswith("| made-up | ")

@@ -136,7 +136,7 @@ def _test_hold() -> Optional[Callable[[int, Path], None]]:
     try:
         n = int(after)
     except ValueError:
-        raise ValueError(f"{TEST_HOLD_AFTER}={after!r}: expected a number of runs") from None
+        raise Error(f"{TEST_HOLD_AFTER}={after!r}: expected a number of runs") from None
     until = os.environ.get(TEST_HOLD_UNTIL)
     held = False
 
