@@ -10,7 +10,7 @@ from typing import Any, Callable, Optional, Protocol, Tuple, Union
 import numpy as np
 
 from . import _core
-from ._internal import PathLike, as_int, as_name, shown
+from ._internal import PathLike, as_int, as_name, shared_doc, shown
 from .errors import ArgumentTypeError, Error
 
 # Grid.from_file reads every format that acoga.io knows, and acoga.io builds on Grid: it hands
@@ -47,6 +47,19 @@ def serial_of_cell(x: int, y: int, width: int, height: int, what: str = "cell") 
     if not (0 <= x < width and 0 <= y < height):
         raise Error(f"{what} ({x}, {y}) is off the {width} x {height} map")
     return y * width + x + 1
+
+
+# What the methods that take one cell's serial say alike of it.
+_serial_doc = shared_doc({
+    "serial": """
+        serial : int
+            The cell's serial, 1 to :attr:`size`.""",
+    "serial_errors": """
+        ArgumentTypeError
+            When ``serial`` is not an integer.
+        Error
+            When the serial is off the map.""",
+})
 
 
 class Grid:
@@ -228,13 +241,13 @@ class Grid:
         """
         return self._core.to_array()
 
+    @_serial_doc
     def is_free(self, serial: int) -> bool:
         """Whether a cell is free.
 
         Parameters
         ----------
-        serial : int
-            The cell's serial, 1 to :attr:`size`.
+        {serial}
 
         Returns
         -------
@@ -243,10 +256,7 @@ class Grid:
 
         Raises
         ------
-        ArgumentTypeError
-            When ``serial`` is not an integer.
-        Error
-            When the serial is off the map.
+        {serial_errors}
         """
         return self._core.is_free(as_int(serial, "serial"))
 
@@ -274,13 +284,13 @@ class Grid:
         """
         return serial_of_cell(as_int(x, "x"), as_int(y, "y"), self.width, self.height)
 
+    @_serial_doc
     def xy(self, serial: int) -> Tuple[int, int]:
         """The column and row of a serial, the inverse of :meth:`serial`.
 
         Parameters
         ----------
-        serial : int
-            The cell's serial, 1 to :attr:`size`.
+        {serial}
 
         Returns
         -------
@@ -289,20 +299,17 @@ class Grid:
 
         Raises
         ------
-        ArgumentTypeError
-            When ``serial`` is not an integer.
-        Error
-            When the serial is off the map.
+        {serial_errors}
         """
         return cell_of_serial(serial, self.width, self.height)
 
+    @_serial_doc
     def centre(self, serial: int) -> Tuple[float, float]:
         """The thesis's rectangular coordinates of a cell: its centre.
 
         Parameters
         ----------
-        serial : int
-            The cell's serial, 1 to :attr:`size`.
+        {serial}
 
         Returns
         -------
@@ -312,21 +319,18 @@ class Grid:
 
         Raises
         ------
-        ArgumentTypeError
-            When ``serial`` is not an integer.
-        Error
-            When the serial is off the map.
+        {serial_errors}
         """
         x, y = self.xy(serial)
         return x + 0.5, y + 0.5
 
+    @_serial_doc
     def neighbors(self, serial: int, diagonal: str = _core.DEFAULT_DIAGONAL_RULE) -> list[int]:
         """The cells one legal move away.
 
         Parameters
         ----------
-        serial : int
-            The cell's serial, 1 to :attr:`size`.
+        {serial}
         diagonal : str, optional
             The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
 
@@ -337,10 +341,9 @@ class Grid:
 
         Raises
         ------
-        ArgumentTypeError
-            When ``serial`` is not an integer.
+        {serial_errors}
         Error
-            When the serial is off the map or the rule is unknown.
+            When the rule is unknown.
         """
         return list(_core.neighbors(self._core, checked_serial(serial, self.size), as_name(diagonal, "diagonal")))
 

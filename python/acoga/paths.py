@@ -8,9 +8,17 @@ from typing import List, Sequence, Tuple, Union
 import numpy as np
 
 from . import _core
-from ._internal import as_name
+from ._internal import as_name, shared_doc
 from .errors import Error
 from .grid import CellLike, Grid, HasGrid, grid_of, serial_of
+
+# What the queries' docstrings say alike (shortest_path, check_path).
+_query_doc = shared_doc({
+    "query_type_errors": """
+        ArgumentTypeError
+            When the map is neither a Grid nor a LoadedMap, start or goal is neither an integer
+            nor a pair of them, or the rule is not a str.""",
+})
 
 DIAGONAL_RULES: Tuple[str, ...] = tuple(_core.DIAGONAL_RULES)
 DEFAULT_DIAGONAL_RULE: str = _core.DEFAULT_DIAGONAL_RULE
@@ -25,6 +33,7 @@ def _serials(path: Sequence[int]) -> np.ndarray:
     return a.astype(np.int64, copy=False)
 
 
+@_query_doc
 def shortest_path(
     grid: Union[Grid, HasGrid], start: CellLike, goal: CellLike, diagonal: str = DEFAULT_DIAGONAL_RULE
 ) -> Tuple[float, List[int]]:
@@ -51,9 +60,7 @@ def shortest_path(
 
     Raises
     ------
-    ArgumentTypeError
-        When the map is neither a Grid nor a LoadedMap, start or goal is neither an integer
-        nor a pair of them, or the rule is not a str.
+    {query_type_errors}
     Error
         When start or goal is off the map or on an obstacle, or the rule is unknown.
     """
@@ -64,6 +71,7 @@ def shortest_path(
     return (math.inf if math.isinf(length) else float(length)), path.tolist()
 
 
+@_query_doc
 def check_path(
     grid: Union[Grid, HasGrid], start: CellLike, goal: CellLike, path: Sequence[int],
     diagonal: str = DEFAULT_DIAGONAL_RULE,
@@ -93,9 +101,7 @@ def check_path(
 
     Raises
     ------
-    ArgumentTypeError
-        When the map is neither a Grid nor a LoadedMap, start or goal is neither an integer
-        nor a pair of them, or the rule is not a str.
+    {query_type_errors}
     Error
         When start or goal is off the map, the rule is unknown, or ``path`` is not a 1-D
         sequence of integers.
