@@ -6,8 +6,17 @@ from pathlib import Path
 from typing import List, Tuple, Union
 
 from .. import _core
-from .._internal import PathLike, require_file
+from .._internal import PathLike, require_file, shared_doc
 from ..grid import Grid, HasGrid, grid_of
+
+# The grid the methods that place a scenario on a map take.
+_grid_doc = shared_doc({
+    "grid": """
+        Parameters
+        ----------
+        grid : Grid or LoadedMap
+            The scenario's map.""",
+})
 
 
 class Scenario:
@@ -41,13 +50,11 @@ class Scenario:
         doc="Whether the file marks the start and goal as not connected (it writes 0 as their optimum).",
     )
 
+    @_grid_doc
     def serials(self, grid: Union[Grid, HasGrid]) -> Tuple[int, int]:
         """The query's start and goal as serials on a grid, which :func:`acoga.plan` takes.
 
-        Parameters
-        ----------
-        grid : Grid or LoadedMap
-            The scenario's map.
+        {grid}
 
         Returns
         -------
@@ -61,13 +68,11 @@ class Scenario:
         """
         return self.start_serial(grid), self.goal_serial(grid)
 
+    @_grid_doc
     def start_serial(self, grid: Union[Grid, HasGrid]) -> int:
         """The start's serial on a grid.
 
-        Parameters
-        ----------
-        grid : Grid or LoadedMap
-            The scenario's map.
+        {grid}
 
         Returns
         -------
@@ -82,13 +87,11 @@ class Scenario:
         """
         return self._core.start_serial(grid_of(grid)._core)
 
+    @_grid_doc
     def goal_serial(self, grid: Union[Grid, HasGrid]) -> int:
         """The goal's serial on a grid.
 
-        Parameters
-        ----------
-        grid : Grid or LoadedMap
-            The scenario's map.
+        {grid}
 
         Returns
         -------

@@ -15,9 +15,21 @@ import math
 from dataclasses import dataclass, replace
 from typing import Iterable, List, Sequence, Tuple
 
-from .._internal import as_int, check_factor, finite_number
+from .._internal import as_int, check_factor, finite_number, shared_doc
 from ..errors import Error
 from ..grid import cell_of_serial, serial_of_cell
+
+# What the methods that give a cell's centre in metres return, and the heading of their errors.
+_point_doc = shared_doc({
+    "metres_point": """
+        Returns
+        -------
+        tuple of float
+            ``(x, y)`` in metres.
+
+        Raises
+        ------""",
+})
 
 Point = Tuple[float, float]
 
@@ -76,6 +88,7 @@ class MapInfo:
         c, s = math.cos(yaw), sign * math.sin(yaw)
         return c * x - s * y, s * x + c * y
 
+    @_point_doc
     def cell_centre(self, x: int, y: int) -> Point:
         """The world coordinates of a cell's centre.
 
@@ -84,13 +97,7 @@ class MapInfo:
         x, y : int
             The cell: x the column from the left, y the row from the bottom, from 0.
 
-        Returns
-        -------
-        tuple of float
-            ``(x, y)`` in metres.
-
-        Raises
-        ------
+        {metres_point}
         ArgumentTypeError
             When a cell index is not an integer.
         Error
@@ -153,6 +160,7 @@ class MapInfo:
         """
         return serial_of_cell(*self.cell_at(wx, wy), self.width, self.height)
 
+    @_point_doc
     def serial_centre(self, serial: int) -> Point:
         """The world coordinates of the centre of the cell with a serial.
 
@@ -161,13 +169,7 @@ class MapInfo:
         serial : int
             The cell's serial, 1 to width x height.
 
-        Returns
-        -------
-        tuple of float
-            ``(x, y)`` in metres.
-
-        Raises
-        ------
+        {metres_point}
         ArgumentTypeError
             When the serial is not an integer.
         Error
