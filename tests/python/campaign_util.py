@@ -4,6 +4,7 @@ held mid-way for a test to interrupt or kill."""
 import json
 import os
 import re
+import signal
 import subprocess
 import threading
 from pathlib import Path
@@ -87,6 +88,21 @@ def assert_same_runs(got: list, want: list) -> None:
         assert g[k] == w[k], f"run {k} differs"
 
 
+def _start_interruptible(command: list, **kwargs) -> subprocess.Popen:
+    """Popen, with SIGINT acted on in the child even when this process ignores it. A suite started
+    in the background (``cmd &`` in a script, nohup) inherits SIGINT ignored, every process it
+    starts would too, and Python then never raises KeyboardInterrupt: a test's Ctrl-C would do
+    nothing. A handled signal is reset to the default in a child by exec; an ignored one stays
+    ignored, so it is handled here for the moment of the start."""
+    if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:
+        return subprocess.Popen(command, **kwargs)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        return subprocess.Popen(command, **kwargs)
+    finally:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 HOLD_LINE = re.compile(r"acoga: test hold: (\d+) runs in ")
 
 
@@ -98,8 +114,9 @@ class HeldCampaign:
     A process that never gets there (or hangs) is killed after HANG_SECONDS."""
 
     def __init__(self, command: list, after: int) -> None:
-        self.p = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                                  stderr=subprocess.PIPE, text=True, env={**os.environ, TEST_HOLD_AFTER: str(after)})
+        self.p = _start_interruptible(command, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                                      stderr=subprocess.PIPE, text=True,
+                                      env={**os.environ, TEST_HOLD_AFTER: str(after)})
         self.hung = False
         self.watchdog = threading.Timer(HANG_SECONDS, self._kill_hung)
         self.watchdog.start()
