@@ -3,11 +3,10 @@ finished chunk is appended to ``DIR/runs.jsonl`` by this process alone (``runlog
 campaign stopped in any way resumes with the same call. Dask is imported only when asked for.
 
 For tests only: ``ACOGA_TEST_HOLD_AFTER=N`` in the environment makes a campaign whose file holds
-N runs or more (counted after each chunk written) say so once on stderr (``acoga: test hold: M
-runs in FILE``) and then take no more results until the file named by ``ACOGA_TEST_HOLD_UNTIL``
-exists, or until it is signalled when that is not set. The suite interrupts and kills campaigns
-there, provably mid-way whatever the machine's speed (tests/python/campaign_util.py). Unset (the
-default), it does nothing.
+N runs or more (counted after each chunk written) say so on stderr (``acoga: test hold: M runs in
+FILE``) and then take no more results, waiting until it is signalled. The suite interrupts and
+kills campaigns there, provably mid-way whatever the machine's speed
+(tests/python/campaign_util.py). Unset (the default), it does nothing.
 """
 
 from __future__ import annotations
@@ -32,7 +31,6 @@ from .runlog import RunLog
 RUNS = "runs.jsonl"
 Consume = Callable[[List[Dict[str, Any]]], None]
 TEST_HOLD_AFTER = "ACOGA_TEST_HOLD_AFTER"  # for tests only: see the module's docstring
-TEST_HOLD_UNTIL = "ACOGA_TEST_HOLD_UNTIL"
 
 
 @dataclass(frozen=True)
@@ -136,18 +134,12 @@ def _test_hold() -> Optional[Callable[[int, Path], None]]:
         n = int(after)
     except ValueError:
         raise ValueError(f"{TEST_HOLD_AFTER}={after!r}: expected a number of runs") from None
-    until = os.environ.get(TEST_HOLD_UNTIL)
-    held = False
 
     def hold(done: int, path: Path) -> None:
-        nonlocal held
-        if held or done < n:
+        if done < n:
             return
-        held = True
-        print(f"acoga: test hold: {done} runs in {path}; waiting for " + (until or "a signal"),
-              file=sys.stderr, flush=True)
-        # Short sleeps, not one blocking call: a signal is acted on at once, whichever thread got it.
-        while not (until and os.path.exists(until)):
+        print(f"acoga: test hold: {done} runs in {path}; waiting for a signal", file=sys.stderr, flush=True)
+        while True:  # short sleeps, not one blocking call: a signal is acted on whichever thread got it
             time.sleep(0.01)
 
     return hold
