@@ -48,7 +48,7 @@ def test_a_short_soak_loses_no_run_and_writes_none_twice(tmp_path):
     spec.loader.exec_module(soak)
     status = soak.main(["--out", str(tmp_path), "--seeds", "50", "--workers", "3", "--kill-every", "0",
                         "--worker-kills-at", "0.3,0.6", "--client-kills-at", "0.5",
-                        "--max-seconds", str(HANG_SECONDS)])  # a hang guard: it takes 10 to 60 s
+                        "--max-seconds", str(HANG_SECONDS)])  # a hang guard only
     report = json.loads((tmp_path / "soak_report.json").read_text())
     log = (tmp_path / "soak.log").read_text()
     assert status == 0, f"{json.dumps(report)}\n{log[-3000:]}"
