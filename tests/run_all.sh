@@ -101,7 +101,10 @@ cmake -S . -B build/cpp "${generator[@]}" "${eigen[@]}" -DCMAKE_BUILD_TYPE=Relea
 cmake --build build/cpp -j 2
 
 echo "== C++ tests (ctest)"
-ctest --test-dir build/cpp --output-on-failure -j 2
+# ctest's limit a test (--timeout) is a hang guard only: the longest test takes 30 s (TSan), and
+# CTest's default of 1,500 s could be reached by a sanitizer build on a heavily loaded machine.
+ctest_timeout=(--timeout 3600)
+ctest --test-dir build/cpp --output-on-failure -j 2 "${ctest_timeout[@]}"
 
 if [ "$quick" -eq 1 ]; then
   echo "== Python tests (pytest -x; --quick: no result hashes, sanitizer, TSan or fuzz builds)"
@@ -119,7 +122,7 @@ cmake --build build/asan -j 2 --target acoga_tests
 # Any report fails the test that triggered it (-fno-sanitize-recover=all aborts on UB too).
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build/asan --output-on-failure -j 2
+  ctest --test-dir build/asan --output-on-failure -j 2 "${ctest_timeout[@]}"
 
 echo "== C++ tests and the extension built with ThreadSanitizer (build/tsan)"
 cmake -S . -B build/tsan "${generator[@]}" "${eigen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACOGA_TSAN=ON -DACOGA_PYTHON_MODULE=ON \
@@ -128,7 +131,7 @@ cmake --build build/tsan -j 2 --target acoga_tests _core tsan_canary
 export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1  # any report fails the test or script
 # Three single-threaded tests that take minutes under TSan are left out; the threaded path of the
 # one of them that uses plan_many is what the Concurrency tests exercise.
-ctest --test-dir build/tsan --output-on-failure -j 2 \
+ctest --test-dir build/tsan --output-on-failure -j 2 "${ctest_timeout[@]}" \
   -E '^(ThesisCases\.|DistanceMatrix\.MatchesDefinition|AStarMovingAI\.Maze512$)'
 # The same package with the TSan-built extension, in a normal CPython with libtsan preloaded.
 rm -rf build/tsan/python && mkdir -p build/tsan/python && cp -r python/acoga build/tsan/python/
@@ -160,9 +163,11 @@ cmake -S . -B build/fuzz "${generator[@]}" "${eigen[@]}" -DCMAKE_CXX_COMPILER=cl
 cmake --build build/fuzz -j 2 --target fuzz_movingai
 mkdir -p build/fuzz/corpus build/fuzz/artifacts
 # Seeds: the real benchmark files, the kept regression inputs and the thesis maps. A crash,
-# a sanitizer report, a leak, a 10 s hang or 2 GB of memory stops it with a non-zero status
-# and an input in build/fuzz/artifacts/ (keep it in tests/data/fuzz/movingai/).
-if ! build/fuzz/tests/fuzz/fuzz_movingai -max_total_time="${FUZZ_SECONDS:-45}" -max_len=16384 -timeout=10 \
+# a sanitizer report, a leak, a 60 s hang or 2 GB of memory stops it with a non-zero status
+# and an input in build/fuzz/artifacts/ (keep it in tests/data/fuzz/movingai/). The hang limit
+# is on the wall clock: the largest seed, a 1,024 x 1,024 map, parses in well under a second, so
+# 60 s is a hang on a loaded machine too, never a slow input.
+if ! build/fuzz/tests/fuzz/fuzz_movingai -max_total_time="${FUZZ_SECONDS:-45}" -max_len=16384 -timeout=60 \
     -rss_limit_mb=2048 -print_final_stats=1 -dict=tests/fuzz/movingai.dict \
     -artifact_prefix=build/fuzz/artifacts/ build/fuzz/corpus \
     maps/benchmarks/movingai tests/data/fuzz/movingai maps >build/fuzz/ci_run.log 2>&1; then
