@@ -165,8 +165,8 @@ mkdir -p build/fuzz/corpus build/fuzz/artifacts
 # Seeds: the real benchmark files, the kept regression inputs and the thesis maps. A crash,
 # a sanitizer report, a leak, a 60 s hang or 2 GB of memory stops it with a non-zero status
 # and an input in build/fuzz/artifacts/ (keep it in tests/data/fuzz/movingai/). The hang limit
-# is on the wall clock: the largest seed, a 1,024 x 1,024 map, parses in well under a second, so
-# 60 s is a hang on a loaded machine too, never a slow input.
+# is on the wall clock: an input (16 kB at most, -max_len) parses in milliseconds, so 60 s is a
+# hang on a loaded machine too, never a slow input.
 if ! build/fuzz/tests/fuzz/fuzz_movingai -max_total_time="${FUZZ_SECONDS:-45}" -max_len=16384 -timeout=60 \
     -rss_limit_mb=2048 -print_final_stats=1 -dict=tests/fuzz/movingai.dict \
     -artifact_prefix=build/fuzz/artifacts/ build/fuzz/corpus \
