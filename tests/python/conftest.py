@@ -12,9 +12,9 @@ settings.load_profile("acoga")
 
 REPO = Path(__file__).resolve().parents[2]
 # A safety net against a hang only, for the tests' subprocesses and waits: an hour, far beyond
-# what any of them takes on a loaded machine (the slowest, a short fuzz run of 30 s of CPU, took
-# over 10 minutes on a 2-core VM shared with other sessions' builds), so reaching it means
-# something hangs, never that it is slow.
+# what any of them takes on a loaded machine (a short fuzz run, under 30 s of CPU, was still
+# running after 10 minutes on a 2-core VM shared with other sessions' builds), so reaching it
+# means something hangs, never that it is slow.
 HANG_SECONDS = 3600
 BENCHMARKS = REPO / "maps" / "benchmarks"
 MOVINGAI = BENCHMARKS / "movingai"
