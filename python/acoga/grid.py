@@ -52,14 +52,25 @@ def serial_of_cell(x: int, y: int, width: int, height: int, what: str = "cell") 
 # What the methods that take one cell's serial say alike of it.
 _serial_doc = shared_doc({
     "serial": """
+        Parameters
+        ----------
         serial : int
             The cell's serial, 1 to :attr:`size`.""",
     "serial_errors": """
+        Raises
+        ------
         ArgumentTypeError
             When ``serial`` is not an integer.
         Error
             When the serial is off the map.""",
 })
+
+# What the methods that read a map return.
+_reader_doc = shared_doc({"grid_returns": """
+        Returns
+        -------
+        Grid
+            The map's cells."""})
 
 
 class Grid:
@@ -120,6 +131,7 @@ class Grid:
         return cls(_core.Grid(np.ascontiguousarray(a != 0, dtype=np.uint8)))
 
     @classmethod
+    @_reader_doc
     def from_file(cls, path: PathLike, **options: Any) -> "Grid":
         """Read a map file of any supported format.
 
@@ -136,10 +148,7 @@ class Grid:
             The keyword options of :func:`acoga.load_map` (``unknown="free"``, ``threshold``,
             ``negate``, ``resolution``, ``origin``, ``lethal``).
 
-        Returns
-        -------
-        Grid
-            The map's cells.
+        {grid_returns}
 
         Raises
         ------
@@ -159,6 +168,7 @@ class Grid:
         return _file_reader(path, **options)
 
     @classmethod
+    @_reader_doc
     def from_movingai(cls, text: str, source: str = "<string>") -> "Grid":
         """Parse the text of a Moving AI ``.map`` file.
 
@@ -170,10 +180,7 @@ class Grid:
         source : str, optional
             The name errors start with.
 
-        Returns
-        -------
-        Grid
-            The map's cells.
+        {grid_returns}
 
         Raises
         ------
@@ -245,8 +252,6 @@ class Grid:
     def is_free(self, serial: int) -> bool:
         """Whether a cell is free.
 
-        Parameters
-        ----------
         {serial}
 
         Returns
@@ -254,8 +259,6 @@ class Grid:
         bool
             True when the cell is free, False when it is an obstacle.
 
-        Raises
-        ------
         {serial_errors}
         """
         return self._core.is_free(as_int(serial, "serial"))
@@ -288,8 +291,6 @@ class Grid:
     def xy(self, serial: int) -> Tuple[int, int]:
         """The column and row of a serial, the inverse of :meth:`serial`.
 
-        Parameters
-        ----------
         {serial}
 
         Returns
@@ -297,8 +298,6 @@ class Grid:
         tuple of int
             ``(x, y)``: the column from the left and the row from the bottom, from 0.
 
-        Raises
-        ------
         {serial_errors}
         """
         return cell_of_serial(serial, self.width, self.height)
@@ -307,8 +306,6 @@ class Grid:
     def centre(self, serial: int) -> Tuple[float, float]:
         """The thesis's rectangular coordinates of a cell: its centre.
 
-        Parameters
-        ----------
         {serial}
 
         Returns
@@ -317,8 +314,6 @@ class Grid:
             ``(x + 0.5, y + 0.5)``, in cells from the map's lower-left corner (for metres, see
             :meth:`MapInfo.serial_centre`).
 
-        Raises
-        ------
         {serial_errors}
         """
         x, y = self.xy(serial)
@@ -328,8 +323,6 @@ class Grid:
     def neighbors(self, serial: int, diagonal: str = _core.DEFAULT_DIAGONAL_RULE) -> list[int]:
         """The cells one legal move away.
 
-        Parameters
-        ----------
         {serial}
         diagonal : str, optional
             The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
@@ -339,8 +332,6 @@ class Grid:
         list of int
             The serials of the free cells a move from this one may reach (up to 8).
 
-        Raises
-        ------
         {serial_errors}
         Error
             When the rule is unknown.

@@ -8,12 +8,19 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import AbstractSet, Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
-from .._internal import PathLike, progress_bar, read_toml
+from .._internal import PathLike, progress_bar, read_toml, shared_doc
 from ..errors import Error, FileFormatError
 from ..grid import Grid
 from ..paths import DIAGONAL_RULES
 from ..planning import ParamValue, Result, plan_many, resolve_params
 from . import indexes
+
+# What the methods that take one algorithm's name say of it.
+_algorithm_doc = shared_doc({"algorithm": """
+        Parameters
+        ----------
+        algorithm : str
+            The algorithm's name."""})
 
 # The thesis's maps and cases are installed with the package (CMakeLists.txt), as acoga/thesis/.
 THESIS_CASES = Path(__file__).resolve().parents[1] / "thesis" / "thesis.toml"
@@ -174,13 +181,11 @@ class Experiment:
         """
         return list(dict.fromkeys(r["algorithm"] for r in self.records))
 
+    @_algorithm_doc
     def by_algorithm(self, algorithm: str) -> List[Dict[str, Any]]:
         """The records of one algorithm's runs.
 
-        Parameters
-        ----------
-        algorithm : str
-            The algorithm's name.
+        {algorithm}
 
         Returns
         -------
@@ -189,14 +194,12 @@ class Experiment:
         """
         return [r for r in self.records if r["algorithm"] == algorithm]
 
+    @_algorithm_doc
     def summary(self, algorithm: str) -> Dict[str, Any]:
         """The thesis's indexes and the others of one algorithm's runs
         (:func:`acoga.indexes.summarize`).
 
-        Parameters
-        ----------
-        algorithm : str
-            The algorithm's name.
+        {algorithm}
 
         Returns
         -------

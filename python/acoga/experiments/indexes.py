@@ -106,7 +106,7 @@ def convergence_iteration(
 
     Raises
     ------
-    ValueError
+    Error
         When ``tol`` is negative or NaN, or ``window`` is below 1.
     """
     if not tol >= 0 or window < 1:
@@ -338,7 +338,7 @@ def summarize(records: Iterable[Mapping[str, Any]], tol: float = CONVERGENCE_TOL
 
     Raises
     ------
-    ValueError
+    Error
         When there are no records.
     KeyError
         When a record lacks a field the indexes need.

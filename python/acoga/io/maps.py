@@ -38,7 +38,7 @@ from ..errors import Error, FileFormatError
 from ..grid import Grid
 from .images import PNG_MAGIC, Raster, read_image
 from .ros import MapServerParams, blocked_of, check_unknown, occupancy, read_yaml
-from .world import MapInfo
+from .world import MapInfo, factor_doc
 
 NPY_MAGIC = b"\x93NUMPY"
 YAML_SUFFIXES = (".yaml", ".yml")
@@ -90,13 +90,11 @@ class LoadedMap(NamedTuple):
             raise Error("give the robot radius either in metres or in cells")
         return self._replace(grid=inflate(self.grid, r), occupancy=None)
 
+    @factor_doc
     def coarsened(self, factor: int) -> "LoadedMap":
         """The map downsampled by an integer factor (see :func:`acoga.coarsen`).
 
-        Parameters
-        ----------
-        factor : int
-            Fine cells per coarse cell along each side, at least 1.
+        {factor}
 
         Returns
         -------
@@ -104,10 +102,7 @@ class LoadedMap(NamedTuple):
             The coarse grid, its info (:meth:`MapInfo.coarsened`: same origin, cells
             ``factor`` times larger) and no occupancy values.
 
-        Raises
-        ------
-        Error
-            When the factor is not a positive integer.
+        {factor_errors}
         """
         return LoadedMap(coarsen(self.grid, factor), self.info.coarsened(factor), None)
 

@@ -19,8 +19,14 @@ from .._internal import as_int, check_factor, finite_number, shared_doc
 from ..errors import Error
 from ..grid import cell_of_serial, serial_of_cell
 
-# What the methods that give a cell's centre in metres return, and the heading of their errors.
+# What the methods that take a world point say of it, and what those that give a cell's centre in
+# metres return (with the heading of their errors).
 _point_doc = shared_doc({
+    "world_point": """
+        Parameters
+        ----------
+        wx, wy : float
+            The point, in metres.""",
     "metres_point": """
         Returns
         -------
@@ -29,6 +35,20 @@ _point_doc = shared_doc({
 
         Raises
         ------""",
+})
+
+# What the coarsening methods (this one's and LoadedMap's) say of their factor.
+factor_doc = shared_doc({
+    "factor": """
+        Parameters
+        ----------
+        factor : int
+            Fine cells per coarse cell along each side, at least 1.""",
+    "factor_errors": """
+        Raises
+        ------
+        Error
+            When the factor is not a positive integer.""",
 })
 
 Point = Tuple[float, float]
@@ -108,16 +128,14 @@ class MapInfo:
         dx, dy = self._rotate((x + 0.5) * self.resolution, (y + 0.5) * self.resolution, 1.0)
         return self.origin[0] + dx, self.origin[1] + dy
 
+    @_point_doc
     def cell_at(self, wx: float, wy: float) -> Tuple[int, int]:
         """The cell holding a world point.
 
         A point on the border between two cells belongs to the upper / right one, as with
         ``floor``; the map's own top and right edges are off the map.
 
-        Parameters
-        ----------
-        wx, wy : float
-            The point, in metres.
+        {world_point}
 
         Returns
         -------
@@ -140,13 +158,11 @@ class MapInfo:
             )
         return int(fx), int(fy)
 
+    @_point_doc
     def serial_at(self, wx: float, wy: float) -> int:
         """The serial of the cell holding a world point (see :meth:`cell_at`).
 
-        Parameters
-        ----------
-        wx, wy : float
-            The point, in metres.
+        {world_point}
 
         Returns
         -------
@@ -232,13 +248,11 @@ class MapInfo:
 
     # derived maps -------------------------------------------------------------------------
 
+    @factor_doc
     def coarsened(self, factor: int) -> "MapInfo":
         """The info of the map coarsened by a factor (see :func:`acoga.coarsen`).
 
-        Parameters
-        ----------
-        factor : int
-            Fine cells per coarse cell along each side, at least 1.
+        {factor}
 
         Returns
         -------
@@ -246,10 +260,7 @@ class MapInfo:
             The same origin, cells ``factor`` times larger, the size divided by ``factor`` and
             rounded up, no unknown cells.
 
-        Raises
-        ------
-        Error
-            When the factor is not a positive integer.
+        {factor_errors}
         """
         f = check_factor(factor)
         return replace(

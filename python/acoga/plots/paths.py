@@ -143,11 +143,11 @@ def plot_path(grid: MapLike, path: Sequence[int], file: Optional[PathLike] = Non
 
     Raises
     ------
-    ValueError
+    Error
         When start or goal is off the map or blocked, the rule is unknown, or the info's or
-        occupancy's size is not the grid's.
-    TypeError
-        When ``grid`` is neither a Grid nor a LoadedMap.
+        occupancy's size is not the grid's (an :class:`acoga.Error`, a ``ValueError``).
+    ArgumentTypeError
+        When ``grid`` is neither a Grid nor a LoadedMap (a ``TypeError`` too).
     """
     view = map_view(grid, info, occupancy)
     width = 6.0
@@ -189,9 +189,9 @@ def plot_paths_grid(grid: MapLike, paths: Mapping[str, Sequence[int]], file: Opt
 
     Raises
     ------
-    ValueError
+    Error
         As :func:`plot_path`.
-    TypeError
+    ArgumentTypeError
         As :func:`plot_path`.
     """
     view = map_view(grid, info, occupancy)
@@ -233,7 +233,7 @@ def plot_pheromone(grid: Grid, pheromone: np.ndarray, file: Optional[PathLike] =
 
     Raises
     ------
-    ValueError
+    Error
         When the field's shape is not (cells, 8).
     """
     tau = np.asarray(pheromone, dtype=float)
