@@ -8,3 +8,5 @@ add_custom_target(acoga-bench-commit
                   BYPRODUCTS "${_acoga_commit_header}" VERBATIM)
 add_dependencies(acoga-bench acoga-bench-commit)
 target_include_directories(acoga-bench PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+# The plain A* that the large-maps tables price the planners against (bench/baselines/README.md).
+add_executable(astar_ref baselines/astar_ref.cpp)
