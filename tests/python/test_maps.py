@@ -24,7 +24,7 @@ MAP_FILES = sorted(
 
 
 def test_every_benchmark_map_is_listed():
-    assert len(MAP_FILES) == 13 + 4 + 5 + 3
+    assert len(MAP_FILES) == 16 + 4 + 5 + 3
     others = {p for p in BENCH.rglob("*") if p.is_file()} - set(MAP_FILES)
     assert {p.suffix for p in others} == {".scen", ".md", ".m", ".launch"}
 
