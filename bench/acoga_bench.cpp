@@ -46,7 +46,7 @@ void check_memory(const Grid& grid, const Params& p, long long runs_in_flight) {
 }
 
 struct Summary {
-  int runs = 0, solved = 0, optimal = 0, invalid = 0, with_arrival = 0;
+  int runs = 0, solved = 0, optimal = 0, invalid = 0, with_arrival = 0, with_gap = 0;
   double gap_sum = 0, arrival_sum = 0, cpu_sum = 0;
   long long steps = 0;
   std::vector<double> seconds;
@@ -131,8 +131,10 @@ int run(const Options& o) {
         }
       } else {
         PlanOptions options;
+        options.reference = o.reference;
         options.on_run_done = [&](const RunResult&) { progress.advance(); };
-        for (auto& po : plan_many(problem, parse_algorithm(name), params, seeds, static_cast<int>(o.threads), options))
+        for (auto& po : plan_many(grid, c.start, c.goal, o.rule, parse_algorithm(name), params, seeds,
+                                  static_cast<int>(o.threads), options))
           results.push_back(std::move(po.result));
       }
       Summary& sum = summary[name];
@@ -175,7 +177,7 @@ int run(const Options& o) {
         sum.solved += r.status == Status::solved;
         sum.optimal += r.status == Status::solved && std::abs(r.length - r.optimal_length) < 1e-9;
         sum.invalid += !valid;
-        if (std::isfinite(gap)) sum.gap_sum += gap;
+        if (std::isfinite(gap)) sum.gap_sum += gap, ++sum.with_gap;
         if (std::isfinite(arrival)) sum.arrival_sum += arrival, ++sum.with_arrival;
         sum.cpu_sum += r.cpu_seconds;
         sum.steps += r.ant_steps;
@@ -192,7 +194,7 @@ int run(const Options& o) {
     const double median = s.seconds.empty() ? 0 : s.seconds[s.seconds.size() / 2];
     const double rate = s.cpu_sum > 0 && s.steps ? double(s.steps) / s.cpu_sum : std::nan("");
     std::fprintf(stderr, "%-8s %6d %6.1f%% %7.1f%% %8.3f%% %7.1f%% %10.3f %12.3g\n", name.c_str(), s.runs,
-                 100.0 * s.solved / s.runs, 100.0 * s.optimal / s.runs, s.solved ? 100.0 * s.gap_sum / s.solved : std::nan(""),
+                 100.0 * s.solved / s.runs, 100.0 * s.optimal / s.runs, s.with_gap ? 100.0 * s.gap_sum / s.with_gap : std::nan(""),
                  s.with_arrival ? 100.0 * s.arrival_sum / s.with_arrival : std::nan(""), median * 1e3, rate);
   }
   std::fprintf(stderr, "peak resident memory %.1f MB\n", peak_rss_mb());

@@ -17,7 +17,7 @@ namespace acoga::bench {
 
 inline const char* usage_head = R"(usage: acoga-bench --map FILE (--start S --goal G | --scen FILE [--scenarios RANGE] [--bucket LIST]
                    [--per-bucket K]) [--algorithm LIST] [--runs N] [--seed BASE] [--threads T]
-                   [--diagonal RULE] [--preset NAME] [--param NAME=VALUE]... [--format jsonl|csv]
+                   [--diagonal RULE] [--preset NAME] [--param NAME=VALUE]... [--no-reference] [--format jsonl|csv]
                    [--output FILE] [--history] [--path] [--progress | --no-progress] [--list-params]
 
 Benchmark acoga's planners on a Moving AI map: one line per run on stdout (JSON Lines by
@@ -42,6 +42,9 @@ Planners
                       (default only_when_no_obstacle, the Moving AI rule)
   --preset NAME       default | thesis (the values the thesis prints)
   --param NAME=VALUE  set a planner parameter by name (repeatable); --list-params lists them
+  --no-reference      no reference A* a case: optimal_length and gap are NaN, and an unreachable
+                      goal is told by the map's connectivity labels (default: a reference, timed
+                      apart as reference_seconds; seconds and cpu_seconds are the planner's alone)
 Output
   --format F          jsonl (default) or csv
   --output FILE       write the records to FILE instead of stdout
@@ -82,6 +85,7 @@ struct Options {
   DiagonalRule rule = default_diagonal_rule;
   bool history = false;
   bool path = false;
+  bool reference = true;  // a reference A* a case (--no-reference: none)
   int progress = -1;  // -1: when stderr is a terminal
 };
 
@@ -194,6 +198,7 @@ inline Options parse_options(const std::vector<std::string>& args) {
     else if (a == "--output") o.output = value();
     else if (a == "--history") o.history = true;
     else if (a == "--path") o.path = true;
+    else if (a == "--no-reference") o.reference = false;
     else if (a == "--progress") o.progress = 1;
     else if (a == "--no-progress") o.progress = 0;
     else if (a == "--param") {

@@ -130,9 +130,9 @@ void register_grid(py::module_& m) {
   m.def(
       "check_path",
       [](const Grid& g, long long start, long long goal, const Serials& path, const std::string& rule) {
-        const MoveTable moves(g, parse_diagonal_rule(rule));
+        const auto moves = move_table(g, parse_diagonal_rule(rule));
         const Cell s = g.cell_of_serial(start, "start"), t = g.cell_of_serial(goal, "goal");
-        const PathCheck c = check_path(g, moves, s, t, cells_of(g, path));
+        const PathCheck c = check_path(g, *moves, s, t, cells_of(g, path));
         return std::make_pair(c.valid, c.reason);
       },
       py::arg("grid"), py::arg("start"), py::arg("goal"), py::arg("path"), py::arg("diagonal"));
@@ -164,11 +164,11 @@ void register_grid(py::module_& m) {
   m.def(
       "neighbors",
       [](const Grid& g, long long serial, const std::string& rule) {
-        const MoveTable moves(g, parse_diagonal_rule(rule));
+        const auto moves = move_table(g, parse_diagonal_rule(rule));
         const Cell c = g.cell_of_serial(serial);
         std::vector<long long> out;
         for (int d = 0; d < direction_count; ++d)
-          if (moves.allows(c, d)) out.push_back(Grid::serial_of(moves.neighbor(c, d)));
+          if (moves->allows(c, d)) out.push_back(Grid::serial_of(moves->neighbor(c, d)));
         return out;
       },
       py::arg("grid"), py::arg("serial"), py::arg("diagonal"));

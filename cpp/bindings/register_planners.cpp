@@ -266,7 +266,7 @@ void register_planners(py::module_& m) {
       "plan",
       [](const Grid& g, long long start, long long goal, const std::string& algorithm, std::uint64_t seed,
          const std::string& diagonal, const std::string& preset_name, const py::dict& overrides, bool keep_pheromone,
-         int snapshot_every, double snapshot_max_bytes) {
+         int snapshot_every, double snapshot_max_bytes, bool reference) {
         const Query q = query(g, start, goal, diagonal);
         const Algorithm a = parse_algorithm(algorithm);
         const Params p = params_from(preset_name, overrides);
@@ -274,30 +274,31 @@ void register_planners(py::module_& m) {
         PlanOptions options{keep_pheromone};
         options.snapshots.every = snapshot_every;
         options.snapshots.max_bytes = snapshot_max_bytes;
+        options.reference = reference;
         py::gil_scoped_release release;
-        const Problem problem(q.grid, q.start, q.goal, q.rule);
-        return plan_with(problem, a, p, seed, options);
+        return plan_with(q.grid, q.start, q.goal, q.rule, a, p, seed, options);
       },
       py::arg("grid"), py::arg("start"), py::arg("goal"), py::arg("algorithm"), py::arg("seed"), py::arg("diagonal"),
       py::arg("preset"), py::arg("params"), py::arg("keep_pheromone"), py::arg("snapshot_every") = 0,
-      py::arg("snapshot_max_bytes") = SnapshotOptions{}.max_bytes);
+      py::arg("snapshot_max_bytes") = SnapshotOptions{}.max_bytes, py::arg("reference") = true);
 
   m.def(
       "plan_many",
       [](const Grid& g, long long start, long long goal, const std::string& algorithm,
          const std::vector<std::uint64_t>& seeds, int workers, const std::string& diagonal,
-         const std::string& preset_name, const py::dict& overrides, bool keep_pheromone) {
+         const std::string& preset_name, const py::dict& overrides, bool keep_pheromone, bool reference) {
         const Query q = query(g, start, goal, diagonal);
         const Algorithm a = parse_algorithm(algorithm);
         const Params p = params_from(preset_name, overrides);
         const long long threads = workers > 0 ? workers : std::max(1u, std::thread::hardware_concurrency());
         require_memory(q.grid, p, std::min<long long>(threads, std::max<long long>(1, static_cast<long long>(seeds.size()))));
+        PlanOptions options{keep_pheromone};
+        options.reference = reference;
         py::gil_scoped_release release;
-        const Problem problem(q.grid, q.start, q.goal, q.rule);
-        return plan_many(problem, a, p, seeds, workers, PlanOptions{keep_pheromone});
+        return plan_many(q.grid, q.start, q.goal, q.rule, a, p, seeds, workers, options);
       },
       py::arg("grid"), py::arg("start"), py::arg("goal"), py::arg("algorithm"), py::arg("seeds"), py::arg("workers"),
-      py::arg("diagonal"), py::arg("preset"), py::arg("params"), py::arg("keep_pheromone"));
+      py::arg("diagonal"), py::arg("preset"), py::arg("params"), py::arg("keep_pheromone"), py::arg("reference") = true);
 }
 
 }  // namespace acoga::bindings

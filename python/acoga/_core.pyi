@@ -113,6 +113,8 @@ class RunResult:
     @property
     def cpu_seconds(self) -> float: ...
     @property
+    def reference_seconds(self) -> float: ...
+    @property
     def stopped_by(self) -> str: ...
     # END record fields
     @property
@@ -140,6 +142,7 @@ def plan(
     keep_pheromone: bool,
     snapshot_every: int = ...,
     snapshot_max_bytes: float = ...,
+    reference: bool = ...,
 ) -> RunResult: ...
 def plan_many(
     grid: Grid,
@@ -152,4 +155,5 @@ def plan_many(
     preset: str,
     params: dict[str, Any],
     keep_pheromone: bool,
+    reference: bool = ...,
 ) -> list[RunResult]: ...

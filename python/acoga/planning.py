@@ -273,8 +273,9 @@ class Result:
 
     @property
     def status(self) -> Status:
-        """One of "solved" (a path was found), "unreachable" (A* proved the goal cannot be reached;
-        nothing ran) or "no_path" (reachable, but no ant or individual ever arrived)."""
+        """One of "solved" (a path was found), "unreachable" (the reference A*, or without one the
+        grid's connectivity labels, proved the goal cannot be reached; nothing ran) or "no_path"
+        (reachable, but no ant or individual ever arrived)."""
         return Status(self._core.status)
 
     @property
@@ -284,7 +285,8 @@ class Result:
 
     @property
     def optimal_length(self) -> float:
-        """The exact optimum c* by A*, in cells (inf when unreachable)."""
+        """The exact optimum c* by the reference A*, in cells (inf when unreachable, NaN without a
+        reference)."""
         return self._core.optimal_length
 
     @property
@@ -315,13 +317,19 @@ class Result:
 
     @property
     def seconds(self) -> float:
-        """Wall time of the run, in seconds."""
+        """Wall time of the run, in seconds: the planner's, its setup included, the reference's
+        not."""
         return self._core.seconds
 
     @property
     def cpu_seconds(self) -> float:
-        """CPU time of the thread that ran it, in seconds (NaN where not measured)."""
+        """CPU time of the thread that ran it, in seconds, likewise (NaN where not measured)."""
         return self._core.cpu_seconds
+
+    @property
+    def reference_seconds(self) -> float:
+        """Wall time of the reference A* that gave optimal_length, in seconds (0 without one)."""
+        return self._core.reference_seconds
 
     @property
     def stopped_by(self) -> str:
@@ -443,6 +451,7 @@ def plan(
     keep_pheromone: bool = False,
     snapshot_every: int = 0,
     snapshot_max_bytes: Optional[float] = None,
+    reference: bool = True,
     **params: ParamValue,
 ) -> Result:
     """Plan one path with a planner: one seeded run.
@@ -480,6 +489,13 @@ def plan(
         estimated first (4 a cell a frame for the field, 4 a path cell) and a run over the limit
         is refused; a run whose paths outgrow the estimate stops recording at the limit
         (:attr:`Result.snapshots_truncated`).
+    reference : bool, optional
+        Run the reference A* for c* (:attr:`Result.optimal_length`, and :attr:`Result.gap`),
+        timed apart in :attr:`Result.reference_seconds`; on by default, since the gap is what
+        most users read. Off, ``optimal_length`` and ``gap`` are NaN and an unreachable goal is
+        told by the grid's connectivity labels, computed once per grid and rule and kept
+        (the first query on a grid pays them). Either way ``seconds`` and ``cpu_seconds`` are
+        the planner's alone, its setup included.
     **params : int, float or str
         Parameters by name over the preset (``ants=5``, ``beta=3``, ``taut="off"``); see
         :func:`parameters`.
@@ -517,7 +533,7 @@ def plan(
         limit = float(snapshot_max_bytes)
     core = _core.plan(
         g._core, start, goal, as_name(algorithm, "algorithm"), _check_seed(seed), as_name(diagonal, "diagonal"),
-        as_name(preset, "preset"), params, bool(keep_pheromone), every, limit,
+        as_name(preset, "preset"), params, bool(keep_pheromone), every, limit, bool(reference),
     )
     return Result(core, algorithm, start, goal)
 
@@ -538,6 +554,7 @@ def plan_many(
     *,
     preset: str = "default",
     keep_pheromone: bool = False,
+    reference: bool = True,
     **params: ParamValue,
 ) -> List[Result]:
     """Independent runs of one query, one per seed, on C++ threads with the GIL released.
@@ -566,6 +583,9 @@ def plan_many(
         ``"default"`` or ``"thesis"``: the parameter values that ``params`` change.
     keep_pheromone : bool, optional
         Keep each run's final pheromone field in :attr:`Result.pheromone`.
+    reference : bool, optional
+        As :func:`plan` takes it; the reference is one A* for all the runs, its time in each
+        result's ``reference_seconds``, and the query's setup is billed to the first seed's run.
     **params : int, float or str
         Parameters by name over the preset; see :func:`parameters`.
 
@@ -604,6 +624,6 @@ def plan_many(
     start, goal = serial_of(g, start, "start"), serial_of(g, goal, "goal")
     cores = _core.plan_many(
         g._core, start, goal, as_name(algorithm, "algorithm"), seed_list, workers, as_name(diagonal, "diagonal"),
-        as_name(preset, "preset"), params, bool(keep_pheromone),
+        as_name(preset, "preset"), params, bool(keep_pheromone), bool(reference),
     )
     return [Result(c, algorithm, start, goal) for c in cores]

@@ -50,6 +50,26 @@ def main() -> int:
         t.join()
     assert len(got) == 4 and all(runs == want[a] for a, runs in got.values()), "a threaded call differs"
     print("plan and plan_many from 4 Python threads on one grid: every run equals its one-thread run")
+    # A fresh grid's move tables and connectivity labels, built by whichever thread asks first
+    # while the others wait on the grid's cache: four threads, every rule, no reference.
+    fresh = acoga.Grid.from_file(REPO / "maps" / "map04.map")
+    told = {}
+
+    def reach(i: int) -> None:
+        rule = acoga.DIAGONAL_RULES[i % len(acoga.DIAGONAL_RULES)]
+        told[i] = [r.status for r in acoga.plan_many(fresh, 1, 100, "aca", seeds=4, workers=2, diagonal=rule,
+                                                      reference=False, ants=4, iterations=3)]
+    threads = [threading.Thread(target=reach, args=(i,)) for i in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    reachable = {rule: acoga.shortest_path(grid, 1, 100, rule)[1] != [] for rule in acoga.DIAGONAL_RULES}
+    for i, statuses in told.items():
+        rule = acoga.DIAGONAL_RULES[i % len(acoga.DIAGONAL_RULES)]
+        assert all((s != "unreachable") == reachable[rule] for s in statuses), (rule, statuses)
+    assert len(told) == 8
+    print("a fresh grid's labels from 8 Python threads at once: each rule's reachability as A* says")
     return 0
 
 

@@ -8,6 +8,7 @@
 #include <queue>
 #include <vector>
 
+#include "acoga/detail/zeroed_buffer.hpp"
 #include "acoga/grid.hpp"
 #include "acoga/moves.hpp"
 #include "acoga/path.hpp"
@@ -24,9 +25,12 @@ inline ShortestPath shortest_path(const Grid& grid, const MoveTable& moves, Cell
   grid.require_free(start, "start");
   grid.require_free(goal, "goal");
   const auto n = static_cast<std::size_t>(grid.size());
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> g(n, inf);
-  std::vector<Cell> parent(n, -1);
+  // Zeroed pages as they are touched (detail::ZeroedBuffer): a search costs what it reaches,
+  // not the map's size. via[c] is 0 for a cell not reached yet, else its parent + 1 (the
+  // start's own + 1); g[c] is meaningful once c is reached.
+  detail::ZeroedBuffer<double> g(n);
+  detail::ZeroedBuffer<Cell> via(n);
+  auto reached = [&](Cell c) { return via[static_cast<std::size_t>(c)] != 0; };
 
   struct Entry {
     double f, g;
@@ -40,7 +44,7 @@ inline ShortestPath shortest_path(const Grid& grid, const MoveTable& moves, Cell
     }
   };
   std::priority_queue<Entry> open;
-  g[static_cast<std::size_t>(start)] = 0;
+  via[static_cast<std::size_t>(start)] = start + 1;
   open.push({octile_distance(grid, start, goal, moves.rule()), 0, start});
   while (!open.empty()) {
     const Entry e = open.top();
@@ -48,7 +52,10 @@ inline ShortestPath shortest_path(const Grid& grid, const MoveTable& moves, Cell
     if (e.g > g[static_cast<std::size_t>(e.cell)]) continue;  // stale entry
     if (e.cell == goal) {
       ShortestPath result;
-      for (Cell c = goal; c != -1; c = parent[static_cast<std::size_t>(c)]) result.path.push_back(c);
+      for (Cell c = goal;; c = via[static_cast<std::size_t>(c)] - 1) {
+        result.path.push_back(c);
+        if (c == start) break;
+      }
       std::reverse(result.path.begin(), result.path.end());
       result.length = path_length(grid, result.path);  // the canonical sum every length uses
       return result;
@@ -58,9 +65,9 @@ inline ShortestPath shortest_path(const Grid& grid, const MoveTable& moves, Cell
       if (!((mask >> d) & 1u)) continue;
       const Cell nb = moves.neighbor(e.cell, d);
       const double ng = e.g + direction_cost[d];
-      if (ng < g[static_cast<std::size_t>(nb)]) {
+      if (!reached(nb) || ng < g[static_cast<std::size_t>(nb)]) {
         g[static_cast<std::size_t>(nb)] = ng;
-        parent[static_cast<std::size_t>(nb)] = e.cell;
+        via[static_cast<std::size_t>(nb)] = e.cell + 1;
         open.push({ng + octile_distance(grid, nb, goal, moves.rule()), ng, nb});
       }
     }
@@ -70,7 +77,7 @@ inline ShortestPath shortest_path(const Grid& grid, const MoveTable& moves, Cell
 
 inline ShortestPath shortest_path(const Grid& grid, Cell start, Cell goal,
                                   DiagonalRule rule = default_diagonal_rule) {
-  return shortest_path(grid, MoveTable(grid, rule), start, goal);
+  return shortest_path(grid, *move_table(grid, rule), start, goal);
 }
 
 }  // namespace acoga

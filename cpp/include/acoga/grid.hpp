@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "acoga/detail/derived_cache.hpp"
 #include "acoga/error.hpp"
 
 namespace acoga {
@@ -68,7 +69,10 @@ class Grid {
   // Off the map counts as blocked, which is what every move check wants.
   bool blocked_at(int x, int y) const noexcept { return !contains(x, y) || blocked(index(x, y)); }
 
-  void set_blocked(Cell c, bool value) { blocked_.at(static_cast<std::size_t>(c)) = value ? 1 : 0; }
+  void set_blocked(Cell c, bool value) {
+    blocked_.at(static_cast<std::size_t>(c)) = value ? 1 : 0;
+    derived_.clear();
+  }
 
   Cell obstacle_count() const noexcept {
     Cell count = 0;
@@ -105,10 +109,14 @@ class Grid {
     return width_ == o.width_ && height_ == o.height_ && blocked_ == o.blocked_;
   }
 
+  // What queries derive from the grid once (moves.hpp, connectivity.hpp); not part of its value.
+  const detail::DerivedCache& derived() const noexcept { return derived_; }
+
  private:
   int width_ = 0;
   int height_ = 0;
   std::vector<std::uint8_t> blocked_;
+  detail::DerivedCache derived_;
 };
 
 }  // namespace acoga

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 #include <vector>
 
 #include "acoga/diagonal_rule.hpp"
@@ -64,5 +65,12 @@ class MoveTable {
   std::array<Cell, 8> offset_{};
   std::vector<std::uint8_t> mask_;
 };
+
+// The grid's move table under a rule, built by the first query that asks and shared by the
+// rest (detail::DerivedCache).
+inline std::shared_ptr<const MoveTable> move_table(const Grid& grid, DiagonalRule rule) {
+  return grid.derived().get<MoveTable>(detail::DerivedCache::moves, static_cast<std::size_t>(rule),
+                                       [&] { return std::make_shared<const MoveTable>(grid, rule); });
+}
 
 }  // namespace acoga

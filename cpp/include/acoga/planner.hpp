@@ -1,6 +1,7 @@
 // One entry point for every planner of the registry (registry.hpp): plan(problem, algorithm,
 // params, seed) returns a RunResult with a status; plan_many runs independent seeds on threads,
-// in seed order.
+// in seed order. A run's seconds and cpu_seconds are the planner's alone, its setup included;
+// the reference A* (optional) is timed apart.
 #pragma once
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "acoga/astar.hpp"
+#include "acoga/connectivity.hpp"
 #include "acoga/memory.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
@@ -32,6 +34,9 @@ struct PlanOptions {
   PlanOptions() = default;
   explicit PlanOptions(bool keep) : keep_pheromone(keep) {}
   bool keep_pheromone = false;  // copy the final pheromone field into the result (cells x 8)
+  // An A* for c* (optimal_length), timed apart (reference_seconds). Without it optimal_length is
+  // NaN, and an unreachable goal is told by the grid's connectivity labels (connectivity.hpp).
+  bool reference = true;
   SnapshotOptions snapshots;    // the run's snapshots into result.snapshots (none by default)
   // plan_many calls it after each run (one call at a time, from any of its threads).
   std::function<void(const RunResult&)> on_run_done;
@@ -47,30 +52,64 @@ inline double thread_cpu_seconds() noexcept {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+// Wall and thread CPU time from its making.
+struct Stopwatch {
+  std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
+  double cpu0 = thread_cpu_seconds();
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); }
+  double cpu_seconds() const { return thread_cpu_seconds() - cpu0; }
+};
+
 }  // namespace detail
+
+// The reference of a query: A*'s answer and the wall and CPU time it took.
+struct Reference {
+  ShortestPath optimum;
+  double seconds = 0, cpu_seconds = 0;
+};
+
+inline Reference reference_of(const Problem& problem) {
+  const detail::Stopwatch clock;
+  Reference ref{shortest_path(problem.grid(), problem.moves(), problem.start(), problem.goal())};
+  ref.seconds = clock.seconds();
+  ref.cpu_seconds = clock.cpu_seconds();
+  return ref;
+}
 
 struct PlanOutput {
   RunResult result;
   ops::PheromoneArray pheromone;  // empty unless asked for (and for the GA)
 };
 
-// `optimum` is the A* result for the problem, when the caller has it already (plan_many).
-inline PlanOutput plan_with(const Problem& problem, Algorithm algorithm, const Params& params, std::uint64_t seed,
-                            const PlanOptions& options = {}, const ShortestPath* optimum = nullptr) {
+namespace detail {
+
+// The run of plan_with, timed by `clock` (started before the problem was set up, so that the
+// setup is the planner's time too). `ref` is the reference when the caller has it already
+// (plan_many); the reference's own time is never the planner's.
+inline PlanOutput run_timed(const Stopwatch& clock, const Problem& problem, Algorithm algorithm, const Params& params,
+                            std::uint64_t seed, const PlanOptions& options, const Reference* ref) {
   validate(params);
   require_snapshot_memory(problem.grid(), algorithm, params, options.snapshots);
-  const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = detail::thread_cpu_seconds();
   PlanOutput out;
   RunResult& r = out.result;
   r.seed = seed;
   r.rule = problem.rule();
   r.params = params;
   r.snapshots.options = options.snapshots;
-  const ShortestPath own = optimum ? ShortestPath{} : shortest_path(problem.grid(), problem.moves(), problem.start(), problem.goal());
-  const ShortestPath& best = optimum ? *optimum : own;
-  r.optimal_length = best.length;
-  if (!best.reachable()) {
+  bool reachable = true;
+  Reference own;  // the reference this call ran inside the clock's span, if any: taken out of it
+  if (options.reference) {
+    if (!ref) own = reference_of(problem);
+    const Reference& use = ref ? *ref : own;
+    r.optimal_length = use.optimum.length;
+    r.reference_seconds = use.seconds;
+    r.reference_cpu_seconds = use.cpu_seconds;
+    reachable = use.optimum.reachable();
+  } else {
+    r.optimal_length = std::numeric_limits<double>::quiet_NaN();
+    reachable = components(problem.grid(), problem.rule())->connected(problem.start(), problem.goal());
+  }
+  if (!reachable) {
     r.status = Status::unreachable;
   } else if (problem.start() == problem.goal()) {
     r.status = Status::solved;
@@ -86,9 +125,26 @@ inline PlanOutput plan_with(const Problem& problem, Algorithm algorithm, const P
                                          " returned an invalid path: " + check.reason);
     }
   }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.cpu_seconds = detail::thread_cpu_seconds() - cpu0;
+  r.seconds = clock.seconds() - own.seconds;
+  r.cpu_seconds = clock.cpu_seconds() - own.cpu_seconds;
   return out;
+}
+
+}  // namespace detail
+
+// One run on a problem already set up (its move table built): the clock starts here.
+inline PlanOutput plan_with(const Problem& problem, Algorithm algorithm, const Params& params, std::uint64_t seed,
+                            const PlanOptions& options = {}, const Reference* reference = nullptr) {
+  return detail::run_timed(detail::Stopwatch{}, problem, algorithm, params, seed, options, reference);
+}
+
+// One run of a query: the clock covers its setup (the problem, and the grid's move table or
+// connectivity labels when this is the first query on the grid to need them).
+inline PlanOutput plan_with(const Grid& grid, Cell start, Cell goal, DiagonalRule rule, Algorithm algorithm,
+                            const Params& params, std::uint64_t seed, const PlanOptions& options = {}) {
+  const detail::Stopwatch clock;
+  const Problem problem(grid, start, goal, rule);
+  return detail::run_timed(clock, problem, algorithm, params, seed, options, nullptr);
 }
 
 inline RunResult plan(const Problem& problem, Algorithm algorithm, const Params& params, std::uint64_t seed) {
@@ -96,12 +152,13 @@ inline RunResult plan(const Problem& problem, Algorithm algorithm, const Params&
 }
 
 // Independent runs, one per seed, on up to `threads` threads (0: the hardware's count); results
-// in seed order, each a function of its seed alone.
+// in seed order, each a function of its seed alone. The reference, when asked for, is one A*
+// shared by the runs: each record gives its time as reference_seconds.
 inline std::vector<PlanOutput> plan_many(const Problem& problem, Algorithm algorithm, const Params& params,
                                          const std::vector<std::uint64_t>& seeds, int threads = 0,
                                          const PlanOptions& options = {}) {
   validate(params);
-  const ShortestPath optimum = shortest_path(problem.grid(), problem.moves(), problem.start(), problem.goal());
+  const Reference reference = options.reference ? reference_of(problem) : Reference{};
   std::vector<PlanOutput> out(seeds.size());
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(1, seeds.size())));
@@ -112,7 +169,7 @@ inline std::vector<PlanOutput> plan_many(const Problem& problem, Algorithm algor
   auto worker = [&] {
     for (std::size_t i; !failed && (i = next.fetch_add(1)) < seeds.size();) {
       try {
-        out[i] = plan_with(problem, algorithm, params, seeds[i], options, &optimum);
+        out[i] = plan_with(problem, algorithm, params, seeds[i], options, &reference);
         if (options.on_run_done) {
           const std::lock_guard<std::mutex> lock(report);
           options.on_run_done(out[i].result);
@@ -127,6 +184,20 @@ inline std::vector<PlanOutput> plan_many(const Problem& problem, Algorithm algor
   worker();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+  return out;
+}
+
+// Runs of a query set up here: the setup (the problem, and the grid's move table when this is
+// the first query on the grid to need it) is billed to the first seed's run.
+inline std::vector<PlanOutput> plan_many(const Grid& grid, Cell start, Cell goal, DiagonalRule rule,
+                                         Algorithm algorithm, const Params& params,
+                                         const std::vector<std::uint64_t>& seeds, int threads = 0,
+                                         const PlanOptions& options = {}) {
+  const detail::Stopwatch clock;
+  const Problem problem(grid, start, goal, rule);
+  const double setup_seconds = clock.seconds(), setup_cpu_seconds = clock.cpu_seconds();
+  std::vector<PlanOutput> out = plan_many(problem, algorithm, params, seeds, threads, options);
+  if (!out.empty()) out.front().result.seconds += setup_seconds, out.front().result.cpu_seconds += setup_cpu_seconds;
   return out;
 }
 

@@ -1,5 +1,5 @@
-// One planning query: a grid, start, goal and diagonal rule, with what every planner derives
-// from them once: the legal-move table and each cell's distance to the goal.
+// One planning query: a grid, start, goal and diagonal rule, with the grid's legal-move table
+// under that rule (built once a grid and rule, moves.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -15,7 +15,7 @@ class Problem {
  public:
   // The grid must outlive the problem; it is not copied.
   Problem(const Grid& grid, Cell start, Cell goal, DiagonalRule rule = default_diagonal_rule)
-      : grid_(&grid), start_(start), goal_(goal), moves_(std::make_shared<const MoveTable>(grid, rule)) {
+      : grid_(&grid), start_(start), goal_(goal), moves_(move_table(grid, rule)) {
     grid.require_free(start, "start");
     grid.require_free(goal, "goal");
   }

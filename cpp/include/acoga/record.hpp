@@ -37,17 +37,18 @@ struct RecordField {
 // The scalar fields in record order; every parameter, as param_<name>, comes between
 // record_fields[record_params_at - 1] and record_fields[record_params_at].
 inline constexpr std::size_t record_params_at = 2;
-inline constexpr std::array<RecordField, 13> record_fields{{
+inline constexpr std::array<RecordField, 15> record_fields{{
     {"seed", "The seed the run is a function of.", [](const RunResult& r) -> FieldValue { return r.seed; }},
     {"diagonal", "The diagonal rule the run planned under.",
      [](const RunResult& r) -> FieldValue { return to_string(r.rule); }},
     {"status",
-     "One of \"solved\" (a path was found), \"unreachable\" (A* proved the goal cannot be reached; nothing "
-     "ran) or \"no_path\" (reachable, but no ant or individual ever arrived).",
+     "One of \"solved\" (a path was found), \"unreachable\" (the reference A*, or without one the grid's "
+     "connectivity labels, proved the goal cannot be reached; nothing ran) or \"no_path\" (reachable, but no ant "
+     "or individual ever arrived).",
      [](const RunResult& r) -> FieldValue { return to_string(r.status); }},
     {"length", "The best path's length in cells (inf without a path).",
      [](const RunResult& r) -> FieldValue { return r.length; }},
-    {"optimal_length", "The exact optimum c* by A*, in cells (inf when unreachable).",
+    {"optimal_length", "The exact optimum c* by the reference A*, in cells (inf when unreachable, NaN without a reference).",
      [](const RunResult& r) -> FieldValue { return r.optimal_length; }},
     {"found_iteration", "The 1-based history row at which length was first reached; 0 if never.",
      [](const RunResult& r) -> FieldValue { return static_cast<long long>(r.found_iteration); }},
@@ -60,9 +61,14 @@ inline constexpr std::array<RecordField, 13> record_fields{{
      [](const RunResult& r) -> FieldValue { return static_cast<long long>(r.ants); }},
     {"ant_steps", "The ants' moves, backtracks and drops over the run (0 for the GA).",
      [](const RunResult& r) -> FieldValue { return r.ant_steps; }},
-    {"seconds", "Wall time of the run, in seconds.", [](const RunResult& r) -> FieldValue { return r.seconds; }},
-    {"cpu_seconds", "CPU time of the thread that ran it, in seconds (NaN where not measured).",
+    {"seconds", "Wall time of the run, in seconds: the planner's, its setup included, the reference's not.",
+     [](const RunResult& r) -> FieldValue { return r.seconds; }},
+    {"cpu_seconds", "CPU time of the thread that ran it, in seconds, likewise (NaN where not measured).",
      [](const RunResult& r) -> FieldValue { return r.cpu_seconds; }},
+    {"reference_seconds", "Wall time of the reference A* that gave optimal_length, in seconds (0 without one).",
+     [](const RunResult& r) -> FieldValue { return r.reference_seconds; }},
+    {"reference_cpu_seconds", "CPU time of the thread that ran the reference A*, in seconds (0 without one).",
+     [](const RunResult& r) -> FieldValue { return r.reference_cpu_seconds; }},
     {"stopped_by", "What ended the run's last phase, one of \"iterations\", \"time_limit\" or \"stall\".",
      [](const RunResult& r) -> FieldValue { return to_string(r.stopped_by); }},
 }};

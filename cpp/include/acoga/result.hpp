@@ -15,7 +15,7 @@ namespace acoga {
 
 enum class Status : std::uint8_t {
   solved,       // a path was found
-  unreachable,  // the goal cannot be reached from the start (A* proves it); nothing was run
+  unreachable,  // the goal cannot be reached from the start (A* or the connectivity labels prove it); nothing ran
   no_path,      // the goal is reachable but the run found no path (every ant died, say)
 };
 
@@ -96,13 +96,15 @@ struct RunResult {
   Status status = Status::no_path;
   Path path;                                                 // best path found; empty if none
   double length = std::numeric_limits<double>::infinity();   // its length
-  double optimal_length = std::numeric_limits<double>::infinity();  // c*, by A*
+  double optimal_length = std::numeric_limits<double>::infinity();  // c*, by A* (NaN without a reference)
   int found_iteration = 0;  // 1-based history index where `length` was first reached; 0 if none
   int ga_generations = 0;   // GA phase length inside the history (GA-ACA; GA: all of it)
   int ants = 0;             // ants (or individuals) per iteration, for arrival rates
   long long ant_steps = 0;  // steps the ants took over the run (moves, backtracks, drops); 0 for the GA
-  double seconds = 0;       // wall time of the run
-  double cpu_seconds = 0;   // CPU time of the thread that ran it (NaN where not available)
+  double seconds = 0;       // wall time of the run, its setup included, the reference not
+  double cpu_seconds = 0;   // CPU time of the thread that ran it, likewise (NaN where not available)
+  double reference_seconds = 0;      // wall time of the reference A* (0 without one)
+  double reference_cpu_seconds = 0;  // its CPU time, likewise
   StopReason stopped_by = StopReason::iterations;
   std::uint64_t seed = 0;
   DiagonalRule rule = default_diagonal_rule;

@@ -35,8 +35,8 @@ MAX_CAMPAIGN_RUNS = 1_000_000
 # before it is expanded.
 MAX_CAMPAIGN_SETTINGS = 10_000
 
-TOP_KEYS = {"name", "description", "algorithms", "preset", "seeds", "chunk", "params", "setting", "grid",
-            "case", "scen"}
+TOP_KEYS = {"name", "description", "algorithms", "preset", "seeds", "chunk", "reference", "params", "setting",
+            "grid", "case", "scen"}
 SCEN_KEYS = {"id", "scen", "map", "rule", "bucket", "first", "count"}
 
 
@@ -61,6 +61,7 @@ class Task:
     algorithm: str
     setting: Setting
     seeds: Tuple[int, ...]
+    reference: bool = True  # the campaign's: a reference A* for c* (acoga.plan's reference)
 
 
 @dataclass(frozen=True)
@@ -74,6 +75,7 @@ class Campaign:
     seeds: Tuple[int, ...]
     chunk: int
     grids: Mapping[str, Grid]  # by case id (cases on one map share the object)
+    reference: bool = True
 
     @property
     def runs(self) -> int:
@@ -94,7 +96,8 @@ class Campaign:
         by_combo = []
         for c, s, a in itertools.product(self.cases, self.settings, self.algorithms):
             todo = [seed for seed in self.seeds if (c.id, a, s.name, seed) not in done]
-            by_combo.append([Task(c, a, s, tuple(todo[i:i + self.chunk])) for i in range(0, len(todo), self.chunk)])
+            by_combo.append([Task(c, a, s, tuple(todo[i:i + self.chunk]), self.reference)
+                             for i in range(0, len(todo), self.chunk)])
         return [t for row in itertools.zip_longest(*by_combo) for t in row if t is not None]
 
 
@@ -135,13 +138,16 @@ def load_campaign(path: PathLike) -> Campaign:
     chunk = doc.get("chunk", 10)
     if isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1:
         raise w.error("chunk", f"expected a whole number of seeds per task, at least 1, got {chunk!r}")
+    reference = doc.get("reference", True)
+    if not isinstance(reference, bool):
+        raise w.error("reference", f"expected true (a reference A* for c*, the default) or false, got {reference!r}")
     runs = len(cases) * len(algorithms) * len(settings) * len(seeds)
     if runs > MAX_CAMPAIGN_RUNS:
         raise w.error("", f"{len(cases)} cases x {len(algorithms)} algorithms x {len(settings)} settings x "
                           f"{len(seeds)} seeds = {runs} runs, more than the limit of {MAX_CAMPAIGN_RUNS} a campaign")
     return Campaign(path=p, name=str(doc.get("name", p.stem)), description=str(doc.get("description", "")),
                     cases=tuple(cases), algorithms=tuple(algorithms), settings=tuple(settings),
-                    seeds=seeds, chunk=chunk, grids=grids)
+                    seeds=seeds, chunk=chunk, grids=grids, reference=reference)
 
 
 def _no_unknown(w: _Where, where: str, table: Mapping[str, Any], known: Set[str]) -> None:

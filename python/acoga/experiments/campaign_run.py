@@ -71,7 +71,8 @@ def run_chunk(grid: Grid, task: Task, campaign: str) -> List[Dict[str, Any]]:
     thread pool or the Dask worker's threads are the parallelism."""
     s = task.setting
     results = plan_many(grid, task.case.start, task.case.goal, task.algorithm, list(task.seeds), workers=1,
-                        diagonal=task.case.diagonal, preset=s.preset, **s.params)  # type: ignore[arg-type]
+                        diagonal=task.case.diagonal, preset=s.preset, reference=task.reference,
+                        **s.params)  # type: ignore[arg-type]
     return [campaign_record(campaign, task, r) for r in results]
 
 

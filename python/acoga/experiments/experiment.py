@@ -223,6 +223,7 @@ def run_experiment(
     workers: Optional[int] = None,
     progress: bool = True,
     keep_pheromone: bool = False,
+    reference: bool = True,
     **params: ParamValue,
 ) -> Experiment:
     """Seeded runs of each algorithm on one case, with :func:`acoga.plan_many`.
@@ -247,6 +248,9 @@ def run_experiment(
         Show a progress bar (tqdm) on stderr, once the runs take more than a second.
     keep_pheromone : bool, optional
         Keep each run's final pheromone field (in the experiment's ``results``).
+    reference : bool, optional
+        The reference A* for c*, as :func:`acoga.plan` takes it; on by default, since the
+        thesis's indexes compare against c* (off, they have nothing to compare with).
     **params : int, float or str
         Parameters by name over the preset; see :func:`acoga.parameters`.
 
@@ -277,7 +281,8 @@ def run_experiment(
         for algorithm in algorithms:
             for i in range(0, runs, chunk):
                 batch = plan_many(grid, case.start, case.goal, algorithm, seeds[i:i + chunk], workers=workers,
-                                  diagonal=case.diagonal, preset=preset, keep_pheromone=keep_pheromone, **params)
+                                  diagonal=case.diagonal, preset=preset, keep_pheromone=keep_pheromone,
+                                  reference=reference, **params)
                 for res in batch:
                     exp.records.append(run_record(case, res, preset))
                     exp.results.append(res)

@@ -1,0 +1,48 @@
+// What every query on a grid derives from it alike (the legal-move table and the connectivity
+// labels of each diagonal rule), built once and shared: the first query that asks builds it,
+// under a lock, so that plan_many's threads build it once and the per-query setup does not grow
+// with the map. A change of the grid drops it; a copy of the grid derives its own.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <mutex>
+#include <utility>
+
+namespace acoga::detail {
+
+class DerivedCache {
+ public:
+  // One slot per kind of derived data and diagonal rule: kind * rules + rule.
+  enum Kind : std::size_t { moves = 0, components = 1, kinds = 2 };
+  static constexpr std::size_t rules = 4;
+
+  DerivedCache() = default;
+  DerivedCache(const DerivedCache&) noexcept {}
+  DerivedCache& operator=(const DerivedCache&) noexcept {
+    clear();
+    return *this;
+  }
+
+  // The slot's value, made by make() (a std::shared_ptr<const T>) if the slot is empty.
+  template <class T, class Make>
+  std::shared_ptr<const T> get(Kind kind, std::size_t rule, Make&& make) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    std::shared_ptr<const void>& slot = slots_[kind * rules + rule];
+    if (!slot) slot = std::forward<Make>(make)();
+    return std::static_pointer_cast<const T>(slot);
+  }
+
+  void clear() noexcept {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& s : slots_) s.reset();
+  }
+
+ private:
+  // A cache: filling it does not change what the grid is, so const queries may fill it.
+  mutable std::mutex mutex_;
+  mutable std::array<std::shared_ptr<const void>, kinds * rules> slots_{};
+};
+
+}  // namespace acoga::detail
