@@ -215,6 +215,12 @@ void register_planners(py::module_& m) {
   m.def("record_fields", [] {
     return declaration(record_fields, "type", [](const RecordField& f) { return field_python_types[f.get(RunResult{}).index()]; });
   }, "The run record's scalar fields in order, parameters aside: dicts of name, type and doc.");
+  m.def("timing_fields", [] {
+    py::list out;
+    for (const RecordField& f : record_fields)
+      if (f.timing) out.append(std::string(f.name));
+    return py::tuple(out);
+  }, "The record's measured times: two runs of one seed agree on every other field.");
   m.def("history_columns", [] {
     return declaration(history_columns, "dtype", [](const HistoryColumn& c) { return column_dtypes[c.member.index()]; });
   }, "The history's columns in order: dicts of name, dtype and doc.");

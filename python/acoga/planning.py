@@ -20,6 +20,8 @@ from .planners import ALGORITHMS, PHASES
 PRESETS: Tuple[str, ...] = tuple(_core.PRESETS)
 # The row number, then the C++ History's columns (record.hpp).
 HISTORY_COLUMNS: Tuple[str, ...] = ("iteration", *(c["name"] for c in _core.history_columns()))
+# The record's measured times (record.hpp): two runs of one seed agree on every field but these.
+TIMING_FIELDS: Tuple[str, ...] = tuple(_core.timing_fields())
 
 ParamValue = Union[int, float, str]
 
@@ -330,6 +332,11 @@ class Result:
     def reference_seconds(self) -> float:
         """Wall time of the reference A* that gave optimal_length, in seconds (0 without one)."""
         return self._core.reference_seconds
+
+    @property
+    def reference_cpu_seconds(self) -> float:
+        """CPU time of the thread that ran the reference A*, in seconds (0 without one)."""
+        return self._core.reference_cpu_seconds
 
     @property
     def stopped_by(self) -> str:

@@ -37,6 +37,12 @@ void expect_labels_agree_with_astar(const Grid& g, DiagonalRule rule, std::mt199
   }
 }
 
+PlanOptions no_reference() {
+  PlanOptions o;
+  o.reference = false;
+  return o;
+}
+
 }  // namespace
 
 TEST(Connectivity, LabelsAgreeWithAStarOnRandomMapsUnderEveryRule) {
@@ -86,26 +92,23 @@ TEST(Connectivity, ACopyOfAGridDerivesItsOwn) {
 
 TEST(Connectivity, APlanWithoutAReferenceTellsUnreachableFromTheLabels) {
   const Grid g = test::drawn({"..#..", "..#..", "..#.."});
-  PlanOptions options;
-  options.reference = false;
   for (const AlgorithmSpec& a : registry()) {
     const RunResult r = plan_with(g, 0, 4, DiagonalRule::only_when_no_obstacle, a.id, test::quick_params(4, 3, 2), 1,
-                                  options).result;
+                                  no_reference()).result;
     EXPECT_EQ(r.status, Status::unreachable) << a.name;
     EXPECT_TRUE(std::isnan(r.optimal_length));
     EXPECT_EQ(r.reference_seconds, 0.0);
+    EXPECT_EQ(r.reference_cpu_seconds, 0.0);
   }
 }
 
 TEST(Connectivity, TheReferenceChangesNothingARunComputes) {
   const Grid g = io::read_map(test::repo_path("maps/map03.map"));
-  PlanOptions without;
-  without.reference = false;
   for (const AlgorithmSpec& a : registry())
     for (std::uint64_t seed : {0u, 1u, 2u}) {
       const Params p = test::quick_params(6, 5, 3);
       const RunResult on = plan_with(g, 0, g.size() - 1, DiagonalRule::always, a.id, p, seed).result;
-      const RunResult off = plan_with(g, 0, g.size() - 1, DiagonalRule::always, a.id, p, seed, without).result;
+      const RunResult off = plan_with(g, 0, g.size() - 1, DiagonalRule::always, a.id, p, seed, no_reference()).result;
       EXPECT_EQ(on.path, off.path) << a.name << " seed " << seed;
       EXPECT_EQ(on.history, off.history) << a.name << " seed " << seed;
       EXPECT_TRUE(std::isfinite(on.optimal_length));
@@ -116,12 +119,10 @@ TEST(Connectivity, TheReferenceChangesNothingARunComputes) {
 
 TEST(Connectivity, PlanManyWithoutAReferenceIsPlanRunByRun) {
   const Grid g = io::read_map(test::repo_path("maps/map02.map"));
-  PlanOptions without;
-  without.reference = false;
   const Params p = test::quick_params(5, 4, 2);
-  const auto many = plan_many(g, 0, g.size() - 1, DiagonalRule::always, Algorithm::aca, p, test::seeds(4), 2, without);
+  const auto many = plan_many(g, 0, g.size() - 1, DiagonalRule::always, Algorithm::aca, p, test::seeds(4), 2, no_reference());
   for (std::size_t i = 0; i < many.size(); ++i) {
-    const RunResult one = plan_with(g, 0, g.size() - 1, DiagonalRule::always, Algorithm::aca, p, i, without).result;
+    const RunResult one = plan_with(g, 0, g.size() - 1, DiagonalRule::always, Algorithm::aca, p, i, no_reference()).result;
     EXPECT_EQ(many[i].result.path, one.path);
     EXPECT_TRUE(std::isnan(many[i].result.optimal_length));
   }

@@ -30,7 +30,8 @@ def acoga_cli(*args):
 
 def run_record(r):
     d = r.to_dict()
-    d.pop("seconds"), d.pop("cpu_seconds")
+    for f in acoga.TIMING_FIELDS:
+        d.pop(f)
     return d
 
 

@@ -22,7 +22,7 @@ def loaded():
 
 def record(r):
     """A run's record without its clock readings, which no two runs share."""
-    return {k: v for k, v in r.to_dict().items() if k not in ("seconds", "cpu_seconds")}
+    return {k: v for k, v in r.to_dict().items() if k not in acoga.TIMING_FIELDS}
 
 
 def same_run(a, b):

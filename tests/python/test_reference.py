@@ -40,7 +40,7 @@ def test_without_a_reference_the_run_is_the_same_and_c_star_is_nan(map03):
         assert list(on.history["best"]) == list(off.history["best"])
         assert math.isfinite(on.optimal_length) and math.isfinite(on.gap)
         assert math.isnan(off.optimal_length) and math.isnan(off.gap)
-        assert on.reference_seconds >= 0 and off.reference_seconds == 0
+        assert on.reference_seconds >= 0 and off.reference_seconds == off.reference_cpu_seconds == 0
         assert off.to_dict()["reference_seconds"] == 0
 
 

@@ -32,6 +32,7 @@ struct RecordField {
   std::string_view name;
   std::string_view doc;  // one sentence: the property's docstring, in C++ and in Python
   FieldValue (*get)(const RunResult&);
+  bool timing = false;  // a measured time: two runs of one seed agree on every field but these
 };
 
 // The scalar fields in record order; every parameter, as param_<name>, comes between
@@ -62,13 +63,13 @@ inline constexpr std::array<RecordField, 15> record_fields{{
     {"ant_steps", "The ants' moves, backtracks and drops over the run (0 for the GA).",
      [](const RunResult& r) -> FieldValue { return r.ant_steps; }},
     {"seconds", "Wall time of the run, in seconds: the planner's, its setup included, the reference's not.",
-     [](const RunResult& r) -> FieldValue { return r.seconds; }},
+     [](const RunResult& r) -> FieldValue { return r.seconds; }, true},
     {"cpu_seconds", "CPU time of the thread that ran it, in seconds, likewise (NaN where not measured).",
-     [](const RunResult& r) -> FieldValue { return r.cpu_seconds; }},
+     [](const RunResult& r) -> FieldValue { return r.cpu_seconds; }, true},
     {"reference_seconds", "Wall time of the reference A* that gave optimal_length, in seconds (0 without one).",
-     [](const RunResult& r) -> FieldValue { return r.reference_seconds; }},
+     [](const RunResult& r) -> FieldValue { return r.reference_seconds; }, true},
     {"reference_cpu_seconds", "CPU time of the thread that ran the reference A*, in seconds (0 without one).",
-     [](const RunResult& r) -> FieldValue { return r.reference_cpu_seconds; }},
+     [](const RunResult& r) -> FieldValue { return r.reference_cpu_seconds; }, true},
     {"stopped_by", "What ended the run's last phase, one of \"iterations\", \"time_limit\" or \"stall\".",
      [](const RunResult& r) -> FieldValue { return to_string(r.stopped_by); }},
 }};
