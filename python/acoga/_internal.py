@@ -3,6 +3,7 @@ numbers, docstring parts, TOML files and progress bars. Nothing here is public A
 
 from __future__ import annotations
 
+import difflib
 import errno
 import math
 import operator
@@ -34,6 +35,15 @@ def as_name(value: Any, what: str) -> str:
     if not isinstance(value, str):
         raise ArgumentTypeError(f"{what} must be a str, got {type(value).__name__}")
     return value
+
+
+def unknown_name(what: str, name: str, known: Sequence[str]) -> str:
+    """The message for a name that is none of ``known`` (a planner, a parameter, a preset, a
+    subcommand): the closest known names first, as "did you mean", then all of them. The one
+    wording of the Python API and the command line."""
+    close = difflib.get_close_matches(name, list(known), n=3, cutoff=0.6)
+    hint = f": did you mean {' or '.join(repr(c) for c in close)}?" if close else ""
+    return f"unknown {what} {name!r}{hint} (known: {', '.join(known)})"
 
 
 def retold(e: ValueError, message: str) -> Error:

@@ -3,8 +3,9 @@ cells a query names, by serial or (x, y), and the maps it is asked on."""
 
 from __future__ import annotations
 
-from pathlib import Path
+import math
 import operator
+from pathlib import Path
 from typing import Any, Callable, Optional, Protocol, Tuple, Union
 
 import numpy as np
@@ -424,3 +425,28 @@ def _coordinate(value: Any, what: str) -> int:
     if isinstance(value, (bool, np.bool_)):
         raise ArgumentTypeError(f"{what} must be an integer, got {value!r}")
     return as_int(value, what)
+
+
+def nearest_free(grid: Grid, x: float, y: float, within: float) -> Optional[Tuple[int, float]]:
+    """The free cell whose centre is nearest the point ``(x, y)`` of the grid's frame (in cells:
+    cell ``(i, j)`` covers ``[i, i + 1) x [j, j + 1)``) and at most ``within`` cells from it, as
+    ``(serial, distance in cells)``; None when no free cell is that close. Equal distances go to
+    the lower serial, so the answer is the same on every run. What ``plan(snap=...)`` moves a
+    blocked start or goal to."""
+    reach = int(math.ceil(within)) + 1
+    cx, cy = math.floor(x), math.floor(y)
+    x0, x1 = max(0, cx - reach), min(grid.width, cx + reach + 1)
+    y0, y1 = max(0, cy - reach), min(grid.height, cy + reach + 1)
+    if x0 >= x1 or y0 >= y1:
+        return None
+    # to_array's row 0 is the top row: flip the window's rows so that index j is row y0 + j.
+    window = grid.to_array()[grid.height - y1:grid.height - y0][::-1, x0:x1]
+    js, is_ = np.nonzero(window == 0)
+    xs, ys = is_ + x0, js + y0
+    distance = np.hypot(xs + 0.5 - x, ys + 0.5 - y)
+    serials = ys * grid.width + xs + 1
+    keep = distance <= within
+    if not keep.any():
+        return None
+    best = np.lexsort((serials[keep], distance[keep]))[0]
+    return int(serials[keep][best]), float(distance[keep][best])

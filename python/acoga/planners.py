@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from typing import Mapping, Tuple
 
 from . import _core
+from ._internal import as_name, unknown_name
 from .errors import Error
 
 #: The kinds of history row, by the value of the history's ``phase`` column: 0 rows of paths
@@ -70,15 +71,34 @@ ALGORITHMS: Tuple[str, ...] = tuple(p.name for p in PLANNERS)
 THESIS_ALGORITHMS: Tuple[str, ...] = tuple(p.name for p in PLANNERS if p.thesis)
 
 
+#: The planner ``plan``, ``acoga plan`` and ``acoga animate`` run when none is named (acoga-bench's too).
+DEFAULT_ALGORITHM = "aca-ga"
+
+# A* is no planner here but the reference every run is measured by: the same answer from the
+# Python API and the command line, each naming the call that gives A*'s path.
+ASTAR_REFUSED = ("'astar' is not a planner: A* is the reference each run is measured by (its length is "
+                 "Result.optimal_length); acoga.shortest_path(grid, start, goal) gives its path, and "
+                 "`acoga plan --shortest-path` on the command line")
+
+
+def check_algorithm(name: object) -> str:
+    """A planner's name, checked: ``astar`` and unknown names are an :class:`Error` that says
+    what to do instead ("did you mean" for a misspelling)."""
+    name = as_name(name, "algorithm")
+    if name == "astar":
+        raise Error(ASTAR_REFUSED)
+    if name not in ALGORITHMS:
+        raise Error(unknown_name("algorithm", name, ALGORITHMS))
+    return name
+
+
 def planner(name: str) -> Planner:
     """The registry's entry for a planner.
 
     Raises
     ------
     Error
-        When no planner has that name; the message lists those that do.
+        When no planner has that name; the message suggests the closest and lists those that do.
     """
-    for p in PLANNERS:
-        if p.name == name:
-            return p
-    raise Error(f"unknown algorithm {name!r} (expected one of: {', '.join(ALGORITHMS)})")
+    check_algorithm(name)
+    return next(p for p in PLANNERS if p.name == name)

@@ -1,4 +1,4 @@
-"""The four planners behind one call: ``plan`` for one seeded run, ``plan_many`` for many."""
+"""The planners behind one call: ``plan`` for one seeded run, ``plan_many`` for many."""
 
 from __future__ import annotations
 
@@ -11,17 +11,40 @@ from typing import Any, Dict, Iterable, Iterator, List, Mapping, Optional, Seque
 import numpy as np
 
 from . import _core
-from ._internal import as_int, as_name, finite_or_none
+from ._internal import as_int, as_name, finite_number, finite_or_none, unknown_name
 from .errors import ArgumentTypeError, Error
-from .grid import CellLike, Grid, HasGrid, grid_of, serial_of
+from .grid import CellLike, Grid, HasGrid, checked_serial, grid_of, nearest_free, serial_of
 from .paths import DEFAULT_DIAGONAL_RULE
-from .planners import ALGORITHMS, PHASES
+from .planners import ALGORITHMS, DEFAULT_ALGORITHM, PHASES, check_algorithm
 
 PRESETS: Tuple[str, ...] = tuple(_core.PRESETS)
 # The row number, then the C++ History's columns (record.hpp).
 HISTORY_COLUMNS: Tuple[str, ...] = ("iteration", *(c["name"] for c in _core.history_columns()))
 
+PARAMETER_NAMES: Tuple[str, ...] = tuple(d["name"] for d in _core.param_specs())
+
 ParamValue = Union[int, float, str]
+
+
+def check_preset(name: object) -> str:
+    """A preset's name, checked; an unknown one is an :class:`Error` with "did you mean"."""
+    name = as_name(name, "preset")
+    if name not in PRESETS:
+        raise Error(unknown_name("preset", name, PRESETS))
+    return name
+
+
+def check_param_names(names: Iterable[str]) -> None:
+    """Every name a parameter's (:func:`parameters`); the first that is not is an :class:`Error`
+    with "did you mean". ``preset`` is said to be what it is: the values the parameters start
+    from, an argument of its own."""
+    for name in names:
+        if name == "preset":
+            raise Error(f"'preset' is not a parameter but the values the parameters start from "
+                        f"({' or '.join(PRESETS)}): an argument of its own, preset= in Python and "
+                        "--preset on the command line")
+        if name not in PARAMETER_NAMES:
+            raise Error(unknown_name("parameter", name, PARAMETER_NAMES))
 
 
 class Status(enum.StrEnum):
@@ -109,7 +132,8 @@ def resolve_params(preset: str = "default", **params: ParamValue) -> Dict[str, P
         When the preset or a parameter name is unknown, or a value is out of its range or of
         the wrong kind; the message names the parameter.
     """
-    return dict(_core.resolve_params(as_name(preset, "preset"), params))
+    check_param_names(params)
+    return dict(_core.resolve_params(check_preset(preset), params))
 
 
 def parse_param(name: str, text: str) -> ParamValue:
@@ -133,7 +157,8 @@ def parse_param(name: str, text: str) -> ParamValue:
         When the name is unknown, or the text is not a value of the parameter's kind or is out
         of its range.
     """
-    return _core.parse_param(as_name(name, "a parameter name"), as_name(text, f"the text of parameter {name!r}"))
+    check_param_names([as_name(name, "a parameter name")])
+    return _core.parse_param(name, as_name(text, f"the text of parameter {name!r}"))
 
 
 class History(Mapping[str, np.ndarray]):
@@ -248,15 +273,19 @@ class Result:
         "algorithm": "The planner, one of :data:`acoga.ALGORITHMS`.",
         "start": "The serial of the query's start cell.",
         "goal": "The serial of the query's goal cell.",
+        "snapped": "The :class:`~acoga.planning.Snap` of each end that ``plan(snap=...)`` moved off a blocked "
+                   "cell, start first; empty when none was (not part of :meth:`to_dict`).",
         "_history": "the history, once built",
         "_snapshots": "the snapshots, once built",
     }
 
-    def __init__(self, core: _core.RunResult, algorithm: str, start: int, goal: int) -> None:
+    def __init__(self, core: _core.RunResult, algorithm: str, start: int, goal: int,
+                 snapped: Tuple["Snap", ...] = ()) -> None:
         self._core = core
         self.algorithm = algorithm
         self.start = start
         self.goal = goal
+        self.snapped = snapped
         self._history: Optional[History] = None
         self._snapshots: Optional[Tuple[Snapshot, ...]] = None
 
@@ -422,6 +451,120 @@ class Result:
         )
 
 
+# A start or goal given as (x, y) that fails says how y counts, the trap of Moving AI's files.
+Y_CONVENTION = ("x, y count y from the bottom row (y = 0), as serials do; a Moving AI .scen line counts y "
+                "from the top: plan(map, scenario) and --scen FILE --scen-line N read one as it is")
+
+#: How :func:`query_endpoints` names the arguments in its messages: Python's names; the command
+#: line passes its options'.
+PYTHON_NAMES: Mapping[str, str] = {"start": "start", "goal": "goal", "start_world": "start_world",
+                                   "goal_world": "goal_world", "snap": "snap=M"}
+
+
+@dataclass(frozen=True)
+class Snap:
+    """A blocked start or goal moved to the nearest free cell, as ``plan(snap=M)`` and
+    ``acoga plan --snap M`` do (within M metres; nav2's planners call it a goal tolerance):
+    :attr:`Result.snapped` holds one per endpoint moved, and ``acoga plan`` prints them."""
+
+    #: ``"start"`` or ``"goal"``.
+    endpoint: str
+    #: The serial of the blocked cell the query named.
+    requested: int
+    #: The serial of the free cell planned from (or to) instead.
+    serial: int
+    #: From the point the query named (a world point, or the blocked cell's centre) to the free
+    #: cell's centre: in metres on a map with a resolution (a LoadedMap), in cells on a Grid.
+    distance: float
+
+    def to_dict(self) -> Dict[str, Any]:
+        """The snap as JSON-ready fields, as ``acoga plan --json`` writes them under ``snapped``."""
+        return {"endpoint": self.endpoint, "requested": self.requested, "serial": self.serial,
+                "distance": self.distance}
+
+
+def _is_scenario(value: Any) -> bool:
+    return callable(getattr(value, "serials", None)) and hasattr(value, "optimal_length")
+
+
+def _world_point(value: Any, what: str) -> Tuple[float, float]:
+    if isinstance(value, (str, bytes)) or not isinstance(value, (tuple, list, np.ndarray)) or len(value) != 2:
+        raise ArgumentTypeError(f"{what} must be an (x, y) pair of numbers in metres, got {value!r}")
+    return finite_number(value[0], f"{what}'s x"), finite_number(value[1], f"{what}'s y")
+
+
+def _endpoint(m: Any, g: Grid, cell: Any, world: Any, key: str, within: float,
+              names: Mapping[str, str]) -> Tuple[int, Optional[Snap]]:
+    """One end of a query as a serial, snapped when blocked and ``within`` (cells) allows."""
+    name, world_name = names[key], names[f"{key}_world"]
+    if cell is not None and world is not None:
+        raise Error(f"give {name} or {world_name}, not both")
+    info = getattr(m, "info", None)
+    resolution = float(info.resolution) if info is not None else 1.0
+    if world is not None:
+        if info is None:
+            raise Error(f"{world_name} is a point in metres: it needs a map with a place in the world "
+                        "(a LoadedMap from acoga.load_map), not a Grid")
+        wx, wy = _world_point(world, world_name)
+        try:
+            serial = info.serial_at(wx, wy)
+        except Error as e:
+            raise Error(f"{world_name} ({wx:g}, {wy:g}): {e}") from None
+        x, y = info.position_in_cells(wx, wy)
+        told = f"{world_name} ({wx:g}, {wy:g}) lies in cell {g.xy(serial)}, which is blocked on the map as planned " \
+               "(an obstacle, an unknown cell, or within the robot radius of one)"
+    elif cell is None:
+        raise Error(f"no {key}: give {name} (a serial, or x, y with y = 0 the bottom row) or {world_name} "
+                    "(a point in metres)")
+    else:
+        serial = checked_serial(serial_of(g, cell, name), g.size, name)
+        x, y = (v + 0.5 for v in g.xy(serial))
+        pair = not isinstance(cell, numbers.Integral)
+        told = f"{name} {g.xy(serial) if pair else serial} is an obstacle" + (f" ({Y_CONVENTION})" if pair else "")
+    if g.is_free(serial):
+        return serial, None
+    found = nearest_free(g, x, y, within) if within > 0 else None
+    if found is None:
+        unit = "metres" if info is not None else "cells"
+        more = f"; {names['snap']} moves it to the nearest free cell within M {unit}" if within == 0 else \
+               f", and no free cell lies within {within * resolution:g} {unit} of it"
+        raise Error(told + more)
+    return found[0], Snap(key, serial, found[0], found[1] * resolution)
+
+
+def query_endpoints(
+    m: Union[Grid, HasGrid],
+    start: Any = None,
+    goal: Any = None,
+    *,
+    start_world: Optional[Sequence[float]] = None,
+    goal_world: Optional[Sequence[float]] = None,
+    snap: Optional[float] = None,
+    names: Mapping[str, str] = PYTHON_NAMES,
+) -> Tuple[int, int, Tuple[Snap, ...]]:
+    """A query's start and goal as serials, however :func:`plan` was given them, with the
+    snaps made (see :func:`plan` for the arguments). ``names`` are the arguments' names in the
+    messages (the command line gives its options'). The one reading of a query's ends: ``plan``
+    and every ``acoga`` subcommand use it."""
+    g = grid_of(m)
+    if _is_scenario(start):
+        if goal is not None or start_world is not None or goal_world is not None:
+            raise Error("a Scenario gives both the start and the goal: leave goal, start_world and goal_world "
+                        "out (plan(map, scenario, algorithm=...))")
+        start, goal = start.serials(m)
+    if snap is None:
+        within = 0.0
+    else:
+        tolerance = finite_number(snap, names["snap"].split("=")[0].split()[0])
+        if tolerance < 0:
+            raise Error(f"{names['snap']}: the tolerance must be 0 (off) or more metres, got {snap!r}")
+        info = getattr(m, "info", None)
+        within = tolerance / (float(info.resolution) if info is not None else 1.0)
+    s, s_snap = _endpoint(m, g, start, start_world, "start", within, names)
+    t, t_snap = _endpoint(m, g, goal, goal_world, "goal", within, names)
+    return s, t, tuple(x for x in (s_snap, t_snap) if x is not None)
+
+
 def _check_seed(seed: Any) -> int:
     if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
         raise ArgumentTypeError(f"a seed must be an integer, got {type(seed).__name__}")
@@ -433,13 +576,16 @@ def _check_seed(seed: Any) -> int:
 
 def plan(
     grid: Union[Grid, HasGrid],
-    start: CellLike,
-    goal: CellLike,
-    algorithm: str,
+    start: Any = None,
+    goal: Optional[CellLike] = None,
+    algorithm: str = DEFAULT_ALGORITHM,
     seed: int = 0,
     diagonal: str = DEFAULT_DIAGONAL_RULE,
     *,
     preset: str = "default",
+    start_world: Optional[Sequence[float]] = None,
+    goal_world: Optional[Sequence[float]] = None,
+    snap: Optional[float] = None,
     keep_pheromone: bool = False,
     snapshot_every: int = 0,
     snapshot_max_bytes: Optional[float] = None,
@@ -455,20 +601,35 @@ def plan(
     ----------
     grid : Grid or LoadedMap
         The map (a :class:`LoadedMap` plans on its grid).
-    start : int or tuple of int
+    start : int, tuple of int or Scenario
         The start cell: its serial, or its ``(x, y)`` with y = 0 the bottom row, as
-        :meth:`Grid.serial` counts (a tuple, list or numpy pair). Moving AI counts y from the
-        top: a :class:`Scenario` gives its own serials (:meth:`Scenario.serials`).
+        :meth:`Grid.serial` counts (a tuple, list or numpy pair). Or a :class:`Scenario` (a
+        Moving AI ``.scen`` line, whose y counts from the top): it gives the start and the
+        goal, ``plan(m, scenario, algorithm="aca")``, and ``goal`` is left out.
     goal : int or tuple of int
         The goal cell, as ``start``.
-    algorithm : str
-        ``"ga"``, ``"aca"``, ``"ga-aca"`` or ``"aca-ga"`` (:data:`acoga.ALGORITHMS`).
+    algorithm : str, optional
+        A planner of :data:`acoga.ALGORITHMS`; by default ``"aca-ga"``
+        (:data:`acoga.planners.DEFAULT_ALGORITHM`, which the command line runs too).
+        ``"astar"`` is refused: A* is the reference (:attr:`Result.optimal_length`), and
+        :func:`acoga.shortest_path` gives its path. A misspelt name is refused with the
+        closest names ("did you mean").
     seed : int, optional
         The random seed, 0 to 2^64 - 1.
     diagonal : str, optional
         The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
     preset : str, optional
         ``"default"`` or ``"thesis"``: the parameter values that ``params`` change.
+    start_world : pair of float, optional
+        The start as a world point ``(x, y)`` in metres, instead of ``start``: on a
+        :class:`LoadedMap`, the cell holding it (:meth:`MapInfo.serial_at`).
+    goal_world : pair of float, optional
+        The goal as a world point, instead of ``goal``.
+    snap : float, optional
+        A tolerance in metres (cells on a :class:`Grid`), off by default: a start or goal on a
+        blocked cell is moved to the free cell whose centre is nearest the point asked for, if
+        one is within ``snap`` (equal distances to the lower serial), and
+        :attr:`Result.snapped` says which and how far. Without it a blocked end is an error.
     keep_pheromone : bool, optional
         Keep the final pheromone field in :attr:`Result.pheromone`.
     snapshot_every : int, optional
@@ -498,14 +659,19 @@ def plan(
         nor a pair of them; seed or snapshot_every is not an integer; the algorithm, rule or
         preset is not a str.
     Error
-        When start or goal is off the map or on an obstacle; the algorithm, rule, preset or a
+        When start or goal is missing, given twice (as a cell and as a world point), off the
+        map or blocked (and not snapped; an ``(x, y)`` end's message says how y counts); a
+        world point is given on a Grid; the algorithm (``"astar"`` too), rule, preset or a
         parameter is unknown; a value is out of its range; the seed is outside [0, 2^64); the
         snapshots' estimate exceeds their limit; or
         the run would need more memory than the machine has (said before anything is
         allocated).
     """
     g = grid_of(grid)
-    start, goal = serial_of(g, start, "start"), serial_of(g, goal, "goal")
+    algorithm = check_algorithm(algorithm)
+    check_param_names(params)
+    start, goal, snapped = query_endpoints(grid, start, goal, start_world=start_world, goal_world=goal_world,
+                                           snap=snap)
     every = as_int(snapshot_every, "snapshot_every")
     if not 0 <= every < 2**31:
         raise Error(f"snapshot_every {every}: a count of history rows, 0 (none) or more")
@@ -516,10 +682,10 @@ def plan(
     else:
         limit = float(snapshot_max_bytes)
     core = _core.plan(
-        g._core, start, goal, as_name(algorithm, "algorithm"), _check_seed(seed), as_name(diagonal, "diagonal"),
-        as_name(preset, "preset"), params, bool(keep_pheromone), every, limit,
+        g._core, start, goal, algorithm, _check_seed(seed), as_name(diagonal, "diagonal"),
+        check_preset(preset), params, bool(keep_pheromone), every, limit,
     )
-    return Result(core, algorithm, start, goal)
+    return Result(core, algorithm, start, goal, snapped)
 
 
 # Every result of a plan_many call is held at once (its path and history): more runs than this
@@ -602,8 +768,9 @@ def plan_many(
         raise Error(f"workers must be at least 1, got {workers}")
     g = grid_of(grid)
     start, goal = serial_of(g, start, "start"), serial_of(g, goal, "goal")
+    check_param_names(params)
     cores = _core.plan_many(
-        g._core, start, goal, as_name(algorithm, "algorithm"), seed_list, workers, as_name(diagonal, "diagonal"),
-        as_name(preset, "preset"), params, bool(keep_pheromone),
+        g._core, start, goal, check_algorithm(algorithm), seed_list, workers, as_name(diagonal, "diagonal"),
+        check_preset(preset), params, bool(keep_pheromone),
     )
     return [Result(c, algorithm, start, goal) for c in cores]

@@ -3,17 +3,22 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
+import shutil
 import sys
 from pathlib import Path
-from typing import Callable, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, Iterator, List, Optional, Sequence
 
 from .._core import __version__
+from .._internal import unknown_name
 from ..animation import DEFAULT_DPI, DEFAULT_FPS, DEFAULT_MAX_BYTES, DEFAULT_MAX_FRAMES
 from ..errors import Error
 from ..grid import Grid
 from ..paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES, check_path, shortest_path
-from ..planning import ALGORITHMS, PRESETS, ParamValue, parameters, parse_param, plan, relative_gap
+from ..planners import DEFAULT_ALGORITHM, check_algorithm
+from ..planning import (ALGORITHMS, PRESETS, ParamValue, check_preset, parameters, parse_param, plan,
+                        relative_gap)
 from . import maps as cli_maps
 
 
@@ -36,19 +41,6 @@ def ascii_map(grid: Grid, path: Sequence[int] = ()) -> str:
     return "\n".join("".join(r) for r in rows)
 
 
-def _cell(grid: Grid, text: Optional[str], default: int, what: str) -> int:
-    """A serial, or ``x,y`` with y = 0 the bottom row."""
-    if text is None:
-        return default
-    try:
-        if "," in text:
-            x, y = (int(v) for v in text.split(","))
-            return grid.serial(x, y)
-        return int(text)
-    except ValueError as e:
-        raise Error(f"{what} {text!r}: expected a serial or x,y ({e})") from None
-
-
 def parse_param_options(items: Sequence[str]) -> Dict[str, ParamValue]:
     """``NAME=VALUE`` strings to typed parameter values, read by the C++ parameter table."""
     out: Dict[str, ParamValue] = {}
@@ -60,35 +52,24 @@ def parse_param_options(items: Sequence[str]) -> Dict[str, ParamValue]:
     return out
 
 
-def _endpoints(args: argparse.Namespace, loaded: cli_maps.LoadedMap) -> Tuple[int, int]:
-    """Start and goal from --start / --goal (serial or x,y) or --start-world / --goal-world."""
-    grid = loaded.grid
-    for a, b in (("--start", "--start-world"), ("--goal", "--goal-world")):
-        if getattr(args, a[2:]) is not None and getattr(args, b[2:].replace("-", "_")) is not None:
-            raise Error(f"give {a} or {b}, not both")
-    start = cli_maps.endpoint(loaded, args.start_world, "--start-world")
-    if start is None:
-        start = _cell(grid, args.start, 1, "--start")
-    goal = cli_maps.endpoint(loaded, args.goal_world, "--goal-world")
-    if goal is None:
-        goal = _cell(grid, args.goal, grid.size, "--goal")
-    return start, goal
-
-
 def _cmd_plan(args: argparse.Namespace) -> int:
+    if args.shortest_path and args.algorithm is not None:
+        raise Error("give --algorithm or --shortest-path, not both: A* is the reference, not a planner")
+    algorithm = "astar" if args.shortest_path else check_algorithm(args.algorithm or DEFAULT_ALGORITHM)
     raw = cli_maps.read(args)
     loaded = cli_maps.prepare(args, raw)
     grid = loaded.grid
-    start, goal = _endpoints(args, loaded)
+    q = cli_maps.query(args, loaded)
+    start, goal = q.start, q.goal
     record: Dict[str, object] = {"map": str(args.map)}
-    if args.algorithm == "astar":
+    if args.shortest_path:
         length, path = shortest_path(grid, start, goal, args.diagonal)
         optimum = length
         record.update(algorithm="astar", diagonal=args.diagonal, start=start, goal=goal, path=path,
                       status="solved" if path else "unreachable")
     else:
         overrides: Dict[str, ParamValue] = parse_param_options(args.param)
-        r = plan(grid, start, goal, args.algorithm, args.seed, args.diagonal, preset=args.preset,
+        r = plan(grid, start, goal, algorithm, args.seed, args.diagonal, preset=args.preset,
                  **overrides)  # type: ignore[arg-type]
         length, path, optimum = r.length, r.path, r.optimal_length
         record.update(r.to_dict(history=False))
@@ -97,49 +78,74 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     if args.plot:
         from ..plots import plot_path
 
-        label = "A*" if args.algorithm == "astar" else args.algorithm.upper()
+        label = "A*" if args.shortest_path else algorithm.upper()
         plot_path(loaded, path, args.plot, title=f"{label} on {Path(args.map).name}", start=start, goal=goal,
                   occupancy=cli_maps.plot_occupancy(args, raw), diagonal=args.diagonal, label=label,
-                  optimum=args.algorithm != "astar")
+                  optimum=not args.shortest_path)
     output = args.output_format or ("json" if args.json else "text")
+    failed = q.failed(f"no path: {record['status']}")
     if output == "csv":
         if not path:
-            print(f"acoga: no path: {record['status']}", file=sys.stderr)
+            print(f"acoga: {failed}", file=sys.stderr)
             return 1
         sys.stdout.write(cli_maps.path_csv(loaded, path))
         return 0
     if output == "json":
-        record.update(cli_maps.world_record(loaded, start, goal, path, length))
+        record.update(cli_maps.world_record(loaded, q, path, length))
         print(cli_maps.dumps(record))
         return 0 if path else 1
-    print(f"map {args.map}: {grid.width} x {grid.height}, {grid.obstacle_count} obstacles")
-    extra = "" if args.algorithm == "astar" else f", seed {args.seed}, preset {args.preset}"
-    print(f"{args.algorithm}, diagonal rule {args.diagonal}{extra}, {start} -> {goal}")
+    print("\n".join(_plan_text(args, loaded, q, algorithm, path, length, optimum, failed)))
+    return 0 if path else 1
+
+
+def _plan_text(args: argparse.Namespace, m: cli_maps.LoadedMap, q: cli_maps.Query, algorithm: str,
+               path: Sequence[int], length: float, optimum: float, failed: str) -> List[str]:
+    """``acoga plan``'s text output: lengths in metres (cells beside) and the path as world
+    points on a map with a resolution, in cells and serials otherwise."""
+    grid, res = m.grid, m.info.resolution
+    metres = cli_maps.in_metres(args, m)
+    cell = f", cells of {res:g} m" if metres else ""
+    lines = [f"map {args.map}: {grid.width} x {grid.height}{cell}, {grid.obstacle_count} obstacles"]
+    extra = "" if algorithm == "astar" else f", seed {args.seed}, preset {args.preset}"
+    lines.append(f"{algorithm}, diagonal rule {args.diagonal}{extra}, {q.start} -> {q.goal}")
+    if metres:
+        lines.append(f"start {cli_maps.world_text(m, [q.start])}, goal {cli_maps.world_text(m, [q.goal])} (m)")
+    if q.scenario is not None:
+        sc = q.scenario
+        lines.append(f"scenario {args.scen} line {sc.line}: Moving AI's optimum {sc.optimal_length:.4f} cells")
+    lines += cli_maps.snap_lines(m, q, args.snap)
     if not path:
-        print(f"no path: {record['status']}")
-        return 1
-    gap = "" if args.algorithm == "astar" else f" (optimum {optimum:.4f}, gap {100 * relative_gap(length, optimum):.2f}%)"
-    print(f"length {length:.4f}{gap}, {len(path)} cells")
-    print("path " + "-".join(map(str, path)))
-    print(ascii_map(grid, path))
-    return 0
+        return lines + [failed]
+    gap = "" if algorithm == "astar" else f"optimum {{}}, gap {100 * relative_gap(length, optimum):.2f}%"
+    if metres:
+        opt = "; " + gap.format(f"{optimum * res:.4f} m") if gap else ""
+        lines.append(f"length {length * res:.4f} m ({length:.4f} cells{opt}), {len(path)} cells")
+        lines.append("path (m) " + cli_maps.world_text(m, path))
+    else:
+        opt = f" ({gap.format(f'{optimum:.4f}')})" if gap else ""
+        lines.append(f"length {length:.4f}{opt}, {len(path)} cells")
+        lines.append("path " + "-".join(map(str, path)))
+    return lines + [ascii_map(grid, path)]
 
 
 def _cmd_animate(args: argparse.Namespace) -> int:
     from ..animation import animate
 
+    algorithm = check_algorithm(args.algorithm)
     loaded = cli_maps.load(args)
-    start, goal = _endpoints(args, loaded)
+    q = cli_maps.query(args, loaded)
     if args.every is not None and args.every < 1:
         raise Error(f"--every {args.every}: the snapshot interval must be 1 or more iterations")
     overrides: Dict[str, ParamValue] = parse_param_options(args.param)
-    written, run = animate(loaded, start, goal, args.out, args.algorithm, args.seed, args.diagonal,
+    for line in cli_maps.snap_lines(loaded, q, args.snap):
+        print(line)
+    written, run = animate(loaded, q.start, q.goal, args.out, algorithm, args.seed, args.diagonal,
                            preset=args.preset, every=args.every, max_frames=args.max_frames,
                            max_bytes=args.max_kb * 1000, fps=args.fps, dpi=args.dpi,
                            **overrides)  # type: ignore[arg-type]
     resolution = loaded.info.resolution
     metres = f" ({run.length * resolution:.3f} m)" if resolution != 1 else ""
-    length = f"length {run.length:.4f}{metres}" if run.path else f"no path ({run.status})"
+    length = f"length {run.length:.4f}{metres}" if run.path else q.failed(f"no path ({run.status})")
     print(f"wrote {written.file}: {written.frames} frames (iterations {written.iterations[0]} to "
           f"{written.iterations[-1]} of {run.history.iterations}), {written.bytes / 1000:.0f} KB at "
           f"{written.dpi:g} dpi; {run.algorithm}, seed {run.seed}, {length}")
@@ -150,8 +156,10 @@ def _add_case_arguments(p: argparse.ArgumentParser, seed_help: str = "random see
     """The map, start, goal and seed of the commands that plan on one map (plan, animate,
     experiment): one wording, so that their help says the same of the same option."""
     p.add_argument("map", help="map file: ROS .yaml, PGM / PNG, .npy, Moving AI .map, 0/1 text")
-    p.add_argument("--start", help="start cell: serial (1 = bottom-left) or x,y (default 1)")
-    p.add_argument("--goal", help="goal cell: serial or x,y (default the last serial, top-right)")
+    p.add_argument("--start", help="start cell: serial (1 = bottom-left) or x,y with y = 0 the bottom row "
+                                   "(default on the thesis's maps 1; other maps need a start)")
+    p.add_argument("--goal", help="goal cell: serial or x,y (default on the thesis's maps the last serial, "
+                                  "top-right; other maps need a goal)")
     p.add_argument("--seed", type=int, default=0, help=seed_help)
 
 
@@ -160,58 +168,80 @@ def _add_planner_options(p: argparse.ArgumentParser) -> None:
                    help=f"when a diagonal move may pass an obstacle corner (default {DEFAULT_DIAGONAL_RULE}; "
                         "the thesis's maps use always)")
     p.add_argument("--preset", default="default", choices=PRESETS,
-                   help="parameter preset (default: the documented defaults; thesis: as the thesis prints)")
+                   help="the parameters' values before --param changes them (default: the documented "
+                        "defaults; thesis: as the thesis prints). A preset is no parameter: "
+                        "--param preset=... is refused")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="set a parameter, e.g. --param beta=7 (repeatable; see `acoga params`)")
+
+
+def _add_planner_option(p: argparse.ArgumentParser, default: Optional[str] = DEFAULT_ALGORITHM) -> None:
+    """--algorithm, one wording and one default for every subcommand that runs one planner."""
+    p.add_argument("--algorithm", default=default, metavar="NAME",
+                   help=f"planner, one of {', '.join(ALGORITHMS)} (default {DEFAULT_ALGORITHM}, as acoga.plan's)")
 
 
 def _cmd_experiment(args: argparse.Namespace) -> int:
     from ..experiments.experiment import Case, run_experiment
     from ..experiments.records import write_jsonl
     from ..experiments.tables import index_markdown, index_rows, write_table_csv
-    from ..io.maps import load_map
     from ..plots import plot_distribution, plot_evolution, plot_paths_grid
 
-    loaded = load_map(args.map)
-    grid = loaded.grid
-    algorithms = [a.strip() for a in args.algorithms.split(",") if a.strip()]
-    for a in algorithms:
-        if a not in ALGORITHMS:
-            raise Error(f"unknown algorithm {a!r} (expected one of: {', '.join(ALGORITHMS)})")
-    case = Case(id=Path(args.map).stem, map=Path(args.map), start=_cell(grid, args.start, 1, "--start"),
-                goal=_cell(grid, args.goal, grid.size, "--goal"), diagonal=args.diagonal)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    algorithms = [check_algorithm(a.strip()) for a in args.algorithms.split(",") if a.strip()]
+    if not algorithms:
+        raise Error("--algorithms: name at least one planner")
+    loaded = cli_maps.load(args)
+    q = cli_maps.query(args, loaded)
+    case = Case(id=Path(args.map).stem, map=Path(args.map), start=q.start, goal=q.goal, diagonal=args.diagonal)
     overrides: Dict[str, ParamValue] = parse_param_options(args.param)
+    for line in cli_maps.snap_lines(loaded, q, args.snap):
+        print(line)
     exp = run_experiment(case, algorithms, runs=args.runs, seed=args.seed, preset=args.preset,
-                         workers=args.workers, **overrides)  # type: ignore[arg-type]
-    write_jsonl(exp.records, out / "runs.jsonl")
-    rows = index_rows(exp.records)
-    write_table_csv(rows, out / "indexes.csv")
-    table = index_markdown(rows)
-    (out / "indexes.md").write_text(table + "\n")
-    by_alg = {a: exp.by_algorithm(a) for a in algorithms}
-    optimum = exp.records[0]["optimal_length"]
-    plot_evolution(by_alg, out / "evolution.png", title=f"{case.id}: median over {args.runs} runs", optimum=optimum)
-    plot_distribution(by_alg, out / "lengths.png", title=case.id, optimum=optimum)
-    best = {}
-    for a in algorithms:
-        found = [r for r in exp.results if r.algorithm == a and r.path]
-        best[a] = min(found, key=lambda r: (r.length, r.seed)).path if found else []
-    plot_paths_grid(loaded, best, out / "paths.png", title=f"{case.id}: best path of each algorithm",
-                    diagonal=case.diagonal, start=case.start, goal=case.goal)
+                         workers=args.workers, grid=loaded.grid, **overrides)  # type: ignore[arg-type]
+    with _output_folder(Path(args.out)) as out:
+        write_jsonl(exp.records, out / "runs.jsonl")
+        rows = index_rows(exp.records)
+        write_table_csv(rows, out / "indexes.csv")
+        table = index_markdown(rows)
+        (out / "indexes.md").write_text(table + "\n")
+        by_alg = {a: exp.by_algorithm(a) for a in algorithms}
+        optimum = exp.records[0]["optimal_length"]
+        plot_evolution(by_alg, out / "evolution.png", title=f"{case.id}: median over {args.runs} runs",
+                       optimum=optimum)
+        plot_distribution(by_alg, out / "lengths.png", title=case.id, optimum=optimum)
+        best = {}
+        for a in algorithms:
+            found = [r for r in exp.results if r.algorithm == a and r.path]
+            best[a] = min(found, key=lambda r: (r.length, r.seed)).path if found else []
+        plot_paths_grid(loaded, best, out / "paths.png", title=f"{case.id}: best path of each algorithm",
+                        diagonal=case.diagonal, start=case.start, goal=case.goal)
     print(table)
     print(f"wrote {out}/runs.jsonl, indexes.csv, indexes.md, evolution.png, lengths.png, paths.png")
     return 0
 
 
+@contextlib.contextmanager
+def _output_folder(out: Path) -> Iterator[Path]:
+    """The folder a command writes into, as it was found if the command fails: the entries it
+    added removed, the folders it made too (a failed run leaves nothing behind)."""
+    made = [d for d in (out, *out.parents) if not d.exists()]
+    before = set(out.iterdir()) if out.is_dir() else set()
+    out.mkdir(parents=True, exist_ok=True)
+    try:
+        yield out
+    except BaseException:
+        for entry in set(out.iterdir()) - before:
+            shutil.rmtree(entry) if entry.is_dir() else entry.unlink()
+        for d in made:  # deepest first
+            with contextlib.suppress(OSError):
+                d.rmdir()
+        raise
+
+
 def _cmd_reproduce(args: argparse.Namespace) -> int:
     from ..experiments.report import reproduce
 
-    presets = [p.strip() for p in args.presets.split(",") if p.strip()]
-    for p in presets:
-        if p not in PRESETS:
-            raise Error(f"unknown preset {p!r} (expected one of: {', '.join(PRESETS)})")
+    presets = [check_preset(p.strip()) for p in args.presets.split(",") if p.strip()]
     if args.runs < 1:
         raise Error("--runs must be at least 1")
     if args.robustness_runs < 0:
@@ -250,6 +280,16 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
     return 0
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse's parser, with "did you mean" for a choice it does not know (a subcommand, a
+    diagonal rule, a preset), in the words the Python API uses."""
+
+    def _check_value(self, action: argparse.Action, value: Any) -> None:
+        if action.choices is not None and value not in action.choices:
+            what = "command" if isinstance(action, argparse._SubParsersAction) else "choice"
+            raise argparse.ArgumentError(action, unknown_name(what, value, list(action.choices)))
+
+
 def _command(sub: "argparse._SubParsersAction[argparse.ArgumentParser]", run: Callable[[argparse.Namespace], int],
              name: str, help: str, description: str) -> argparse.ArgumentParser:
     """A subcommand's parser, tied to the function that runs it (``main`` calls ``args.run``)."""
@@ -259,7 +299,7 @@ def _command(sub: "argparse._SubParsersAction[argparse.ArgumentParser]", run: Ca
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="acoga",
         description="Robot path planning on grid maps with ACA, GA, GA-ACA and ACA-GA.",
     )
@@ -272,12 +312,10 @@ def _parser() -> argparse.ArgumentParser:
         description="Plan one path on a map and print it with a picture of the map.",
     )
     _add_case_arguments(plan)
-    plan.add_argument(
-        "--algorithm",
-        default="aca-ga",
-        choices=("astar",) + ALGORITHMS,
-        help="planner (default aca-ga; astar gives the exact optimum)",
-    )
+    _add_planner_option(plan, default=None)
+    plan.add_argument("--shortest-path", action="store_true",
+                      help="print A*'s shortest path instead of running a planner (acoga.shortest_path; "
+                           "'astar' is no planner name, in Python as here)")
     _add_planner_options(plan)
     plan.add_argument("--json", action="store_true", help="print one JSON object (--output-format json)")
     plan.add_argument("--plot", metavar="FILE", help="also draw the path on the map into FILE (PNG)")
@@ -296,7 +334,7 @@ def _parser() -> argparse.ArgumentParser:
     _add_case_arguments(anim)
     anim.add_argument("--out", required=True, metavar="FILE",
                       help="the animation: FILE.gif, or FILE.mp4 where ffmpeg is installed")
-    anim.add_argument("--algorithm", default="aca", choices=ALGORITHMS, help="planner (default aca)")
+    _add_planner_option(anim)
     anim.add_argument("--every", type=int, metavar="N",
                       help="a frame every N iterations, and the last of each phase (default: the smallest N "
                            "that keeps to --max-frames)")
@@ -322,8 +360,10 @@ def _parser() -> argparse.ArgumentParser:
                      help="comma-separated planners (default: every planner)")
     exp.add_argument("--runs", type=int, default=100, help="seeded runs per algorithm (default 100)")
     exp.add_argument("--workers", type=int, default=None, help="threads (default: every core)")
-    exp.add_argument("--out", required=True, metavar="DIR", help="output directory")
+    exp.add_argument("--out", required=True, metavar="DIR",
+                     help="output directory (made if missing; a failed experiment leaves it as it was)")
     _add_planner_options(exp)
+    cli_maps.add_map_arguments(exp, output_format=False)
 
     rep = _command(
         sub, _cmd_reproduce, "reproduce",

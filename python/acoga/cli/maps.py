@@ -1,5 +1,7 @@
-"""The map side of ``acoga plan``: loading options, world-coordinate endpoints, CSV / JSON
-output in metres. Kept apart from cli.py so that the planner options there stay short."""
+"""The map side of every subcommand that reads a map (plan, animate, experiment): the map, its
+world frame and the robot as one option group, the query's start and goal however they are
+given (cells, world points, a Moving AI scenario line, snapped), and output in metres. Kept
+apart from main.py so that the planner options there stay short."""
 
 from __future__ import annotations
 
@@ -8,7 +10,8 @@ import csv
 import io
 import json
 import math
-from typing import Any, Dict, List, Optional, Sequence
+from dataclasses import dataclass
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -16,7 +19,9 @@ from ..errors import Error
 from ..io.configspace import coarse_cells
 from ..io.maps import LoadedMap, load_map
 from ..io.ros import UNKNOWN_POLICIES
+from ..io.scenarios import Scenario, read_scenarios
 from ..io.world import format_points, parse_point
+from ..planning import Snap, Y_CONVENTION, query_endpoints
 
 OUTPUT_FORMATS = ("text", "csv", "json")
 
@@ -43,6 +48,13 @@ def add_map_arguments(p: argparse.ArgumentParser, output_format: bool = True) ->
     g.add_argument("--coarsen", type=int, metavar="N", help="plan on cells N times larger (after inflating)")
     g.add_argument("--start-world", metavar="X,Y", help="start as a world point in metres (instead of --start)")
     g.add_argument("--goal-world", metavar="X,Y", help="goal as a world point in metres (instead of --goal)")
+    g.add_argument("--scen", metavar="FILE",
+                   help="take start and goal from a Moving AI .scen file (its y counts from the top; "
+                        "read as it is), with --scen-line")
+    g.add_argument("--scen-line", type=int, metavar="N", help="the line of --scen FILE to plan (as numbered in the file)")
+    g.add_argument("--snap", type=float, metavar="M",
+                   help="move a blocked start or goal to the nearest free cell within M metres (a goal "
+                        "tolerance, as nav2's), and say so (default: off, a blocked end is an error)")
     if not output_format:
         return
     g.add_argument(
@@ -104,23 +116,103 @@ def plot_occupancy(args: argparse.Namespace, raw: LoadedMap) -> Optional[np.ndar
     return np.where(unknown, -1, 0).astype(np.int8)
 
 
-def endpoint(m: LoadedMap, text: Optional[str], option: str) -> Optional[int]:
-    """The serial of the cell holding a world point given on the command line, or None. A point
-    on an obstacle is an error that says so in metres (A* would only give the serial)."""
+# The options' names in the messages of query_endpoints.
+_OPTION_NAMES = {"start": "--start", "goal": "--goal", "start_world": "--start-world",
+                 "goal_world": "--goal-world", "snap": "--snap M"}
+
+
+@dataclass(frozen=True)
+class Query:
+    """A query's ends as the options gave them: the serials planned, the snaps made, the
+    scenario line read (if any), and whether a cell was given as ``x,y``."""
+
+    start: int
+    goal: int
+    snapped: Tuple[Snap, ...] = ()
+    scenario: Optional[Scenario] = None
+    xy: bool = False
+
+    def failed(self, message: str) -> str:
+        """A failed plan's message, with how y counts when a cell was given as ``x,y``."""
+        return f"{message} ({Y_CONVENTION})" if self.xy else message
+
+
+def _cell(text: Optional[str], option: str) -> Union[None, int, Tuple[int, int]]:
+    """``--start`` / ``--goal``: a serial, or ``x,y`` with y = 0 the bottom row."""
     if text is None:
         return None
-    wx, wy = parse_point(text, option)
     try:
-        serial = m.info.serial_at(wx, wy)
+        if "," in text:
+            x, y = (int(v) for v in text.split(","))
+            return x, y
+        return int(text)
     except ValueError as e:
-        raise Error(f"{option} {text}: {e}") from None
-    if not m.grid.is_free(serial):
-        x, y = (serial - 1) % m.grid.width, (serial - 1) // m.grid.width
-        raise Error(
-            f"{option} {text} lies in cell ({x}, {y}), which is blocked on the map as planned "
-            "(an obstacle, an unknown cell, or within the robot radius of one)"
-        )
-    return serial
+        raise Error(f"{option} {text!r}: expected a serial or x,y ({e})") from None
+
+
+def _scenario(args: argparse.Namespace) -> Optional[Scenario]:
+    """The --scen line asked for, or None."""
+    if args.scen is None:
+        if args.scen_line is not None:
+            raise Error("--scen-line N needs --scen FILE")
+        return None
+    given = [o for o in ("start", "goal", "start_world", "goal_world") if getattr(args, o) is not None]
+    if given:
+        raise Error(f"--scen gives the start and the goal: leave out --{given[0].replace('_', '-')}")
+    scenarios = read_scenarios(args.scen)
+    if not scenarios:
+        raise Error(f"{args.scen}: no scenario lines")
+    lines = f"lines {scenarios[0].line} to {scenarios[-1].line}"
+    if args.scen_line is None:
+        raise Error(f"--scen {args.scen}: say which line with --scen-line N ({lines})")
+    for sc in scenarios:
+        if sc.line == args.scen_line:
+            return sc
+    raise Error(f"--scen-line {args.scen_line}: {args.scen} has no scenario there ({lines})")
+
+
+def _is_thesis_grid(m: LoadedMap) -> bool:
+    """Whether the map is one of the thesis's (whose cases run corner to corner)."""
+    from ..experiments.experiment import load_cases
+
+    return any(c.grid() == m.grid for c in load_cases())
+
+
+def query(args: argparse.Namespace, m: LoadedMap) -> Query:
+    """Start and goal from --start / --goal (serial or x,y), --start-world / --goal-world
+    (metres) or --scen / --scen-line, snapped as --snap allows. Without any, the thesis's
+    maps run corner to corner (serial 1 to the last); any other map asks for them."""
+    sc = _scenario(args)
+    cells = [_cell(args.start, "--start"), _cell(args.goal, "--goal")]
+    worlds = [None if t is None else parse_point(t, o)
+              for t, o in ((args.start_world, "--start-world"), (args.goal_world, "--goal-world"))]
+    if sc is None:
+        for i, (cell, world) in enumerate(zip(cells, worlds)):
+            if cell is None and world is None:
+                if not _is_thesis_grid(m):
+                    raise Error(f"{args.map} is not one of the thesis's maps, whose cases run from corner to "
+                                f"corner: give a {('start', 'goal')[i]} (--start and --goal: a serial or x,y with "
+                                "y = 0 the bottom row; --start-world and --goal-world: X,Y in metres; or --scen "
+                                "FILE --scen-line N)")
+                cells[i] = (1, m.grid.size)[i]
+    xy = any(isinstance(c, tuple) for c in cells)
+    try:
+        start, goal, snapped = query_endpoints(m, sc or cells[0], None if sc else cells[1],
+                                               start_world=worlds[0], goal_world=worlds[1], snap=args.snap,
+                                               names=_OPTION_NAMES)
+    except Error as e:
+        if args.scen is not None:
+            raise Error(f"--scen {args.scen} line {sc.line if sc else '?'}: {e}") from None
+        raise
+    return Query(start, goal, snapped, sc, xy)
+
+
+def snap_lines(m: LoadedMap, q: Query, tolerance: Optional[float]) -> List[str]:
+    """The snaps made, a line each: which cell was asked for, which is planned, how far."""
+    grid = m.grid
+    return [f"snapped {s.endpoint}: cell {grid.xy(s.requested)} (serial {s.requested}) is blocked; planning "
+            f"{'from' if s.endpoint == 'start' else 'to'} cell {grid.xy(s.serial)} (serial {s.serial}) instead, "
+            f"{s.distance:.4g} m away (--snap {tolerance:g})" for s in q.snapped]
 
 
 _POINT_OPTIONS = ("--start-world", "--goal-world", "--origin")
@@ -144,22 +236,34 @@ def join_negative_values(argv: Sequence[str]) -> List[str]:
     return out
 
 
-def world_record(
-    m: LoadedMap, start: int, goal: int, path: Sequence[int], length: float
-) -> Dict[str, Any]:
+def world_record(m: LoadedMap, q: Query, path: Sequence[int], length: float) -> Dict[str, Any]:
     """The world-coordinate fields of the JSON output; ``length_m`` is the path's length in
-    metres (``length`` is in cells)."""
+    metres (``length`` is in cells). ``snapped`` lists the snaps made (``Snap.to_dict``),
+    ``scenario`` the --scen line read, with Moving AI's optimum, in cells."""
     info = m.info
+    sc = q.scenario
     return {
         "length_m": length * info.resolution if path else None,
         "resolution": info.resolution,
         "origin": list(info.origin),
         "width": info.width,
         "height": info.height,
-        "start_world": format_points([info.serial_centre(start)])[0],
-        "goal_world": format_points([info.serial_centre(goal)])[0],
+        "start_world": format_points([info.serial_centre(q.start)])[0],
+        "goal_world": format_points([info.serial_centre(q.goal)])[0],
         "path_world": format_points(info.path_to_world(path)),
+        "snapped": [s.to_dict() for s in q.snapped],
+        "scenario": None if sc is None else {"line": sc.line, "optimal_length": sc.optimal_length},
     }
+
+
+def in_metres(args: argparse.Namespace, m: LoadedMap) -> bool:
+    """Whether the map has a resolution to speak in: a ROS yaml states one, --resolution gives one."""
+    return m.info.format == "ros" or args.resolution is not None or m.info.resolution != 1.0
+
+
+def world_text(m: LoadedMap, serials: Sequence[int]) -> str:
+    """Cells' centres as ``x,y`` in metres, space-separated."""
+    return " ".join(f"{x:g},{y:g}" for x, y in format_points(m.info.path_to_world(serials)))
 
 
 def path_csv(m: LoadedMap, path: Sequence[int]) -> str:

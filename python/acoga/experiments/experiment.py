@@ -220,6 +220,7 @@ def run_experiment(
     workers: Optional[int] = None,
     progress: bool = True,
     keep_pheromone: bool = False,
+    grid: Optional[Grid] = None,
     **params: ParamValue,
 ) -> Experiment:
     """Seeded runs of each algorithm on one case, with :func:`acoga.plan_many`.
@@ -244,6 +245,10 @@ def run_experiment(
         Show a progress bar (tqdm) on stderr, once the runs take more than a second.
     keep_pheromone : bool, optional
         Keep each run's final pheromone field (in the experiment's ``results``).
+    grid : Grid, optional
+        The map as planned, when it is not the case's file as :meth:`Case.grid` reads it (a
+        ROS map inflated by the robot's radius, say, as ``acoga experiment --robot-radius``
+        plans); the records still name the case's file.
     **params : int, float or str
         Parameters by name over the preset; see :func:`acoga.parameters`.
 
@@ -265,7 +270,7 @@ def run_experiment(
     if runs < 1:
         raise Error(f"runs must be at least 1, got {runs}")
     resolve_params(preset, **params)  # fail on a bad parameter before any run
-    grid = case.grid()
+    grid = case.grid() if grid is None else grid
     exp = Experiment(case, preset, dict(params))
     seeds = list(range(seed, seed + runs))
     chunk = max(1, min(25, runs))

@@ -130,15 +130,38 @@ class MapInfo:
             When the point is off the map (the message gives the map's extent in metres), or a
             coordinate is not a finite number.
         """
-        wx, wy = finite_number(wx, "world x"), finite_number(wy, "world y")
-        lx, ly = self._rotate(wx - self.origin[0], wy - self.origin[1], -1.0)
-        fx, fy = math.floor(lx / self.resolution), math.floor(ly / self.resolution)
+        px, py = self.position_in_cells(wx, wy)
+        fx, fy = math.floor(px), math.floor(py)
         if not (0 <= fx < self.width and 0 <= fy < self.height):
             raise Error(
                 f"world point ({wx:g}, {wy:g}) is off the map, which covers "
                 f"{self._extent_text()}"
             )
         return int(fx), int(fy)
+
+    def position_in_cells(self, wx: float, wy: float) -> Point:
+        """A world point in the grid's frame, counted in cells: cell ``(x, y)`` covers
+        ``[x, x + 1) x [y, y + 1)``. What :meth:`cell_at` floors, and what snapping a blocked
+        start or goal measures from (``plan(snap=...)``).
+
+        Parameters
+        ----------
+        wx, wy : float
+            The point, in metres.
+
+        Returns
+        -------
+        tuple of float
+            ``(x, y)`` in cells from the map's lower-left corner; off the map is not an error here.
+
+        Raises
+        ------
+        Error
+            When a coordinate is not a finite number.
+        """
+        wx, wy = finite_number(wx, "world x"), finite_number(wy, "world y")
+        lx, ly = self._rotate(wx - self.origin[0], wy - self.origin[1], -1.0)
+        return lx / self.resolution, ly / self.resolution
 
     def serial_at(self, wx: float, wy: float) -> int:
         """The serial of the cell holding a world point (see :meth:`cell_at`).
