@@ -34,16 +34,15 @@ def test_plan_draws_small_maps_as_text_and_says_so_for_large_ones(tmp_path):
     assert lines[-1].startswith("S") and lines[4].endswith("G")
     big = tmp_path / "big.npy"
     np.save(big, np.zeros((20, ASCII_MAP_MAX + 1), dtype=np.uint8))
-    out = acoga("plan", str(big), "--algorithm", "astar")
+    out = acoga("plan", str(big), "--shortest-path", "--start", "1", "--goal", "2")
     assert out.returncode == 0, out.stderr
     assert out.stdout.splitlines()[-1] == (f"(the {ASCII_MAP_MAX + 1} x 20 map is too large to draw as text; "
                                            "--plot FILE draws it)")
 
 
-def test_plan_json_for_every_algorithm():
-    for algorithm in ("astar",) + ALGORITHMS:
-        out = acoga("plan", MAP01, "--algorithm", algorithm, "--json", "--param", "iterations=10"
-                    if algorithm != "astar" else "ants=40", "--seed", "3")
+def test_plan_json_for_every_algorithm_and_a_star():
+    for choice in [("--shortest-path",)] + [("--algorithm", a, "--param", "iterations=10") for a in ALGORITHMS]:
+        out = acoga("plan", MAP01, *choice, "--json", "--seed", "3")
         assert out.returncode == 0, out.stderr
         rec = json.loads(out.stdout)
         assert rec["valid"] is True and rec["path"][0] == 1 and rec["path"][-1] == 100

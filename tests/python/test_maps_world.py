@@ -147,7 +147,7 @@ def test_plan_world_options_on_a_plain_map(tmp_path, capsys):
     p.write_text("0 0 0\n0 1 0\n0 0 0\n")
     code, out, _ = run(capsys, p, "--resolution", "2", "--origin", "-3,-3", "--start-world", "-2,-2",
                        "--goal-world", "2,2", "--output-format", "csv", "--diagonal", "never",
-                       "--algorithm", "astar")
+                       "--shortest-path")
     assert code == 0
     assert out.splitlines() == ["serial,x,y", "1,-2.0,-2.0", "2,0.0,-2.0", "3,2.0,-2.0", "6,2.0,0.0", "9,2.0,2.0"]
     # no path: exit 1, a message on stderr
@@ -158,9 +158,9 @@ def test_plan_world_options_on_a_plain_map(tmp_path, capsys):
 
 def test_plan_world_endpoint_errors(capsys):
     code, _, err = run(capsys, TB3, "--start-world", "0,0", "--goal-world", "2,0.5")
-    assert code == 2 and "--start-world 0,0 lies in cell (200, 200), which is blocked" in err
+    assert code == 2 and "--start-world (0, 0) lies in cell (200, 200), which is blocked" in err
     code, _, err = run(capsys, TB3, "--start-world", "-2,-0.5", "--goal-world", "20,0")
-    assert code == 2 and "--goal-world 20,0: world point (20, 0) is off the map" in err
+    assert code == 2 and "--goal-world (20, 0): world point (20, 0) is off the map" in err
     code, _, err = run(capsys, TB3, "--start-world", "-2,-0.5", "--start", "1")
     assert code == 2 and "give --start or --start-world, not both" in err
     # free with unknown=obstacle at 0.05 m, but within a 0.3 m robot of the pillar at (-1.1, -1.1)

@@ -110,10 +110,7 @@ def _plan_text(args: argparse.Namespace, m: cli_maps.LoadedMap, q: cli_maps.Quer
     lines.append(f"{algorithm}, diagonal rule {args.diagonal}{extra}, {q.start} -> {q.goal}")
     if metres:
         lines.append(f"start {cli_maps.world_text(m, [q.start])}, goal {cli_maps.world_text(m, [q.goal])} (m)")
-    if q.scenario is not None:
-        sc = q.scenario
-        lines.append(f"scenario {args.scen} line {sc.line}: Moving AI's optimum {sc.optimal_length:.4f} cells")
-    lines += cli_maps.snap_lines(m, q, args.snap)
+    lines += cli_maps.query_lines(args, m, q)
     if not path:
         return lines + [failed]
     gap = "" if algorithm == "astar" else f"optimum {{}}, gap {100 * relative_gap(length, optimum):.2f}%"
@@ -137,7 +134,7 @@ def _cmd_animate(args: argparse.Namespace) -> int:
     if args.every is not None and args.every < 1:
         raise Error(f"--every {args.every}: the snapshot interval must be 1 or more iterations")
     overrides: Dict[str, ParamValue] = parse_param_options(args.param)
-    for line in cli_maps.snap_lines(loaded, q, args.snap):
+    for line in cli_maps.query_lines(args, loaded, q):
         print(line)
     written, run = animate(loaded, q.start, q.goal, args.out, algorithm, args.seed, args.diagonal,
                            preset=args.preset, every=args.every, max_frames=args.max_frames,
@@ -145,7 +142,8 @@ def _cmd_animate(args: argparse.Namespace) -> int:
                            **overrides)  # type: ignore[arg-type]
     resolution = loaded.info.resolution
     metres = f" ({run.length * resolution:.3f} m)" if resolution != 1 else ""
-    length = f"length {run.length:.4f}{metres}" if run.path else q.failed(f"no path ({run.status})")
+    length = (f"length {run.length:.4f}{metres}, optimum {run.optimal_length:.4f}" if run.path
+              else q.failed(f"no path ({run.status})"))
     print(f"wrote {written.file}: {written.frames} frames (iterations {written.iterations[0]} to "
           f"{written.iterations[-1]} of {run.history.iterations}), {written.bytes / 1000:.0f} KB at "
           f"{written.dpi:g} dpi; {run.algorithm}, seed {run.seed}, {length}")
@@ -194,7 +192,7 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     q = cli_maps.query(args, loaded)
     case = Case(id=Path(args.map).stem, map=Path(args.map), start=q.start, goal=q.goal, diagonal=args.diagonal)
     overrides: Dict[str, ParamValue] = parse_param_options(args.param)
-    for line in cli_maps.snap_lines(loaded, q, args.snap):
+    for line in cli_maps.query_lines(args, loaded, q):
         print(line)
     exp = run_experiment(case, algorithms, runs=args.runs, seed=args.seed, preset=args.preset,
                          workers=args.workers, grid=loaded.grid, **overrides)  # type: ignore[arg-type]

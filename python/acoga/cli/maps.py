@@ -186,7 +186,8 @@ def query(args: argparse.Namespace, m: LoadedMap) -> Query:
     cells = [_cell(args.start, "--start"), _cell(args.goal, "--goal")]
     worlds = [None if t is None else parse_point(t, o)
               for t, o in ((args.start_world, "--start-world"), (args.goal_world, "--goal-world"))]
-    if sc is None:
+    conflict = any(c is not None and w is not None for c, w in zip(cells, worlds))  # query_endpoints says so
+    if sc is None and not conflict:
         for i, (cell, world) in enumerate(zip(cells, worlds)):
             if cell is None and world is None:
                 if not _is_thesis_grid(m):
@@ -207,12 +208,17 @@ def query(args: argparse.Namespace, m: LoadedMap) -> Query:
     return Query(start, goal, snapped, sc, xy)
 
 
-def snap_lines(m: LoadedMap, q: Query, tolerance: Optional[float]) -> List[str]:
-    """The snaps made, a line each: which cell was asked for, which is planned, how far."""
+def query_lines(args: argparse.Namespace, m: LoadedMap, q: Query) -> List[str]:
+    """What a subcommand says of its query before its results: the --scen line read, with
+    Moving AI's optimum, and the snaps made, a line each (which cell was asked for, which is
+    planned, how far)."""
     grid = m.grid
-    return [f"snapped {s.endpoint}: cell {grid.xy(s.requested)} (serial {s.requested}) is blocked; planning "
+    sc = q.scenario
+    scen = [] if sc is None else [f"scenario {args.scen} line {sc.line}: Moving AI's optimum "
+                                  f"{sc.optimal_length:.4f} cells"]
+    return scen + [f"snapped {s.endpoint}: cell {grid.xy(s.requested)} (serial {s.requested}) is blocked; planning "
             f"{'from' if s.endpoint == 'start' else 'to'} cell {grid.xy(s.serial)} (serial {s.serial}) instead, "
-            f"{s.distance:.4g} m away (--snap {tolerance:g})" for s in q.snapped]
+            f"{s.distance:.4g} m away (--snap {args.snap:g})" for s in q.snapped]
 
 
 _POINT_OPTIONS = ("--start-world", "--goal-world", "--origin")
