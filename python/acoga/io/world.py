@@ -29,6 +29,11 @@ _point_doc = shared_doc({
 
         Raises
         ------""",
+    "world_point": """
+        Parameters
+        ----------
+        wx, wy : float
+            The point, in metres.""",
 })
 
 Point = Tuple[float, float]
@@ -108,16 +113,14 @@ class MapInfo:
         dx, dy = self._rotate((x + 0.5) * self.resolution, (y + 0.5) * self.resolution, 1.0)
         return self.origin[0] + dx, self.origin[1] + dy
 
+    @_point_doc
     def cell_at(self, wx: float, wy: float) -> Tuple[int, int]:
         """The cell holding a world point.
 
         A point on the border between two cells belongs to the upper / right one, as with
         ``floor``; the map's own top and right edges are off the map.
 
-        Parameters
-        ----------
-        wx, wy : float
-            The point, in metres.
+        {world_point}
 
         Returns
         -------
@@ -139,15 +142,13 @@ class MapInfo:
             )
         return int(fx), int(fy)
 
+    @_point_doc
     def position_in_cells(self, wx: float, wy: float) -> Point:
         """A world point in the grid's frame, counted in cells: cell ``(x, y)`` covers
         ``[x, x + 1) x [y, y + 1)``. What :meth:`cell_at` floors, and what snapping a blocked
         start or goal measures from (``plan(snap=...)``).
 
-        Parameters
-        ----------
-        wx, wy : float
-            The point, in metres.
+        {world_point}
 
         Returns
         -------
@@ -163,13 +164,11 @@ class MapInfo:
         lx, ly = self._rotate(wx - self.origin[0], wy - self.origin[1], -1.0)
         return lx / self.resolution, ly / self.resolution
 
+    @_point_doc
     def serial_at(self, wx: float, wy: float) -> int:
         """The serial of the cell holding a world point (see :meth:`cell_at`).
 
-        Parameters
-        ----------
-        wx, wy : float
-            The point, in metres.
+        {world_point}
 
         Returns
         -------
