@@ -4,7 +4,7 @@ the optimum (14.4853) at iteration 25, one frame an iteration.
 
     python docs/figures/animation.py [OUT.gif]
 
-The same as `acoga animate maps/map04.map --diagonal always --preset thesis --seed 2 --param
+The same as `acoga animate maps/map04.map --algorithm aca --diagonal always --preset thesis --seed 2 --param
 iterations=40 --param stall=0 --every 1 --max-frames 40 --fps 5 --max-kb 290 --out OUT.gif`. tests/python/test_animate.py runs it
 into a temporary directory and holds it under 300 KB.
 """
