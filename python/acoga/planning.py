@@ -465,7 +465,7 @@ PYTHON_NAMES: Mapping[str, str] = {"start": "start", "goal": "goal", "start_worl
 class Snap:
     """A blocked start or goal moved to the nearest free cell, as ``plan(snap=M)`` and
     ``acoga plan --snap M`` do (within M metres; nav2's planners call it a goal tolerance):
-    :attr:`Result.snapped` holds one per endpoint moved, and ``acoga plan`` prints them."""
+    :attr:`~acoga.Result.snapped` holds one per endpoint moved, and ``acoga plan`` prints them."""
 
     #: ``"start"`` or ``"goal"``.
     endpoint: str
@@ -620,10 +620,10 @@ def plan(
         The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
     preset : str, optional
         ``"default"`` or ``"thesis"``: the parameter values that ``params`` change.
-    start_world : pair of float, optional
+    start_world : tuple of float, optional
         The start as a world point ``(x, y)`` in metres, instead of ``start``: on a
         :class:`LoadedMap`, the cell holding it (:meth:`MapInfo.serial_at`).
-    goal_world : pair of float, optional
+    goal_world : tuple of float, optional
         The goal as a world point, instead of ``goal``.
     snap : float, optional
         A tolerance in metres (cells on a :class:`Grid`), off by default: a start or goal on a

@@ -288,7 +288,7 @@ class _Parser(argparse.ArgumentParser):
             raise argparse.ArgumentError(action, unknown_name(what, value, list(action.choices)))
 
 
-def _command(sub: "argparse._SubParsersAction[argparse.ArgumentParser]", run: Callable[[argparse.Namespace], int],
+def _command(sub: "argparse._SubParsersAction[_Parser]", run: Callable[[argparse.Namespace], int],
              name: str, help: str, description: str) -> argparse.ArgumentParser:
     """A subcommand's parser, tied to the function that runs it (``main`` calls ``args.run``)."""
     p = sub.add_parser(name, help=help, description=description)

@@ -20,6 +20,7 @@ from ..errors import Error, FileFormatError
 from ..grid import Grid, checked_serial
 from ..io.scenarios import read_scenarios
 from ..paths import DEFAULT_DIAGONAL_RULE
+from ..planners import check_algorithm
 from ..planning import ALGORITHMS, PRESETS, ParamValue, resolve_params
 from .experiment import CASE_KEYS, Case, case_from_table, file_near, rule_of
 
@@ -164,8 +165,10 @@ def _algorithms(w: _Where, value: Any) -> List[str]:
     if not isinstance(value, list) or not value:
         raise w.error("algorithms", f"expected a list of algorithms, got {value!r}")
     for a in value:
-        if a not in ALGORITHMS:
-            raise w.error("algorithms", f"unknown algorithm {a!r} (expected one of: {', '.join(ALGORITHMS)})")
+        try:
+            check_algorithm(a)
+        except Error as e:
+            raise w.error("algorithms", str(e)) from None
     if len(set(value)) != len(value):
         raise w.error("algorithms", "an algorithm is listed twice")
     return list(value)
