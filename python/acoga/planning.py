@@ -517,9 +517,12 @@ def _endpoint(m: Any, g: Grid, cell: Any, world: Any, key: str, within: float,
         raise Error(f"no {key}: give {name} (a serial, or x, y with y = 0 the bottom row) or {world_name} "
                     "(a point in metres)")
     else:
-        serial = checked_serial(serial_of(g, cell, name), g.size, name)
-        x, y = (v + 0.5 for v in g.xy(serial))
         pair = not isinstance(cell, numbers.Integral)
+        try:
+            serial = checked_serial(serial_of(g, cell, name), g.size, name)
+        except Error as e:
+            raise type(e)(f"{e} ({Y_CONVENTION})" if pair else str(e)) from None
+        x, y = (v + 0.5 for v in g.xy(serial))
         told = f"{name} {g.xy(serial) if pair else serial} is an obstacle" + (f" ({Y_CONVENTION})" if pair else "")
     if g.is_free(serial):
         return serial, None
@@ -555,7 +558,7 @@ def query_endpoints(
     if snap is None:
         within = 0.0
     else:
-        tolerance = finite_number(snap, names["snap"].split("=")[0].split()[0])
+        tolerance = finite_number(snap, names["snap"])
         if tolerance < 0:
             raise Error(f"{names['snap']}: the tolerance must be 0 (off) or more metres, got {snap!r}")
         info = getattr(m, "info", None)

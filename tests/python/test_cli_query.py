@@ -100,6 +100,15 @@ def test_a_failed_xy_query_names_the_y_convention(capsys):
     assert code == 0, err
 
 
+def test_the_api_says_how_y_counts_for_a_pair_only():
+    g = acoga.Grid.from_file(MAP04)
+    with pytest.raises(acoga.Error, match=re.escape("(3, 400) is off the 10 x 10 map (x, y count y from the bottom")):
+        acoga.plan(g, (3, 400), 100)
+    with pytest.raises(acoga.Error) as e:
+        acoga.plan(g, 400, 100)
+    assert "y from the bottom" not in str(e.value)
+
+
 def test_unreachable_xy_query_says_how_y_counts(capsys, tmp_path):
     m = tmp_path / "cut.map"
     m.write_text("type octile\nheight 1\nwidth 3\nmap\n.@.\n")

@@ -202,8 +202,8 @@ def query(args: argparse.Namespace, m: LoadedMap) -> Query:
                                                start_world=worlds[0], goal_world=worlds[1], snap=args.snap,
                                                names=_OPTION_NAMES)
     except Error as e:
-        if args.scen is not None:
-            raise Error(f"--scen {args.scen} line {sc.line if sc else '?'}: {e}") from None
+        if sc is not None:
+            raise Error(f"--scen {args.scen} line {sc.line}: {e}") from None
         raise
     return Query(start, goal, snapped, sc, xy)
 
