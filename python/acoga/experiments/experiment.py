@@ -224,6 +224,7 @@ def run_experiment(
     progress: bool = True,
     keep_pheromone: bool = False,
     reference: bool = True,
+    grid: Optional[Grid] = None,
     **params: ParamValue,
 ) -> Experiment:
     """Seeded runs of each algorithm on one case, with :func:`acoga.plan_many`.
@@ -251,6 +252,10 @@ def run_experiment(
     reference : bool, optional
         The reference A* for c*, as :func:`acoga.plan` takes it; on by default, since the
         thesis's indexes compare against c* (off, they have nothing to compare with).
+    grid : Grid, optional
+        The map as planned, when it is not the case's file as :meth:`Case.grid` reads it (a
+        ROS map inflated by the robot's radius, say, as ``acoga experiment --robot-radius``
+        plans); the records still name the case's file.
     **params : int, float or str
         Parameters by name over the preset; see :func:`acoga.parameters`.
 
@@ -272,7 +277,7 @@ def run_experiment(
     if runs < 1:
         raise Error(f"runs must be at least 1, got {runs}")
     resolve_params(preset, **params)  # fail on a bad parameter before any run
-    grid = case.grid()
+    grid = case.grid() if grid is None else grid
     exp = Experiment(case, preset, dict(params))
     seeds = list(range(seed, seed + runs))
     chunk = max(1, min(25, runs))
