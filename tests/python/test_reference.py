@@ -81,3 +81,16 @@ def test_experiment_and_campaign_take_reference(tmp_path, map03):
     p.write_text(p.read_text().replace("reference = false", "reference = 1"))
     with pytest.raises(acoga.Error, match=r"reference: expected true"):
         load_campaign(p)
+
+
+def test_the_cli_plans_without_a_reference():
+    import subprocess
+    import sys
+
+    from conftest import HANG_SECONDS, REPO
+
+    out = subprocess.run([sys.executable, "-m", "acoga", "plan", str(REPO / "maps" / "map03.map"), "--diagonal",
+                          "always", "--no-reference", "--param", "iterations=5"],
+                         capture_output=True, text=True, timeout=HANG_SECONDS)
+    assert out.returncode == 0, out.stderr
+    assert "no reference A* (--no-reference): no optimum or gap" in out.stdout

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import math
 import os
 import shutil
 import sys
@@ -70,7 +71,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     else:
         overrides: Dict[str, ParamValue] = parse_param_options(args.param)
         r = plan(grid, start, goal, algorithm, args.seed, args.diagonal, preset=args.preset,
-                 **overrides)  # type: ignore[arg-type]
+                 reference=not args.no_reference, **overrides)  # type: ignore[arg-type]
         length, path, optimum = r.length, r.path, r.optimal_length
         record.update(r.to_dict(history=False))
     valid = bool(path) and check_path(grid, start, goal, path, args.diagonal)[0]
@@ -113,13 +114,20 @@ def _plan_text(args: argparse.Namespace, m: cli_maps.LoadedMap, q: cli_maps.Quer
     lines += cli_maps.query_lines(args, m, q)
     if not path:
         return lines + [failed]
-    gap = "" if algorithm == "astar" else f"optimum {{}}, gap {100 * relative_gap(length, optimum):.2f}%"
+
+    def against(optimum_text: str) -> str:
+        """What the length is measured by: c* and the gap, or why there is none."""
+        if math.isnan(optimum):
+            return "no reference A* (--no-reference): no optimum or gap"
+        return f"optimum {optimum_text}, gap {100 * relative_gap(length, optimum):.2f}%"
+
+    astar = algorithm == "astar"
     if metres:
-        opt = "; " + gap.format(f"{optimum * res:.4f} m") if gap else ""
+        opt = "" if astar else "; " + against(f"{optimum * res:.4f} m")
         lines.append(f"length {length * res:.4f} m ({length:.4f} cells{opt}), {len(path)} cells")
         lines.append("path (m) " + cli_maps.world_text(m, path))
     else:
-        opt = f" ({gap.format(f'{optimum:.4f}')})" if gap else ""
+        opt = "" if astar else f" ({against(f'{optimum:.4f}')})"
         lines.append(f"length {length:.4f}{opt}, {len(path)} cells")
         lines.append("path " + "-".join(map(str, path)))
     return lines + [ascii_map(grid, path)]
@@ -315,6 +323,9 @@ def _parser() -> argparse.ArgumentParser:
                       help="print A*'s shortest path instead of running a planner (acoga.shortest_path; "
                            "'astar' is no planner name, in Python as here)")
     _add_planner_options(plan)
+    plan.add_argument("--no-reference", action="store_true",
+                      help="no reference A* for the optimum and the gap (acoga.plan's reference=False): an "
+                           "unreachable goal is still told, from the map's connectivity")
     plan.add_argument("--json", action="store_true", help="print one JSON object (--output-format json)")
     plan.add_argument("--plot", metavar="FILE", help="also draw the path on the map into FILE (PNG)")
     cli_maps.add_map_arguments(plan)
