@@ -77,15 +77,23 @@ def run(repeats: int) -> None:
     report()
 
 
-def report() -> None:
+def table() -> List[str]:
+    """The committed results as a Markdown table (bench/docs_numbers.py writes it into the docs)."""
     doc = json.loads(OUT.read_text())
-    cols = ["first_shortest_path_ms", "shortest_path_ms", "first_plan_reference_ms", "plan_reference_ms",
-            "plan_reference_cpu_ms", "first_plan_no_reference_ms", "plan_no_reference_ms", "plan_no_reference_cpu_ms"]
-    print(f"| map | {' | '.join(c.replace('_ms', ' (ms)').replace('_', ' ') for c in cols)} |")
-    print("|---|" + "---:|" * len(cols))
-    for r in doc["rows"]:
-        print(f"| {r['map']} | " + " | ".join(f"{r[c]:.2f}" for c in cols) + " |")
-    print(f"\n(acoga {doc['version']}, {doc['host']}, medians of {doc['repeats']} calls after the first)")
+    cols = [("first_shortest_path_ms", "first shortest_path"), ("shortest_path_ms", "shortest_path"),
+            ("first_plan_reference_ms", "first plan"), ("plan_reference_ms", "plan"),
+            ("plan_reference_cpu_ms", "plan's cpu_seconds"), ("first_plan_no_reference_ms", "first plan, no reference"),
+            ("plan_no_reference_ms", "plan, no reference"), ("plan_no_reference_cpu_ms", "its cpu_seconds")]
+    lines = ["| map (ms) | " + " | ".join(label for _, label in cols) + " |", "|---|" + "---:|" * len(cols)]
+    lines += [f"| {r['map']} | " + " | ".join(f"{r[c]:.2f}" for c, _ in cols) + " |" for r in doc["rows"]]
+    lines.append(f"\nacoga {doc['version']} on {doc['host']}; medians of {doc['repeats']} calls after the first on a "
+                 "grid; \"first\" is the first call on a freshly loaded grid, which builds its move table (and, "
+                 "without a reference, its connectivity labels).")
+    return lines
+
+
+def report() -> None:
+    print("\n".join(table()))
 
 
 def main(argv: List[str]) -> int:
