@@ -11,6 +11,7 @@ PROTOCOLS = {
     "memory_by_map_size": "a run's peak memory against the map's size",
     "naive_speed": "an ant step against a plain pure-Python one",
     "soak_campaign": "a campaign on a failing Dask cluster",
+    "anytime": "the best path so far against planner CPU, per map family, every planner, A*'s CPU beside",
     "query_setup": "what a query costs before it searches (move table, labels, A*'s memory), on 1,024² maps",
     "fuzz_loaders_report": "the runs of bench/fuzz_loaders.sh, from their logs",
 }

@@ -221,6 +221,12 @@ void register_planners(py::module_& m) {
       if (f.timing) out.append(std::string(f.name));
     return py::tuple(out);
   }, "The record's measured times: two runs of one seed agree on every other field.");
+  m.def("timing_columns", [] {
+    py::list out;
+    for (const HistoryColumn& c : history_columns)
+      if (c.timing) out.append(std::string(c.name));
+    return py::tuple(out);
+  }, "The history's measured columns, as timing_fields() for the record's fields.");
   m.def("history_columns", [] {
     return declaration(history_columns, "dtype", [](const HistoryColumn& c) { return column_dtypes[c.member.index()]; });
   }, "The history's columns in order: dicts of name, dtype and doc.");

@@ -20,8 +20,20 @@ from .planners import ALGORITHMS, DEFAULT_ALGORITHM, PHASES, check_algorithm
 PRESETS: Tuple[str, ...] = tuple(_core.PRESETS)
 # The row number, then the C++ History's columns (record.hpp).
 HISTORY_COLUMNS: Tuple[str, ...] = ("iteration", *(c["name"] for c in _core.history_columns()))
-# The record's measured times (record.hpp): two runs of one seed agree on every field but these.
+# The record's measured times and the history's (record.hpp): two runs of one seed agree on
+# every field and column but these.
 TIMING_FIELDS: Tuple[str, ...] = tuple(_core.timing_fields())
+TIMING_COLUMNS: Tuple[str, ...] = tuple(_core.timing_columns())
+
+
+def untimed(record: Mapping[str, Any]) -> Dict[str, Any]:
+    """A run's record (:meth:`Result.to_dict`, an acoga-bench or campaign line) without its
+    measured times (:data:`TIMING_FIELDS`, and the history's :data:`TIMING_COLUMNS`): what two
+    runs of one seed share, whatever the machine did meanwhile."""
+    out = {k: v for k, v in record.items() if k not in TIMING_FIELDS}
+    if isinstance(out.get("history"), Mapping):
+        out["history"] = {k: v for k, v in out["history"].items() if k not in TIMING_COLUMNS}
+    return out
 
 PARAMETER_NAMES: Tuple[str, ...] = tuple(d["name"] for d in _core.param_specs())
 

@@ -9,8 +9,8 @@ import subprocess
 import threading
 from pathlib import Path
 
-import acoga
 from acoga.experiments.campaign_run import TEST_HOLD_AFTER
+from acoga.planning import untimed
 
 from conftest import HANG_SECONDS, REPO
 
@@ -78,7 +78,7 @@ def by_key(records: list) -> dict:
     for r in records:
         k = key(r)
         assert k not in out, f"run {k} is in the file twice"
-        out[k] = {f: v for f, v in r.items() if f not in acoga.TIMING_FIELDS}
+        out[k] = untimed(r)
     return out
 
 

@@ -13,6 +13,7 @@ from PIL import Image
 
 import acoga
 from acoga.animation import MIN_DPI, _Frames, gif_frames, snapshot_stride, thin
+from acoga.planning import untimed
 from conftest import HANG_SECONDS, REPO
 
 MAP04 = REPO / "maps" / "map04.map"
@@ -29,10 +30,7 @@ def acoga_cli(*args):
 
 
 def run_record(r):
-    d = r.to_dict()
-    for f in acoga.TIMING_FIELDS:
-        d.pop(f)
-    return d
+    return untimed(r.to_dict())
 
 
 # --- snapshots ------------------------------------------------------------------------------

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import acoga
+from acoga.planning import untimed
 from conftest import HANG_SECONDS, MOVINGAI, REPO
 
 BENCH = Path(os.environ.get("ACOGA_BENCH", REPO / "build" / "cpp" / "bench" / "acoga-bench"))
@@ -65,10 +66,14 @@ def test_cli_record_and_to_dict_are_one_schema(tmp_path):
     record = r.to_dict()
     assert set(record) <= set(bench)
     assert set(bench) - set(record) == _bench_only_fields()
-    timing = set(acoga.TIMING_FIELDS)
-    assert {k: bench[k] for k in set(record) - timing} == {k: record[k] for k in set(record) - timing}
+    shared = set(record)
+    assert {k: v for k, v in untimed(bench).items() if k in shared} == untimed(record)
     assert list(bench["history"]) == [c["name"] for c in acoga._core.history_columns()]
-    assert all(bench[k] >= 0 and record[k] >= 0 for k in timing)
+    assert all(bench[k] >= 0 and record[k] >= 0 for k in acoga.TIMING_FIELDS)
+    # The rows' CPU so far: never falling, and within the run's own.
+    for cpu, total in ((bench["history"]["cpu_seconds"], bench["cpu_seconds"]),
+                       (record["history"]["cpu_seconds"], record["cpu_seconds"])):
+        assert cpu == sorted(cpu) and 0 <= cpu[0] and cpu[-1] <= total
     assert bench["gap"] == r.gap and bench["arrival_rate"] == pytest.approx(acoga.indexes.arrival_share(record))
     csv_path = tmp_path / "run.csv"
     assert _bench(*args, "--format", "csv", "--output", str(csv_path)).returncode == 0

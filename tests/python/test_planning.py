@@ -61,7 +61,7 @@ def test_same_seed_same_history_everywhere(map04):
             many = plan_many(map04, 1, 100, algorithm, range(4), workers=workers, diagonal="always", **QUICK)
             for a, b in zip(single, many):
                 assert a.path == b.path and a.length == b.length
-                for col in acoga.HISTORY_COLUMNS:
+                for col in set(acoga.HISTORY_COLUMNS) - set(acoga.TIMING_COLUMNS):
                     np.testing.assert_array_equal(a.history[col], b.history[col])
         assert single[0].history["mean"].tolist() != single[1].history["mean"].tolist()
 

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import acoga
+from acoga.planning import untimed
 from conftest import MOVINGAI, REPO
 
 MAP04 = REPO / "maps" / "map04.map"
@@ -22,7 +23,7 @@ def loaded():
 
 def record(r):
     """A run's record without its clock readings, which no two runs share."""
-    return {k: v for k, v in r.to_dict().items() if k not in acoga.TIMING_FIELDS}
+    return untimed(r.to_dict())
 
 
 def same_run(a, b):

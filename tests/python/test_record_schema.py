@@ -46,7 +46,8 @@ def test_the_table_names_each_field_once_with_a_type_and_a_doc():
     names = [f["name"] for f in FIELDS]
     assert len(set(names)) == len(names) and names[:2] == ["seed", "diagonal"] and names[-1] == "stopped_by"
     assert all(f["type"] in PYTHON_TYPES and f["doc"].endswith(".") for f in FIELDS)
-    assert [c["name"] for c in COLUMNS] == ["best", "iteration_best", "mean", "arrived", "phase"]
+    assert [c["name"] for c in COLUMNS] == ["best", "iteration_best", "mean", "arrived", "phase", "cpu_seconds"]
+    assert acoga.TIMING_COLUMNS == ("cpu_seconds",)
 
 
 def test_the_committed_python_blocks_are_what_the_table_gives():

@@ -21,6 +21,7 @@
 
 #include "acoga/astar.hpp"
 #include "acoga/connectivity.hpp"
+#include "acoga/detail/cpu_clock.hpp"
 #include "acoga/memory.hpp"
 #include "acoga/params.hpp"
 #include "acoga/problem.hpp"
@@ -43,14 +44,6 @@ struct PlanOptions {
 };
 
 namespace detail {
-// CPU time of the calling thread: unlike wall time, unaffected by other work on the machine.
-inline double thread_cpu_seconds() noexcept {
-#if defined(CLOCK_THREAD_CPUTIME_ID)
-  timespec t{};
-  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) == 0) return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
-#endif
-  return std::numeric_limits<double>::quiet_NaN();
-}
 
 // Wall and thread CPU time from its making.
 struct Stopwatch {
@@ -127,6 +120,8 @@ inline PlanOutput run_timed(const Stopwatch& clock, const Problem& problem, Algo
   }
   r.seconds = clock.seconds() - own.seconds;
   r.cpu_seconds = clock.cpu_seconds() - own.cpu_seconds;
+  // The rows hold the thread's CPU clock as they ended: made the planner's CPU so far.
+  for (double& at : r.history.cpu_seconds) at -= clock.cpu0 + own.cpu_seconds;
   return out;
 }
 

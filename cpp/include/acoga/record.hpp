@@ -103,18 +103,21 @@ struct HistoryColumn {
   std::variant<std::vector<double> History::*, std::vector<std::int32_t> History::*,
                std::vector<std::uint8_t> History::*>
       member;
+  bool timing = false;  // a measured time, as RecordField::timing
 };
 
 // The numpy dtype of each HistoryColumn::member alternative, in order.
 inline constexpr std::array<std::string_view, 3> column_dtypes{"float64", "int32", "uint8"};
 
-inline constexpr std::array<HistoryColumn, 5> history_columns{{
+inline constexpr std::array<HistoryColumn, 6> history_columns{{
     {"best", "The best-so-far length, in cells (inf before anything arrived).", &History::best},
     {"iteration_best", "The row's best length (inf when nothing arrived).", &History::iteration_best},
     {"mean", "The mean length of the row's paths that reached the goal (NaN when none did).", &History::mean},
     {"arrived", "How many reached the goal: ants, or GA individuals.", &History::arrived},
     {"phase", "0 for a GA generation, 1 for a colony iteration (a GA-ACA run's GA rows come first).",
      &History::phase},
+    {"cpu_seconds", "The planner's CPU time spent by the row's end, in seconds, its setup included (NaN where not measured).",
+     &History::cpu_seconds, true},
 }};
 
 // Calls visit(name, column) for each history column in order; `column` is a const std::vector<T>&.

@@ -49,8 +49,10 @@ struct History {
   std::vector<double> mean;            // mean length of this iteration's paths (NaN when none)
   std::vector<std::int32_t> arrived;   // ants that reached the goal (GA: valid individuals)
   std::vector<std::uint8_t> phase;     // Phase of each iteration
+  std::vector<double> cpu_seconds;     // the planner's CPU time by the row's end (a measured time)
 
   std::size_t size() const noexcept { return best.size(); }
+  // Equal runs: every column but the measured cpu_seconds.
   bool operator==(const History& o) const {
     auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
       if (a.size() != b.size()) return false;

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "acoga/detail/cpu_clock.hpp"
 #include "acoga/params.hpp"
 #include "acoga/path.hpp"
 #include "acoga/result.hpp"
@@ -72,6 +73,7 @@ class Recorder {
     h.mean.push_back(mean);
     h.arrived.push_back(arrived);
     h.phase.push_back(static_cast<std::uint8_t>(phase));
+    h.cpu_seconds.push_back(acoga::detail::thread_cpu_seconds());  // plan_with makes it the run's CPU so far
   }
 
   void count_steps(long long steps) noexcept { r_.ant_steps += steps; }
