@@ -8,6 +8,7 @@ each), seeds 0 and 1. Records in bench/results/anytime/<map>.jsonl.gz, figures b
 
     python3 bench/run.py anytime run [--family NAME] [--seeds N]
     python3 bench/run.py anytime figure [--family NAME]
+    python3 bench/run.py anytime summary [--family NAME]   # the table bench/docs_numbers.py writes
 """
 from __future__ import annotations
 
@@ -40,10 +41,34 @@ def run(family: str, seeds: int) -> None:
     figure(family)
 
 
+def _records(family: str) -> List[dict]:
+    return [r for name in FAMILIES[family] for r in read_jsonl_gz(OUT / f"{name}.jsonl.gz")]
+
+
+def summary_table(family: str = "city_1024") -> List[str]:
+    """Per planner, medians over the family's runs: the CPU by the end of the first history row
+    with a path and of the row that found the final best, that row, the final gap and CPU."""
+    recs = _records(family)
+    astar = statistics.median(r["cpu_seconds"] for r in recs if r["algorithm"] == "astar")
+    lines = ["| planner | runs | first path, CPU ms | final best found, CPU ms (max) | found at row | final gap | "
+             "run's CPU ms |", "|---|---|---|---|---|---|---|"]
+    for a in planners_in(recs):
+        rs = [r for r in recs if r["algorithm"] == a and r["status"] == "solved"]
+        cpu = [r["history"]["cpu_seconds"] for r in rs]
+        first = [c[next(i for i, b in enumerate(r["history"]["best"]) if b is not None)] for r, c in zip(rs, cpu)]
+        found = [c[r["found_iteration"] - 1] for r, c in zip(rs, cpu)]
+        lines.append(f"| {a} | {len(rs)} | {statistics.median(first) * 1e3:.0f} | {statistics.median(found) * 1e3:.0f} "
+                     f"({max(found) * 1e3:.0f}) | {statistics.median(r['found_iteration'] for r in rs):g} | "
+                     f"{statistics.median(r['gap'] for r in rs) * 100:.2f} % | "
+                     f"{statistics.median(r['cpu_seconds'] for r in rs) * 1e3:.0f} |")
+    lines.append(f"\nA* (acoga-bench's `astar`, the same queries): median {astar * 1e3:.1f} ms CPU.")
+    return lines
+
+
 def figure(family: str) -> None:
     from acoga.plots import plot_anytime
 
-    recs = [r for name in FAMILIES[family] for r in read_jsonl_gz(OUT / f"{name}.jsonl.gz")]
+    recs = _records(family)
     by_planner = {a: [r for r in recs if r["algorithm"] == a and r["status"] == "solved"] for a in planners_in(recs)}
     astar = statistics.median(r["cpu_seconds"] for r in recs if r["algorithm"] == "astar")
     queries = len({(r["map"], r["scenario_index"]) for r in recs})
@@ -62,9 +87,13 @@ def main(argv: List[str]) -> int:
     r.add_argument("--seeds", type=int, default=2)
     f = sub.add_parser("figure", help="draw the figure from the committed records")
     f.add_argument("--family", default="city_1024", choices=FAMILIES)
+    t = sub.add_parser("summary", help="print the table of the committed records")
+    t.add_argument("--family", default="city_1024", choices=FAMILIES)
     a = ap.parse_args(argv)
     if a.task == "run":
         run(a.family, a.seeds)
-    else:
+    elif a.task == "figure":
         figure(a.family)
+    else:
+        print("\n".join(summary_table(a.family)))
     return 0

@@ -9,6 +9,7 @@ from typing import Any, Mapping, Optional, Sequence
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import FuncFormatter
 
 from .._internal import PathLike, floats
 from ..errors import Error
@@ -75,7 +76,8 @@ def plot_anytime(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]]]
         if not recs:
             continue
         gaps = np.array([gap_at(r, cpu) for r in recs]) * 100
-        q1, median, q3 = np.percentile(gaps, [25, 50, 75], axis=0)  # inf where too few runs have a path
+        with np.errstate(invalid="ignore"):  # inf where too few runs have a path yet
+            q1, median, q3 = np.percentile(gaps, [25, 50, 75], axis=0)
         color = COLORS.get(algorithm)
         ax.plot(cpu * 1e3, median, color=color, linewidth=1.6, label=f"{algorithm.upper()} ({len(recs)} runs)")
         ax.fill_between(cpu * 1e3, q1, np.where(np.isfinite(q3), q3, np.nan), color=color, alpha=0.15, linewidth=0)
@@ -83,6 +85,9 @@ def plot_anytime(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]]]
         ax.axvline(astar_cpu_seconds * 1e3, color="black", linestyle=":", linewidth=1,
                    label=f"plain A* ({astar_cpu_seconds * 1e3:.3g} ms)")
     ax.set_xscale("log")
+    plain = FuncFormatter(lambda v, _: f"{v:g}")
+    ax.xaxis.set_major_formatter(plain)
+    ax.xaxis.set_minor_formatter(plain)
     ax.set_xlabel("planner CPU time (ms, log scale)")
     ax.set_ylabel("best path so far: gap to c* (%)")
     ax.set_ylim(bottom=0)
