@@ -98,14 +98,15 @@ TEST(Record, HistoryColumnsAreVisitedInTheTablesOrder) {
   h.mean = {4, std::nan("")};
   h.arrived = {5, 0};
   h.phase = {0, 1};
+  h.cpu_seconds = {0.5, 0.75};
   std::vector<std::string> names;
   std::vector<std::size_t> sizes;
   visit_history(h, [&](std::string_view name, const auto& column) {
     names.emplace_back(name);
     sizes.push_back(column.size());
   });
-  EXPECT_EQ(names, (std::vector<std::string>{"best", "iteration_best", "mean", "arrived", "phase"}));
-  EXPECT_EQ(sizes, (std::vector<std::size_t>(5, 2)));
+  EXPECT_EQ(names, (std::vector<std::string>{"best", "iteration_best", "mean", "arrived", "phase", "cpu_seconds"}));
+  EXPECT_EQ(sizes, (std::vector<std::size_t>(6, 2)));
 }
 
 TEST(Record, RelativeGapAndItsEdges) {
