@@ -40,7 +40,7 @@ Planners
   --threads T         worker threads (default 0: all cores); results do not depend on it
   --diagonal RULE     always | if_at_most_one_obstacle | only_when_no_obstacle | never
                       (default only_when_no_obstacle, the Moving AI rule)
-  --preset NAME       default | thesis (the values the thesis prints)
+  --preset NAME       a preset of parameters (below; default: default)
   --param NAME=VALUE  set a planner parameter by name (repeatable); --list-params lists them
 Output
   --format F          jsonl (default) or csv
@@ -58,14 +58,19 @@ bad input.
 The planners (--algorithm NAME)
 )";
 
+// Column-aligned "  NAME  TEXT" lines.
+inline std::string listed(std::string_view name, std::string_view text) {
+  std::string n(name);
+  n.resize(std::max<std::size_t>(n.size() + 2, 10), ' ');
+  return "  " + n + std::string(text) + "\n";
+}
+
 // The help: the fixed text, then a line for each planner of the registry.
 inline std::string usage() {
   std::string out = usage_head;
-  for (const AlgorithmSpec& s : registry()) {
-    std::string name(s.name);
-    name.resize(std::max<std::size_t>(name.size() + 2, 10), ' ');
-    out += "  " + name + std::string(s.summary) + "\n";
-  }
+  for (const AlgorithmSpec& s : registry()) out += listed(s.name, s.summary);
+  out += "\nThe presets (--preset NAME): what each sets, and what it is for\n";
+  for (const PresetInfo& s : preset_table) out += listed(s.name, std::string(s.adds) + "; for " + std::string(s.purpose));
   return out;
 }
 
@@ -146,10 +151,13 @@ inline const std::vector<std::string>& planner_names() {
 }
 
 inline void list_params(std::ostream& out) {
-  const Params defaults, thesis = preset("thesis");
+  std::vector<Params> presets;
+  for (auto name : preset_names) presets.push_back(preset(name));
   for (const auto& s : param_specs()) {
-    out << s.name << "  (default " << param_to_string(defaults, s) << ", thesis " << param_to_string(thesis, s) << ")\n    "
-        << s.doc << '\n';
+    out << s.name << "  (";
+    for (std::size_t i = 0; i < presets.size(); ++i)
+      out << (i ? ", " : "") << preset_names[i] << ' ' << param_to_string(presets[i], s);
+    out << ")\n    " << s.doc << '\n';
   }
 }
 

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <string>
 #include <thread>
+#include <vector>
 #include <string_view>
 #include <type_traits>
 #include <utility>
@@ -181,13 +182,23 @@ void register_planners(py::module_& m) {
     }
     return out;
   }, "The planners' registry (registry.hpp), one dict a planner, in its order.");
-  py::list presets;
-  for (auto name : preset_names) presets.append(std::string(name));
+  py::list presets, preset_rows;
+  for (const PresetInfo& s : preset_table) {
+    presets.append(std::string(s.name));
+    py::dict d;
+    d["name"] = std::string(s.name);
+    d["adds"] = std::string(s.adds);
+    d["purpose"] = std::string(s.purpose);
+    preset_rows.append(d);
+  }
   m.attr("PRESETS") = py::tuple(presets);
+  m.attr("PRESET_TABLE") = py::tuple(preset_rows);
 
   m.def("param_specs", [] {
     py::list out;
     const Params defaults, thesis = preset("thesis");
+    std::vector<Params> each;
+    for (auto name : preset_names) each.push_back(preset(name));
     for (const auto& s : param_specs()) {
       py::dict d;
       d["name"] = std::string(s.name);
@@ -200,6 +211,9 @@ void register_planners(py::module_& m) {
       d["choices"] = py::tuple(choices);
       d["default"] = param_object(defaults, s);
       d["thesis"] = param_object(thesis, s);
+      py::dict by_preset;
+      for (std::size_t i = 0; i < each.size(); ++i) by_preset[py::str(std::string(preset_names[i]))] = param_object(each[i], s);
+      d["presets"] = by_preset;
       d["doc"] = std::string(s.doc);
       out.append(d);
     }

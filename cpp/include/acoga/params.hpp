@@ -335,16 +335,52 @@ inline ParamValue parse_param(std::string_view name, std::string_view text) {
   return param_value(p, s);
 }
 
-inline constexpr std::array<std::string_view, 2> preset_names = {"default", "thesis"};
+// The presets, said once: what each sets and what it is for. acoga params, acoga plan --help,
+// plan's docstring and the docs print this table; every list of presets derives from it.
+struct PresetInfo {
+  std::string_view name;
+  std::string_view adds;     // what it sets, beside the thesis's values
+  std::string_view purpose;  // when to use it
+};
+
+inline constexpr std::array<PresetInfo, 3> preset_table = {{
+    {"default",
+     "the library's documented values: the heuristic (beta 5), dead ends shared, the walk limit, a GA "
+     "seeded by a colony's walks, stall 10, and the improvement steps (shortcut, taut window, relay)",
+     "short paths on large maps; the improvement steps do most of the work there and even out the "
+     "planners' differences"},
+    {"thesis",
+     "the values chapter 5.3 prints (40 ants, 100 iterations, beta 0, ants dropped in dead ends, no "
+     "elitism) and nothing beyond the thesis",
+     "reproducing the thesis on its 10 x 10 maps; on large maps ACA and ACA-GA rarely arrive"},
+    {"plain",
+     "the thesis's values plus only what makes the planners arrive on real maps: beta 5, dead-end "
+     "backtracking, the walk limit 6; no shortcut, taut window or relay",
+     "comparing the algorithms themselves on real maps"},
+}};
+
+inline constexpr std::array<std::string_view, preset_table.size()> preset_names = [] {
+  std::array<std::string_view, preset_table.size()> names{};
+  for (std::size_t i = 0; i < names.size(); ++i) names[i] = preset_table[i].name;
+  return names;
+}();
+
+inline std::string preset_list() {
+  std::string names;
+  for (auto n : preset_names) names += (names.empty() ? "" : ", ") + std::string(n);
+  return names;
+}
 
 // "default": the library's documented choices. "thesis": the values chapter 5.3 prints (m = 40,
 // 100 iterations, alpha = 1, beta = 0, rho = 0.5), the global update of eq. 7 with its alpha = 1
 // on the iteration's best (eq. 8), ants dropped in dead ends, no elitism; what the thesis leaves
-// open keeps the library's default.
+// open keeps the library's default. "plain": the thesis's, with the three settings without which
+// its ants rarely reach the goal of a large map, and none that shortens a path once found.
 inline Params preset(std::string_view name) {
   Params p;
   if (name == "default") return p;
-  if (name == "thesis") {
+  if (name == "thesis" || name == "plain") {
+    const Params defaults;
     p.beta = 0.0;
     p.global_rate = 1.0;
     p.reinforce = Reinforce::iteration_best;
@@ -362,9 +398,14 @@ inline Params preset(std::string_view name) {
     p.stall = 0;
     p.population = 40;
     p.generations = 20;
+    if (name == "plain") {
+      p.beta = defaults.beta;
+      p.dead_end = DeadEnd::backtrack;
+      p.walk_limit = defaults.walk_limit;
+    }
     return p;
   }
-  throw InvalidArgument("unknown preset '" + std::string(name) + "' (known: default, thesis)");
+  throw InvalidArgument("unknown preset '" + std::string(name) + "' (known: " + preset_list() + ")");
 }
 
 }  // namespace acoga
