@@ -45,7 +45,7 @@ target_link_libraries(acoga INTERFACE Eigen3::Eigen Threads::Threads)
 target_compile_features(acoga INTERFACE cxx_std_17)
 
 if(SKBUILD)
-  # The Python wheel: only the extension module.
+  # The Python wheel: the extension module and acoga-bench.
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG REQUIRED)
   file(GLOB _acoga_binding_sources CONFIGURE_DEPENDS cpp/bindings/*.cpp)
@@ -56,6 +56,9 @@ if(SKBUILD)
   # The thesis's maps and numbers travel with the package, so that `acoga reproduce` runs anywhere.
   file(GLOB _acoga_thesis_maps CONFIGURE_DEPENDS maps/map*.map)
   install(FILES ${_acoga_thesis_maps} maps/thesis.toml maps/thesis_tables.csv DESTINATION acoga/thesis)
+  # acoga-bench, which the docs use, goes where pip puts console scripts (the venv's bin/).
+  add_subdirectory(bench)
+  install(TARGETS acoga-bench DESTINATION "${SKBUILD_SCRIPTS_DIR}")
 else()
   # Plain CMake: the benchmark CLI and the C++ tests.
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
