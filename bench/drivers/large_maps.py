@@ -24,7 +24,13 @@ bench/docs_numbers.py writes into the docs; `figure` draws the gap against c* pe
 
 A named option is measured apart, in its own folder: `--param NAME=VALUE` (repeatable) on every
 task writes and reads bench/results/large_maps/NAME=VALUE[,NAME=VALUE...]/ instead, e.g.
-`python3 bench/run.py large_maps movingai --param pheromone=mmas`, then `summary --param pheromone=mmas`.
+`python3 bench/run.py large_maps movingai --param pheromone=mmas`, then `summary --param pheromone=mmas`;
+`--preset NAME` likewise (folder preset=NAME[,NAME=VALUE...]). A slower setting may be run on a
+subset of the protocol that the default's records hold too (`--buckets`, `--per-bucket`,
+`--seeds`, `--queries`): `beside` then compares it with the default's records of the same runs.
+
+    python3 bench/run.py large_maps movingai --preset plain --maps ... --buckets 5 --per-bucket 1 --seeds 2
+    python3 bench/run.py large_maps beside --preset plain   # per planner, both presets, the same runs
 """
 from __future__ import annotations
 
@@ -48,27 +54,36 @@ ROS_MAPS = {"turtlebot3": "maps/benchmarks/ros/turtlebot3_navigation2/map.yaml",
 ROS_QUERIES = RESULTS / "ros_queries.json"
 ROS_MOVINGAI = REPO / "build" / "large_maps"  # the ROS maps as Moving AI text, for acoga-bench
 RULE = "only_when_no_obstacle"
-PARAMS: tuple = ()  # --param NAME=VALUE over the default preset (main sets it, and RESULTS with it)
+PARAMS: tuple = ()  # --param NAME=VALUE over the preset (main sets it, and RESULTS with it)
+PRESET = "default"  # --preset (main sets it, and RESULTS with it)
 PLANNERS: tuple = ()  # every planner (acoga.ALGORITHMS) unless --planners; main sets it
+# The protocol's size (main sets it from --buckets, --per-bucket, --seeds, --queries): each
+# smaller value picks a subset of the full protocol's runs.
+BUCKETS, PER_BUCKET, SEEDS, QUERIES = 20, 2, 3, 20
 
 
 def bench(mapfile: str, selection: List[str], runs: int, planners: Optional[Sequence[str]] = None,
           params: Optional[Sequence[str]] = None, echo: bool = True) -> List[dict]:
     """The records of acoga-bench's runs of the planners (PLANNERS unless given) and A* on the
-    selected queries, one thread, with params (PARAMS unless given) over the default preset."""
+    selected queries, one thread, with params (PARAMS unless given) over PRESET."""
     args = ["--map", mapfile, *selection, "--algorithm", ",".join((*(planners or PLANNERS), "astar")),
-            "--runs", str(runs), "--threads", "1", "--diagonal", RULE]
+            "--runs", str(runs), "--threads", "1", "--diagonal", RULE, "--preset", PRESET]
     for o in PARAMS if params is None else params:
         args += ["--param", o]
     return run_bench(*args, echo=echo)
 
 
-def buckets(scen: Path) -> List[int]:
-    """Up to 20 evenly spaced buckets of the file, both ends included."""
-    have = sorted({s.bucket for s in scenarios(os.path.relpath(scen, REPO))})
-    if len(have) <= 20:
+def spread(have: List[int], n: int) -> List[int]:
+    """Up to n evenly spaced items of the sorted list, both ends included."""
+    if len(have) <= n:
         return have
-    return sorted({have[round(i * (len(have) - 1) / 19)] for i in range(20)})
+    return sorted({have[round(i * (len(have) - 1) / (n - 1))] for i in range(n)}) if n > 1 else have[:1]
+
+
+def buckets(scen: Path) -> List[int]:
+    """Up to 20 evenly spaced buckets of the file, both ends included; with BUCKETS < 20, that
+    many evenly spaced of those 20."""
+    return spread(spread(sorted({s.bucket for s in scenarios(os.path.relpath(scen, REPO))}), 20), BUCKETS)
 
 
 # One long query a map of 256 x 256 and more (map, bucket), and the settings from the defaults
@@ -135,8 +150,9 @@ def task_movingai(args) -> None:
         if args.maps and name not in args.maps.split(","):
             continue
         scen = next(p for p in (Path(str(mapfile) + ".scen"), *mapfile.parent.glob(name + "*.scen")) if p.exists())
-        selection = ["--scen", os.path.relpath(scen, REPO), "--bucket", ",".join(map(str, buckets(scen))), "--per-bucket", "2"]
-        records = bench(os.path.relpath(mapfile, REPO), selection, 3)
+        selection = ["--scen", os.path.relpath(scen, REPO), "--bucket", ",".join(map(str, buckets(scen))),
+                     "--per-bucket", str(PER_BUCKET)]
+        records = bench(os.path.relpath(mapfile, REPO), selection, SEEDS)
         write(RESULTS / f"{name}.jsonl.gz", records)
         print(f"    {name}: {len(records)} runs")
 
@@ -178,8 +194,8 @@ def task_ros(_args) -> None:
         mapfile = ROS_MOVINGAI / f"{name}.map"
         mapfile.write_text(grid.to_movingai())
         records = []
-        for q in queries:
-            records += bench(os.path.relpath(mapfile, REPO), ["--start", str(q["start"]), "--goal", str(q["goal"])], 3)
+        for q in queries[:QUERIES]:
+            records += bench(os.path.relpath(mapfile, REPO), ["--start", str(q["start"]), "--goal", str(q["goal"])], SEEDS)
         write(RESULTS / f"ros-{name}.jsonl.gz", records)
         print(f"    {name}: {len(records)} runs")
 
@@ -262,21 +278,50 @@ def gap_pct(r: dict) -> float:
     return 100 * r["gap"] if r["gap"] is not None else math.inf
 
 
+SUMMARY_COLUMNS = ("runs | median gap | within 1 % | within 3 % | median CPU / A* | CPU / A*, 90th pct | "
+                   "slowest run, s | walk / c* an iteration, median")
+
+
+def big_maps(runs: Dict[str, List[dict]]) -> Dict[str, List[dict]]:
+    return {name: recs for name, recs in runs.items() if cells_of(recs) >= 256 * 256}
+
+
+def summary_cells(big: Dict[str, List[dict]], planner: str) -> str:
+    """SUMMARY_COLUMNS' cells of one planner's runs on these maps."""
+    rs = [r for recs in big.values() for r in recs if r["algorithm"] == planner and reachable(r)]
+    gaps = sorted(gap_pct(r) for r in rs)
+    rat = sorted(x for recs in big.values() for x in ratios(recs, planner))
+    walks = [walk(r) for r in rs if r["ant_steps"] and r["optimal_length"]]
+    return (f"{len(rs)} | {statistics.median(gaps):.2f} % | {100 * sum(g <= 1 for g in gaps) / len(gaps):.0f} % | "
+            f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {statistics.median(rat):.1f} | "
+            f"{rat[int(0.9 * (len(rat) - 1))]:.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | "
+            f"{statistics.median(walks) if walks else float('nan'):.1f}")
+
+
 def summary_table(runs: Dict[str, List[dict]]) -> List[str]:
     """Per planner, over every query on the maps of 256 x 256 cells and more: the issue's targets."""
-    out = ["| planner | runs | median gap | within 1 % | within 3 % | median CPU / A* | CPU / A*, 90th pct | "
-           "slowest run, s | walk / c* an iteration, median |", "|---|---|---|---|---|---|---|---|---|"]
-    big = {name: recs for name, recs in runs.items() if cells_of(recs) >= 256 * 256}
+    out = [f"| planner | {SUMMARY_COLUMNS} |", "|---|" + "---|" * 8]
+    big = big_maps(runs)
+    out += [f"| {planner} | {summary_cells(big, planner)} |" for planner in planners_of(big)]
+    return out + ["", f"Maps: {', '.join(big)}."]
+
+
+def run_key(r: dict) -> tuple:
+    return r["map"], r["start"], r["goal"], r["seed"]
+
+
+def beside_table(setting: Dict[str, List[dict]], default: Dict[str, List[dict]], name: str) -> List[str]:
+    """Per planner, a setting's runs on the maps of 256 x 256 and more beside the default's runs
+    of the same queries and seeds (the setting's protocol a subset of the default's)."""
+    big = big_maps(setting)
+    keys = {run_key(r) for recs in big.values() for r in recs}
+    same = {m: [r for r in default[m] if run_key(r) in keys] for m in big}
+    missing = len(keys - {run_key(r) for recs in same.values() for r in recs})
+    if missing:
+        raise SystemExit(f"{missing} of the {name} runs' queries are not among the default's records")
+    out = [f"| planner | preset | {SUMMARY_COLUMNS} |", "|---|---|" + "---|" * 8]
     for planner in planners_of(big):
-        rs = [r for recs in big.values() for r in recs if r["algorithm"] == planner and reachable(r)]
-        gaps = sorted(gap_pct(r) for r in rs)
-        rat = sorted(x for recs in big.values() for x in ratios(recs, planner))
-        walks = [walk(r) for r in rs if r["ant_steps"] and r["optimal_length"]]
-        out.append(f"| {planner} | {len(rs)} | {statistics.median(gaps):.2f} % | "
-                   f"{100 * sum(g <= 1 for g in gaps) / len(gaps):.0f} % | "
-                   f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {statistics.median(rat):.1f} | "
-                   f"{rat[int(0.9 * (len(rat) - 1))]:.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | "
-                   f"{statistics.median(walks):.1f} |")
+        out += [f"| {planner} | {label} | {summary_cells(recs, planner)} |" for label, recs in (("default", same), (name, big))]
     return out + ["", f"Maps: {', '.join(big)}."]
 
 
@@ -333,25 +378,38 @@ def printer(table):
     return lambda _args: print("\n".join(table(runs_by_map())))
 
 
+def task_beside(_args) -> None:
+    print("\n".join(beside_table(runs_by_map(), runs_by_map(ALL_RESULTS / "large_maps"), RESULTS.name)))
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
-    global PARAMS, RESULTS, PLANNERS
+    global PARAMS, PRESET, RESULTS, PLANNERS, BUCKETS, PER_BUCKET, SEEDS, QUERIES
     import acoga  # noqa: PLC0415  (every planner the core has)
     ap = argparse.ArgumentParser(prog="bench/run.py large_maps", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "summary", "figure", "ablation", "probe",
-                                       "probe-relay", "buckets"))
+                                       "probe-relay", "buckets", "beside"))
     ap.add_argument("--maps", default="", help="movingai: only these maps (comma-separated names)")
     ap.add_argument("--last", type=int, default=0, metavar="N", help="ablation: only its last N settings")
     ap.add_argument("--planners", default=",".join(acoga.ALGORITHMS), help="only these planners (comma-separated)")
     ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
-                    help="over the default preset, for every run; results in bench/results/large_maps/NAME=VALUE,.../")
+                    help="over the preset, for every run; results in bench/results/large_maps/NAME=VALUE,.../")
+    ap.add_argument("--preset", default="default", choices=acoga.PRESETS,
+                    help="the runs' preset; another than default puts the results in .../preset=NAME[,...]/")
+    ap.add_argument("--buckets", type=int, default=BUCKETS, help="movingai: at most N evenly spaced of the 20 buckets")
+    ap.add_argument("--per-bucket", type=int, default=PER_BUCKET, help="movingai: scenarios a bucket (default 2)")
+    ap.add_argument("--seeds", type=int, default=SEEDS, help="seeds a query: 0 .. N-1 (default 3)")
+    ap.add_argument("--queries", type=int, default=QUERIES, help="ros: the first N of each map's 20 queries")
     args = ap.parse_args(argv)
-    PARAMS = tuple(args.param)
+    PARAMS, PRESET = tuple(args.param), args.preset
     PLANNERS = tuple(args.planners.split(","))
-    if PARAMS:
-        RESULTS = RESULTS / ",".join(PARAMS)
+    BUCKETS, PER_BUCKET, SEEDS, QUERIES = args.buckets, args.per_bucket, args.seeds, args.queries
+    folder = ((f"preset={PRESET}",) if PRESET != "default" else ()) + PARAMS
+    if folder:
+        RESULTS = RESULTS / ",".join(folder)
     tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": printer(report_table),
              "figure": task_figure, "ablation": task_ablation, "summary": printer(summary_table), "probe": task_probe,
-             "probe-relay": lambda args: task_probe(args, PROBE_RELAY), "buckets": printer(buckets_table)}
+             "probe-relay": lambda args: task_probe(args, PROBE_RELAY), "buckets": printer(buckets_table),
+             "beside": task_beside}
     tasks[args.task](args)
     return 0
