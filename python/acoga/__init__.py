@@ -9,6 +9,7 @@ indexes (``experiments``) and the command line (``cli``); ARCHITECTURE.md draws 
 """
 
 from ._core import __version__
+from ._internal import lazy_submodules
 from .animation import Animation, animate, write_animation
 from .errors import ArgumentTypeError, Error, FileFormatError, MissingFileError
 from .experiments import indexes
@@ -30,6 +31,7 @@ from .planning import (
     HISTORY_COLUMNS,
     PRESETS,
     History,
+    Preset,
     Parameter,
     Result,
     Snapshot,
@@ -38,8 +40,12 @@ from .planning import (
     parse_param,
     plan,
     plan_many,
+    presets,
     resolve_params,
 )
+
+# acoga.plots, acoga.cli and the rest on first use: import acoga loads no matplotlib.
+__getattr__, __dir__ = lazy_submodules(__name__, __path__)
 
 __all__ = [
     "__version__",
@@ -61,6 +67,8 @@ __all__ = [
     "PlannerPhase",
     "planner",
     "PRESETS",
+    "Preset",
+    "presets",
     "HISTORY_COLUMNS",
     "plan",
     "plan_many",

@@ -173,3 +173,27 @@ def progress_bar(total: int, label: str, enabled: bool) -> Any:
 
     # mininterval and delay keep short experiments quiet: the bar appears after a moment.
     return tqdm(total=total, desc=label, unit="run", delay=1.0, mininterval=0.5, leave=False)
+
+
+def lazy_submodules(package: str, path: Sequence[str]) -> tuple:
+    """A package's module ``__getattr__`` and ``__dir__`` (PEP 562) that import a submodule the
+    first time it is read as an attribute: ``import acoga; acoga.plots.plot_path`` works, and
+    ``import acoga`` loads no matplotlib until a figure is asked for. The names are the package's
+    own modules, found on disk, so none is listed by hand; private ones (``_core``,
+    ``__main__``) are left out."""
+    import importlib
+    import pkgutil
+
+    names = frozenset(m.name for m in pkgutil.iter_modules(path) if not m.name.startswith("_"))
+
+    def __getattr__(name: str) -> Any:
+        if name in names:
+            return importlib.import_module(f"{package}.{name}")
+        raise AttributeError(f"module {package!r} has no attribute {name!r}")
+
+    def __dir__() -> List[str]:
+        import sys
+
+        return sorted(set(vars(sys.modules[package])) | names)
+
+    return __getattr__, __dir__
