@@ -5,13 +5,13 @@ from __future__ import annotations
 import enum
 import numbers
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Dict, Iterable, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
 from . import _core
-from ._internal import as_int, as_name, finite_or_none
+from ._internal import as_int, as_name, finite_or_none, shared_doc
 from .errors import ArgumentTypeError, Error
 from .grid import CellLike, Grid, HasGrid, grid_of, serial_of
 from .paths import DEFAULT_DIAGONAL_RULE
@@ -37,6 +37,34 @@ class Status(enum.StrEnum):
 
 
 @dataclass(frozen=True)
+class Preset:
+    """One preset of parameter values as the C++ core declares it (``params.hpp``): what it
+    sets and what it is for; see :func:`presets`."""
+
+    #: The name ``plan(preset=...)`` and ``--preset`` take it by.
+    name: str
+    #: What it sets, beside the thesis's values.
+    adds: str
+    #: When to use it.
+    purpose: str
+
+
+def presets() -> List[Preset]:
+    """Every preset, in the order of :data:`acoga.PRESETS`, with what it sets and is for.
+
+    Returns
+    -------
+    list of Preset
+    """
+    return [Preset(**d) for d in _core.PRESET_TABLE]
+
+
+# The presets' table in the docstrings of plan, plan_many and resolve_params.
+_presets_doc = shared_doc({"presets": "One of :data:`acoga.PRESETS`, the values ``params`` change:\n\n" + "\n".join(
+    f"- ``{p.name}``: {p.adds}. For {p.purpose}." for p in presets())})
+
+
+@dataclass(frozen=True)
 class Parameter:
     """One planner parameter as the C++ core declares it (``params.hpp``); see
     :func:`parameters` and the parameter table of the docs."""
@@ -57,6 +85,8 @@ class Parameter:
     default: ParamValue
     #: The value under the ``thesis`` preset.
     thesis: ParamValue
+    #: The value under each preset of :data:`acoga.PRESETS`, by name.
+    presets: Dict[str, ParamValue] = field(hash=False, compare=True)
     #: What it means, in a sentence (the table's "meaning" column).
     doc: str
 
@@ -88,13 +118,14 @@ def parameters() -> List[Parameter]:
     return [Parameter(**{**d, "choices": tuple(d["choices"])}) for d in _core.param_specs()]
 
 
+@_presets_doc
 def resolve_params(preset: str = "default", **params: ParamValue) -> Dict[str, ParamValue]:
     """The full parameter set a run would use: the preset with ``params`` applied, validated.
 
     Parameters
     ----------
     preset : str, optional
-        ``"default"`` or ``"thesis"`` (see :data:`acoga.PRESETS`).
+        {presets}
     **params : int, float or str
         Parameters by name (see :func:`parameters`), over the preset's values.
 
@@ -431,6 +462,7 @@ def _check_seed(seed: Any) -> int:
     return s
 
 
+@_presets_doc
 def plan(
     grid: Union[Grid, HasGrid],
     start: CellLike,
@@ -468,7 +500,7 @@ def plan(
     diagonal : str, optional
         The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
     preset : str, optional
-        ``"default"`` or ``"thesis"``: the parameter values that ``params`` change.
+        {presets}
     keep_pheromone : bool, optional
         Keep the final pheromone field in :attr:`Result.pheromone`.
     snapshot_every : int, optional
@@ -527,6 +559,7 @@ def plan(
 MAX_PLAN_MANY_RUNS = 1_000_000
 
 
+@_presets_doc
 def plan_many(
     grid: Union[Grid, HasGrid],
     start: CellLike,
@@ -563,7 +596,7 @@ def plan_many(
     diagonal : str, optional
         The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
     preset : str, optional
-        ``"default"`` or ``"thesis"``: the parameter values that ``params`` change.
+        {presets}
     keep_pheromone : bool, optional
         Keep each run's final pheromone field in :attr:`Result.pheromone`.
     **params : int, float or str

@@ -19,7 +19,7 @@ def map04(request):
 def test_surface():
     assert acoga.ALGORITHMS == tuple(p.name for p in acoga.PLANNERS) == tuple(acoga._core.ALGORITHMS)
     assert acoga.THESIS_ALGORITHMS == ("ga", "aca", "ga-aca", "aca-ga")
-    assert acoga.PRESETS == ("default", "thesis")
+    assert acoga.PRESETS == tuple(p.name for p in acoga.presets()) == ("default", "thesis", "plain")
     names = [p.name for p in acoga.parameters()]
     for n in ["ants", "iterations", "alpha", "beta", "rho", "q0", "C", "Q", "tau0", "tau_min",
               "tau_max", "crossover_rate", "mutation_rate", "population", "generations", "dead_end"]:

@@ -13,7 +13,7 @@ from ..animation import DEFAULT_DPI, DEFAULT_FPS, DEFAULT_MAX_BYTES, DEFAULT_MAX
 from ..errors import Error
 from ..grid import Grid
 from ..paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES, check_path, shortest_path
-from ..planning import ALGORITHMS, PRESETS, ParamValue, parameters, parse_param, plan, relative_gap
+from ..planning import ALGORITHMS, PRESETS, ParamValue, parameters, parse_param, plan, presets, relative_gap
 from . import maps as cli_maps
 
 
@@ -160,7 +160,8 @@ def _add_planner_options(p: argparse.ArgumentParser) -> None:
                    help=f"when a diagonal move may pass an obstacle corner (default {DEFAULT_DIAGONAL_RULE}; "
                         "the thesis's maps use always)")
     p.add_argument("--preset", default="default", choices=PRESETS,
-                   help="parameter preset (default: the documented defaults; thesis: as the thesis prints)")
+                   help="parameter preset (default: default): " + "; ".join(
+                       f"{p.name}: {p.adds}, for {p.purpose}" for p in presets()))
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="set a parameter, e.g. --param beta=7 (repeatable; see `acoga params`)")
 
@@ -361,29 +362,42 @@ def _parser() -> argparse.ArgumentParser:
     camp.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     params = _command(sub, _cmd_params, "params", help="list the planner parameters",
-                      description="Every planner parameter: range, default, thesis value, meaning.")
+                      description="The presets (what each sets, what it is for), then every planner parameter: "
+                                  "range, value under each preset, meaning.")
     params.add_argument("--markdown", action="store_true", help="as the Markdown table of docs/parameters.md")
     return p
 
 
 def _cmd_params(args: argparse.Namespace) -> int:
     if args.markdown:
-        print(params_markdown())
+        print(presets_markdown() + "\n\n" + params_markdown())
         return 0
+    for pr in presets():
+        print(f"preset {pr.name:8} {pr.adds}\n{'':15} for {pr.purpose}")
+    print()
     for p in parameters():
-        print(f"{p.name:15} {p.range_text():32} default {p.default!s:15} thesis {p.thesis}")
+        values = "  ".join(f"{name} {p.presets[name]!s:14}" for name in PRESETS)
+        print(f"{p.name:15} {p.range_text():32} {values}")
         print(f"{'':15} {p.doc}")
     return 0
 
 
+def _cell(v: object) -> str:
+    return str(v).replace("|", "\\|")
+
+
+def presets_markdown() -> str:
+    """The presets' table of docs/parameters.md and the README, which tests/python/test_cli.py
+    holds to this."""
+    rows = ["| preset | what it sets | what it is for |", "|---|---|---|"]
+    return "\n".join(rows + [f"| `{p.name}` | {_cell(p.adds)} | {_cell(p.purpose)} |" for p in presets()])
+
+
 def params_markdown() -> str:
     """The parameter table of docs/parameters.md, which tests/python/test_cli.py holds to this."""
-    def cell(v: object) -> str:
-        return str(v).replace("|", "\\|")
-
-    rows = ["| name | range | default | thesis | meaning |", "|---|---|---|---|---|"]
-    rows += [f"| `{p.name}` | {cell(p.range_text())} | {cell(p.default)} | {cell(p.thesis)} | {cell(p.doc)} |"
-             for p in parameters()]
+    rows = ["| name | range | " + " | ".join(PRESETS) + " | meaning |", "|---|---|" + "---|" * len(PRESETS) + "---|"]
+    rows += [f"| `{p.name}` | {_cell(p.range_text())} | " + " | ".join(_cell(p.presets[n]) for n in PRESETS) +
+             f" | {_cell(p.doc)} |" for p in parameters()]
     return "\n".join(rows)
 
 
