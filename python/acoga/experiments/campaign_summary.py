@@ -61,7 +61,7 @@ def _across_cases(rows: Sequence[Mapping[str, Any]]) -> str:
     body = [[s, a.upper(), len(g), sum(r["runs"] for r in g), mean([r["success_rate"] for r in g]),
              mean([r["best_pct"] for r in g]), mean([r["robustness_pct"] for r in g])]
             for (s, a), g in groups.items()]
-    return markdown_table(["setting", "algorithm", "cases", "runs", "mean success %", "mean E_O %", "mean E_R %"],
+    return markdown_table(["setting", "algorithm", "cases", "runs", "mean at c* %", "mean E_O %", "mean E_R %"],
                           body)
 
 

@@ -12,8 +12,8 @@ from . import indexes
 
 # Iteration counts are over the colony phase (indexes.run_measures); *_run over the whole run.
 TABLE_COLUMNS = ["preset", "case", "algorithm", "runs", "optimal_length", "best_length", "mean_length",
-                 "worst_length", "std_length", "best_pct", "timing_pct", "robustness_pct", "success_rate",
-                 "arrival_rate", "found_median", "found_q1", "found_q3", "convergence_median", "convergence_q1",
+                 "worst_length", "std_length", "best_pct", "timing_pct", "robustness_pct", "solved_rate",
+                 "success_rate", "arrival_rate", "found_median", "found_q1", "found_q3", "convergence_median", "convergence_q1",
                  "convergence_q3", "converged_rate", "optimum_convergence_median", "optimum_convergence_q1",
                  "optimum_convergence_q3", "converged_to_optimum_rate", "found_run_median",
                  "convergence_run_median", "iterations", "iterations_run", "seconds_per_iteration"]
@@ -39,8 +39,8 @@ def index_rows(records: Iterable[Mapping[str, Any]], by: Sequence[str] = GROUP_K
         s = indexes.summarize(recs)
         row: Dict[str, Any] = {**dict(zip(by, key))}
         row.update({k: s[k] for k in ("runs", "optimal_length", "best_length", "mean_length", "worst_length",
-                                      "std_length", "best_pct", "timing_pct", "robustness_pct", "success_rate",
-                                      "arrival_rate", "converged_rate", "converged_to_optimum_rate", "iterations",
+                                      "std_length", "best_pct", "timing_pct", "robustness_pct", "solved_rate",
+                                      "success_rate", "arrival_rate", "converged_rate", "converged_to_optimum_rate", "iterations",
                                       "iterations_run", "seconds_per_iteration")})
         for name, field in (("found", "optimum_found_iteration"), ("convergence", "convergence_iteration"),
                             ("optimum_convergence", "optimum_convergence_iteration")):
@@ -79,9 +79,20 @@ def markdown_table(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
     return "\n".join(lines)
 
 
+# What the columns of index_markdown count, for a reader without the thesis (its section 4.4).
+INDEX_LEGEND = (
+    "E_O %: the best run's gap to c*, (c_b - c*) / c*; E_R %: the mean run's gap, (c_a - c*) / c*; "
+    "E_T %: the thesis's time index I_a T0 / I_max in seconds times 100 (I_a the median iteration "
+    "the runs stabilised at, T0 CPU seconds an iteration, I_max the iterations run); arrived %: runs "
+    "that found a path; at c* %: runs that found a path of length c* (A*'s); ants arriving %: the "
+    "mean share of an iteration's ants (a GA's valid individuals) that reached the goal; found: the "
+    "iteration c* was first found at; stabilised: the iteration the mean length settled at.")
+
+
 def index_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
+    """The indexes as a Markdown table, one row per group, then the legend of its columns."""
     header = ["case", "algorithm", "runs", "c*", "best", "mean ± std", "worst", "E_O %", "E_T %", "E_R %",
-              "success %", "arrival %", "found (median [IQR])", "stabilised (median [IQR])",
+              "arrived %", "at c* %", "ants arriving %", "found (median [IQR])", "stabilised (median [IQR])",
               "converged to c* (median [IQR]; share)"]
     setting = has_setting(rows)
     if setting:
@@ -92,9 +103,10 @@ def index_markdown(rows: Sequence[Mapping[str, Any]]) -> str:
                      fmt(r["optimal_length"], 4),
                      fmt(r["best_length"], 4), f"{fmt(r['mean_length'], 4)} ± {fmt(r['std_length'], 4)}",
                      fmt(r["worst_length"], 4), r["best_pct"], fmt(r["timing_pct"], 4), r["robustness_pct"],
-                     fmt(r["success_rate"], 0), fmt(r["arrival_rate"], 1), _iqr(r, "found"), _iqr(r, "convergence"),
+                     fmt(r["solved_rate"], 0), fmt(r["success_rate"], 0), fmt(r["arrival_rate"], 1),
+                     _iqr(r, "found"), _iqr(r, "convergence"),
                      f"{_iqr(r, 'optimum_convergence')}; {fmt(r['converged_to_optimum_rate'], 0)} %"])
-    return markdown_table(header, body)
+    return markdown_table(header, body) + "\n\n" + INDEX_LEGEND
 
 
 def _iqr(r: Mapping[str, Any], key: str) -> str:
