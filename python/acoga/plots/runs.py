@@ -18,18 +18,35 @@ _runs_doc = shared_doc({"arguments": "\n        Parameters\n        ----------" 
     FIGURE_DOCS[k] for k in ("records_by_algorithm", "file_title", "optimum")) + "\n" + FIGURE_DOCS["returns"]})
 
 
-def _bands(histories: List[List[float]]) -> Optional[np.ndarray]:
-    """Quartiles per iteration over runs of equal length: rows q1, median, q3."""
+def _padded(histories: List[List[float]], carry: bool) -> Optional[np.ndarray]:
+    """The runs' histories as rows of the longest one's length. A run stops when its budget
+    (stall, time) ends it, not when the others do: with ``carry`` its last value holds to the
+    end (a best so far stays the best), otherwise the rows after it are NaN (no mean to count)."""
     if not histories:
         return None
-    n = min(len(h) for h in histories)
-    a = np.array([h[:n] for h in histories], dtype=float)
-    with np.errstate(all="ignore"):
-        import warnings
+    n = max(len(h) for h in histories)
+    a = np.full((len(histories), n), np.nan)
+    for row, h in zip(a, histories):
+        row[:len(h)] = h
+        if carry and h:
+            row[len(h):] = h[-1]
+    return a
 
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN iterations stay NaN
-            return np.nanpercentile(a, [25, 50, 75], axis=0)
+
+def _bands(a: np.ndarray) -> np.ndarray:
+    """Quartiles per iteration over the runs: rows q1, median, q3."""
+    import warnings
+
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN iterations stay NaN
+        return np.nanpercentile(a, [25, 50, 75], axis=0)
+
+
+def _never_arrived(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]]]) -> List[str]:
+    """The algorithms none of whose runs found a path: the figures say so instead of drawing
+    nothing."""
+    return [a for a, recs in records_by_algorithm.items()
+            if not any(r.get("length") is not None and math.isfinite(r["length"]) for r in recs)]
 
 
 @_runs_doc
@@ -38,8 +55,12 @@ def plot_evolution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]
                    optimum: Optional[float] = None) -> Figure:
     """The evolution of the runs' lengths: (a) the best length so far and (b) the iteration's
     mean length against the iteration, the median over the runs with a band between the
-    quartiles, one line per algorithm. Lengths in cells; runs of unequal length are cut to
-    the shortest.
+    quartiles, one line per algorithm. Lengths in cells.
+
+    Runs stop at different iterations (``stall``, ``time_limit``): the figure runs to the
+    longest history, (a) carrying each run's last best forward to it and (b) counting a run's
+    means only while it ran. Algorithms none of whose runs arrived have no line; a note under
+    the panels names them ("never arrived: ...").
 
     {arguments}
 
@@ -50,12 +71,14 @@ def plot_evolution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]
         with ``to_dict(history=False)``).
     """
     fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    missing = _never_arrived(records_by_algorithm)
     for column, ax, label in ((("best"), axes[0], "(a) best length so far"),
                               (("mean"), axes[1], "(b) mean length of the iteration")):
         for algorithm, recs in records_by_algorithm.items():
-            q = _bands([floats(r["history"][column]) for r in recs])
-            if q is None:
+            a = _padded([floats(r["history"][column]) for r in recs], carry=column == "best")
+            if a is None or algorithm in missing:
                 continue
+            q = _bands(a)
             it = np.arange(1, q.shape[1] + 1)
             color = COLORS.get(algorithm)
             ax.plot(it, q[1], label=algorithm.upper(), color=color, linewidth=1.6)
@@ -67,6 +90,8 @@ def plot_evolution(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("path length")
     axes[0].legend(fontsize=8)
+    if missing:
+        fig.text(0.5, 0.01, "never arrived: " + ", ".join(a.upper() for a in missing), ha="center", fontsize=9)
     fig.suptitle(title, fontsize=11)
     return save(fig, file)
 
