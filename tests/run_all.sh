@@ -16,24 +16,28 @@
 #   bash tests/run_all.sh --quick    # local work: the C++ suite, then the Python suite with
 #                                    # pytest -x (it stops at the first failure); no result
 #                                    # hashes, no sanitizer, TSan or fuzz build, no clang needed
+#   bash tests/run_all.sh --python   # a Python-only change: acoga reinstalled, then the Python
+#                                    # suite with pytest -x; no apt-get, no C++ build or suite
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
 export PIP_ROOT_USER_ACTION=ignore PIP_DISABLE_PIP_VERSION_CHECK=1
 
 quick=0
+python_only=0
 for arg in "$@"; do
   case "$arg" in
     --quick) quick=1 ;;
+    --python) quick=1 python_only=1 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
-    *) echo "usage: bash tests/run_all.sh [--quick]" >&2; exit 2 ;;
+    *) echo "usage: bash tests/run_all.sh [--quick | --python]" >&2; exit 2 ;;
   esac
 done
 
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 apt_packages=()
-[ -f /usr/include/gtest/gtest.h ] || apt_packages+=(libgtest-dev)
+[ "$python_only" -eq 1 ] || [ -f /usr/include/gtest/gtest.h ] || apt_packages+=(libgtest-dev)
 # libFuzzer comes with clang's runtime (Debian: libclang-rt-<version>-dev); --quick builds no fuzzer.
 if [ "$quick" -eq 0 ] && { ! command -v clang++ >/dev/null ||
     [ ! -f "$(clang++ -print-resource-dir)/lib/linux/libclang_rt.fuzzer-x86_64.a" ]; }; then
@@ -90,6 +94,12 @@ fi
 echo "== installing acoga from this tree (built in build/pip)"
 # Without build isolation: the build requirements are those installed above, not fetched again.
 "$PY" -m pip install -q --no-deps --no-build-isolation --config-settings=build-dir=build/pip .
+
+if [ "$python_only" -eq 1 ]; then
+  echo "== Python tests (pytest -x; --python: no C++ build or suite)"
+  "$PY" -m pytest -q -x -p no:cacheprovider tests/python
+  exit 0
+fi
 
 echo "== building the C++ tests and acoga-bench"
 generator=()

@@ -90,7 +90,32 @@ def check_results_in_pandas(tmp_path):
     assert (tmp_path / "again" / "out" / "summary.csv").read_text() == (out / "summary.csv").read_text()
 
 
+def check_first_hour(tmp_path):
+    stdout, out = run("first_hour.py", tmp_path)
+    with open(out / "runs.csv") as f:
+        rows = list(csv.DictReader(f))
+    # Every planner, 3 seeds (--quick), under the plain preset, on the ROS map in metres.
+    assert sorted((r["algorithm"], int(r["seed"])) for r in rows) == sorted(
+        (a, s) for a in acoga.ALGORITHMS for s in range(3))
+    assert {r["param_relay"] for r in rows} == {"0"} and {r["param_shortcut"] for r in rows} == {"off"}
+    m = load_map(BENCHMARKS / "ros" / "nav2_system_tests" / "map_circular.yaml").inflated(0.2)
+    c_star, _ = shortest_path(m.grid, m.info.serial_at(-2, -0.5), m.info.serial_at(1.8, 0.6), "only_when_no_obstacle")
+    assert [float(r["optimal_length"]) for r in rows] == pytest.approx([c_star] * len(rows))
+    assert f"c* {c_star * m.info.resolution:.3f} m" in stdout
+    with open(out / "summary.csv") as f:
+        summary = {r["algorithm"]: r for r in csv.DictReader(f)}
+    assert list(summary) == list(acoga.ALGORITHMS)
+    for a, s in summary.items():
+        mine = [r for r in rows if r["algorithm"] == a]
+        arrived = [r for r in mine if r["status"] == "solved"]
+        assert float(s["arrived_pct"]) == pytest.approx(100 * len(arrived) / 3)
+        assert float(s["mean_length_m"]) == pytest.approx(
+            sum(float(r["length"]) for r in arrived) / len(arrived) * m.info.resolution)
+    assert is_png(out / "convergence.png") and is_png(out / "paths.png")
+
+
 CHECKS = {
+    "first_hour.py": check_first_hour,
     "plan_ros_in_metres.py": check_plan_ros_in_metres,
     "compare_planners_on_scenarios.py": check_compare_planners_on_scenarios,
     "small_campaign.py": check_small_campaign,
