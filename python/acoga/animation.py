@@ -339,7 +339,7 @@ def animate(
     diagonal : str, optional
         The diagonal rule, one of :data:`acoga.DIAGONAL_RULES`.
     preset : str, optional
-        ``"default"`` or ``"thesis"`` (:data:`acoga.PRESETS`).
+        A preset of :data:`acoga.PRESETS` (:func:`acoga.presets` says what each sets).
     every : int, optional
         The snapshot interval, in history rows (1 or more). By default the smallest that gives
         at most ``max_frames`` frames over the run's iterations (and GA-ACA's generations),

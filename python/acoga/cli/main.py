@@ -382,7 +382,7 @@ def _cmd_params(args: argparse.Namespace) -> int:
     return 0
 
 
-def _cell(v: object) -> str:
+def _md_cell(v: object) -> str:
     return str(v).replace("|", "\\|")
 
 
@@ -390,14 +390,14 @@ def presets_markdown() -> str:
     """The presets' table of docs/parameters.md and the README, which tests/python/test_cli.py
     holds to this."""
     rows = ["| preset | what it sets | what it is for |", "|---|---|---|"]
-    return "\n".join(rows + [f"| `{p.name}` | {_cell(p.adds)} | {_cell(p.purpose)} |" for p in presets()])
+    return "\n".join(rows + [f"| `{p.name}` | {_md_cell(p.adds)} | {_md_cell(p.purpose)} |" for p in presets()])
 
 
 def params_markdown() -> str:
     """The parameter table of docs/parameters.md, which tests/python/test_cli.py holds to this."""
     rows = ["| name | range | " + " | ".join(PRESETS) + " | meaning |", "|---|---|" + "---|" * len(PRESETS) + "---|"]
-    rows += [f"| `{p.name}` | {_cell(p.range_text())} | " + " | ".join(_cell(p.presets[n]) for n in PRESETS) +
-             f" | {_cell(p.doc)} |" for p in parameters()]
+    rows += [f"| `{p.name}` | {_md_cell(p.range_text())} | " + " | ".join(_md_cell(p.presets[n]) for n in PRESETS) +
+             f" | {_md_cell(p.doc)} |" for p in parameters()]
     return "\n".join(rows)
 
 

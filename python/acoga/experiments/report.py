@@ -43,7 +43,7 @@ def _count(r: Mapping[str, Any], key: str, run_key: str) -> str:
 def comparison_table(case: Case, rows: Sequence[Mapping[str, Any]], thesis: Mapping[Tuple[str, int, int, str], Mapping[str, str]]) -> str:
     """Ours beside the thesis's for one case: thesis / ours in each cell."""
     header = ["algorithm", "in thesis", "optimal length", "best E_O %", "timing E_T %", "robustness E_R %",
-              "optimal found at", "stabilised at", "converged to c* at (share)", "success % (ours)"]
+              "optimal found at", "stabilised at", "converged to c* at (share)", "at c* % (ours)"]
     body = []
     for r in rows:
         t = thesis.get(_thesis_key(case, r["algorithm"]))
