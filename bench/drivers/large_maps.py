@@ -292,10 +292,10 @@ def summary_cells(big: Dict[str, List[dict]], planner: str) -> str:
     gaps = sorted(gap_pct(r) for r in rs)
     rat = sorted(x for recs in big.values() for x in ratios(recs, planner))
     walks = [walk(r) for r in rs if r["ant_steps"] and r["optimal_length"]]
+    walked = f"{statistics.median(walks):.1f}" if walks else "–"  # a GA from random walks walks no ants
     return (f"{len(rs)} | {statistics.median(gaps):.2f} % | {100 * sum(g <= 1 for g in gaps) / len(gaps):.0f} % | "
             f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {statistics.median(rat):.1f} | "
-            f"{rat[int(0.9 * (len(rat) - 1))]:.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | "
-            f"{statistics.median(walks) if walks else float('nan'):.1f}")
+            f"{rat[int(0.9 * (len(rat) - 1))]:.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | {walked}")
 
 
 def summary_table(runs: Dict[str, List[dict]]) -> List[str]:
@@ -321,7 +321,8 @@ def beside_table(setting: Dict[str, List[dict]], default: Dict[str, List[dict]],
         raise SystemExit(f"{missing} of the {name} runs' queries are not among the default's records")
     out = [f"| planner | preset | {SUMMARY_COLUMNS} |", "|---|---|" + "---|" * 8]
     for planner in planners_of(big):
-        out += [f"| {planner} | {label} | {summary_cells(recs, planner)} |" for label, recs in (("default", same), (name, big))]
+        out += [f"| {planner} | {label} | {summary_cells(recs, planner)} |"
+                for label, recs in (("default", same), (name.removeprefix("preset="), big))]
     return out + ["", f"Maps: {', '.join(big)}."]
 
 
