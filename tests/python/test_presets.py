@@ -5,7 +5,7 @@ thesis's planners with only what makes them arrive on real maps."""
 import pytest
 
 import acoga
-from acoga.cli.main import main, presets_markdown
+from acoga.cli.main import PRESETS_HEADING, main, presets_help, presets_markdown
 from conftest import BENCHMARKS, REPO
 
 # What plain takes from the default over the thesis's values, and the improvement steps it
@@ -66,10 +66,12 @@ def test_plan_s_docstring_and_help_and_params_say_what_each_preset_sets(capsys):
         assert f"``{p.name}``: {p.adds}" in acoga.plan.__doc__ and p.purpose in acoga.plan_many.__doc__
     with pytest.raises(SystemExit):
         main(["plan", "--help"])
-    helptext = "".join(capsys.readouterr().out.split())  # argparse wraps lines, at hyphens too
+    helptext = capsys.readouterr().out
+    assert presets_help().startswith(PRESETS_HEADING) and presets_help() in helptext  # the table, unwrapped
+    helptext = "".join(helptext.split())
     assert main(["params"]) == 0
     listing = capsys.readouterr().out
     for p in acoga.presets():
-        assert "".join(f"{p.name}: {p.adds}, for {p.purpose}".split()) in helptext
+        assert "".join(f"{p.name} {p.adds}; for {p.purpose}".split()) in helptext
         assert f"preset {p.name:8} {p.adds}" in listing
     assert "beta" in listing and "plain 5.0" in listing

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import textwrap
 from pathlib import Path
 from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
@@ -160,10 +161,28 @@ def _add_planner_options(p: argparse.ArgumentParser) -> None:
                    help=f"when a diagonal move may pass an obstacle corner (default {DEFAULT_DIAGONAL_RULE}; "
                         "the thesis's maps use always)")
     p.add_argument("--preset", default="default", choices=PRESETS,
-                   help="parameter preset (default: default): " + "; ".join(
-                       f"{p.name}: {p.adds}, for {p.purpose}" for p in presets()))
+                   help="parameter preset (default: default; the presets' table below)")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="set a parameter, e.g. --param beta=7 (repeatable; see `acoga params`)")
+    p.epilog = presets_help()
+    p.formatter_class = _KeepsPresetsTable
+
+
+PRESETS_HEADING = "presets (--preset NAME): what each sets; what it is for"
+
+
+def presets_help() -> str:
+    """The presets' table for a command's help, wrapped to 79 columns."""
+    rows = [textwrap.fill(f"{p.adds}; for {p.purpose}", 79, initial_indent=f"  {p.name:9}",
+                          subsequent_indent=" " * 11) for p in presets()]
+    return "\n".join([PRESETS_HEADING, *rows])
+
+
+class _KeepsPresetsTable(argparse.HelpFormatter):
+    """argparse's formatter, which wraps every text as one paragraph, except the presets' table."""
+
+    def _fill_text(self, text: str, width: int, indent: str) -> str:
+        return text if text.startswith(PRESETS_HEADING) else super()._fill_text(text, width, indent)
 
 
 def _cmd_experiment(args: argparse.Namespace) -> int:
