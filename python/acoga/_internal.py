@@ -13,7 +13,7 @@ import stat
 import textwrap
 import tomllib
 from pathlib import Path
-from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, TypeVar, Union
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, TypeVar, Union
 
 from .errors import ArgumentTypeError, Error, FileFormatError, MissingFileError
 
@@ -175,7 +175,7 @@ def progress_bar(total: int, label: str, enabled: bool) -> Any:
     return tqdm(total=total, desc=label, unit="run", delay=1.0, mininterval=0.5, leave=False)
 
 
-def lazy_submodules(package: str, path: Sequence[str]) -> tuple:
+def lazy_submodules(package: str, path: Sequence[str]) -> Tuple[Callable[[str], Any], Callable[[], List[str]]]:
     """A package's module ``__getattr__`` and ``__dir__`` (PEP 562) that import a submodule the
     first time it is read as an attribute: ``import acoga; acoga.plots.plot_path`` works, and
     ``import acoga`` loads no matplotlib until a figure is asked for. The names are the package's
