@@ -9,6 +9,7 @@ indexes (``experiments``) and the command line (``cli``); ARCHITECTURE.md draws 
 """
 
 from ._core import __version__
+from ._internal import lazy_submodules
 from .animation import Animation, animate, write_animation
 from .errors import ArgumentTypeError, Error, FileFormatError, MissingFileError
 from .experiments import indexes
@@ -32,6 +33,7 @@ from .planning import (
     TIMING_COLUMNS,
     TIMING_FIELDS,
     History,
+    Preset,
     Parameter,
     Result,
     Snapshot,
@@ -40,8 +42,12 @@ from .planning import (
     parse_param,
     plan,
     plan_many,
+    presets,
     resolve_params,
 )
+
+# acoga.plots, acoga.cli and the rest on first use: import acoga loads no matplotlib.
+__getattr__, __dir__ = lazy_submodules(__name__, __path__)
 
 __all__ = [
     "__version__",
@@ -63,6 +69,8 @@ __all__ = [
     "PlannerPhase",
     "planner",
     "PRESETS",
+    "Preset",
+    "presets",
     "HISTORY_COLUMNS",
     "TIMING_COLUMNS",
     "TIMING_FIELDS",
