@@ -30,6 +30,7 @@ from pathlib import Path
 from typing import Dict, List, Optional
 
 from acoga.experiments.campaign import load_campaign
+from acoga.planning import untimed
 
 from .common import thesis_cases
 
@@ -223,7 +224,7 @@ class Soak:
                 k = (r["case"], r["algorithm"], r["setting"], r["seed"])
                 if k in out:
                     raise SystemExit(f"run {k} is in {path} twice")
-                out[k] = {f: v for f, v in r.items() if f not in ("seconds", "cpu_seconds")}
+                out[k] = untimed(r)
             return out
 
         got, want = by_key(got_file), by_key(want_file)

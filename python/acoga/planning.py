@@ -27,9 +27,9 @@ TIMING_COLUMNS: Tuple[str, ...] = tuple(_core.timing_columns())
 
 
 def untimed(record: Mapping[str, Any]) -> Dict[str, Any]:
-    """A run's record (:meth:`Result.to_dict`, an acoga-bench or campaign line) without its
-    measured times (:data:`TIMING_FIELDS`, and the history's :data:`TIMING_COLUMNS`): what two
-    runs of one seed share, whatever the machine did meanwhile."""
+    """A run's record (:meth:`acoga.Result.to_dict`, an acoga-bench or campaign line) without its
+    measured times (:data:`acoga.TIMING_FIELDS`, and the history's :data:`acoga.TIMING_COLUMNS`):
+    what two runs of one seed share, whatever the machine did meanwhile."""
     out = {k: v for k, v in record.items() if k not in TIMING_FIELDS}
     if isinstance(out.get("history"), Mapping):
         out["history"] = {k: v for k, v in out["history"].items() if k not in TIMING_COLUMNS}
@@ -391,8 +391,8 @@ class Result:
 
     @property
     def seconds(self) -> float:
-        """Wall time of the run, in seconds: the planner's, its setup included, the reference's
-        not."""
+        """Wall time of the run in seconds, the planner's alone (its setup included, the reference's
+        not)."""
         return self._core.seconds
 
     @property

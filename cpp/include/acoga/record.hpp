@@ -62,7 +62,7 @@ inline constexpr std::array<RecordField, 15> record_fields{{
      [](const RunResult& r) -> FieldValue { return static_cast<long long>(r.ants); }},
     {"ant_steps", "The ants' moves, backtracks and drops over the run (0 for the GA).",
      [](const RunResult& r) -> FieldValue { return r.ant_steps; }},
-    {"seconds", "Wall time of the run, in seconds: the planner's, its setup included, the reference's not.",
+    {"seconds", "Wall time of the run in seconds, the planner's alone (its setup included, the reference's not).",
      [](const RunResult& r) -> FieldValue { return r.seconds; }, true},
     {"cpu_seconds", "CPU time of the thread that ran it, in seconds, likewise (NaN where not measured).",
      [](const RunResult& r) -> FieldValue { return r.cpu_seconds; }, true},

@@ -47,7 +47,7 @@ def plot_anytime(records_by_algorithm: Mapping[str, Sequence[Mapping[str, Any]]]
         The runs' records with their history (:meth:`acoga.Result.to_dict`, acoga-bench
         ``--history`` lines, ``runs.jsonl``), by planner; a name picks its colour. Every run
         needs its c* (planned with a reference).
-    file : path, optional
+    file : PathLike, optional
         Where to write the figure (PNG, SVG, PDF ... by the suffix).
     title : str, optional
         The figure's title.
