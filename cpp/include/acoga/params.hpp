@@ -26,6 +26,8 @@ enum class LocalUpdate : std::uint8_t { step, iteration };
 enum class GaSeeding : std::uint8_t { split, each };
 enum class GaInit : std::uint8_t { walk, colony };
 enum class TautOn : std::uint8_t { off, best, all };
+enum class Corridor : std::uint8_t { off, colony, hpa };
+enum class CorridorHandoff : std::uint8_t { best, pheromone };
 
 // Defaults are the library's documented choices (docs/parameters.md); the thesis preset
 // overrides the values the thesis prints.
@@ -67,6 +69,11 @@ struct Params {
   int sa_moves = 20;
   double sa_temperature = 2.0;  // cells of length
   double sa_cooling = 0.95;
+  Corridor corridor = Corridor::off;
+  int cluster = 16;  // cells a side
+  int corridor_iterations = 50;
+  int corridor_stall = 10;
+  CorridorHandoff corridor_handoff = CorridorHandoff::best;
 
   bool operator==(const Params& o) const;
 };
@@ -210,6 +217,24 @@ inline const std::vector<ParamSpec>& param_specs() {
                                     "than the current path is accepted with probability exp(-d / T); 0 = never"),
       real<&Params::sa_cooling>("sa_cooling", 0, 1, true,
                                 "SA: the temperature's factor from one row to the next (geometric cooling)"),
+      choice<&Params::corridor>("corridor", {"off", "colony", "hpa"},
+                                "a colony's first corridor chosen on the map's cluster abstraction (HPA*'s "
+                                "clusters and entrances), refined on the grid and improved as a best path, "
+                                "before the grid colony runs: by an ant colony on the abstract graph, or, as "
+                                "an exact-side yardstick, by A* on it (HPA*); off = none (beyond the thesis)"),
+      integer<&Params::cluster>("cluster", 2, 16,
+                                "with corridor: the abstraction's clusters, this many cells a side (exact "
+                                "searches stay within one cluster)"),
+      integer<&Params::corridor_iterations>("corridor_iterations", 1, 1e7,
+                                            "with corridor = colony: iterations of the colony on the abstract "
+                                            "graph (its ants are `ants`)"),
+      integer<&Params::corridor_stall>("corridor_stall", 0, 1e7,
+                                       "with corridor = colony: it stops after this many iterations without "
+                                       "a shorter route; 0 = never"),
+      choice<&Params::corridor_handoff>("corridor_handoff", {"best", "pheromone", ""},
+                                        "with corridor: the refined corridor path is the grid colony's best "
+                                        "path to beat (best), and also reinforced on its field as the global "
+                                        "update would (pheromone)"),
   };
   return specs;
 }

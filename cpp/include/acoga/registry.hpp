@@ -76,11 +76,15 @@ inline constexpr std::string_view search_params =
 inline constexpr std::string_view colony_params =
     "ants alpha beta rho global_rate q0 C Q tau0 tau_min tau_max max_steps walk_limit dead_end pheromone "
     "reinforce local_update";
+// ACA's and ACA-GA's corridor phase (algorithms/corridor.hpp).
+inline constexpr std::string_view corridor_params =
+    "corridor cluster corridor_iterations corridor_stall corridor_handoff";
 inline constexpr std::string_view ga_params = "population crossover_rate mutation_rate elitism ga_init";
 }  // namespace detail
 
 inline const std::array<AlgorithmSpec, 5>& registry() {
   using detail::colony_params;
+  using detail::corridor_params;
   using detail::ga_params;
   using detail::run_algorithm;
   using detail::search_params;
@@ -92,7 +96,7 @@ inline const std::array<AlgorithmSpec, 5>& registry() {
        &run_algorithm<algorithms::GeneticAlgorithm>},
       {Algorithm::aca, "aca", "ACA", true, true, false,
        {{{Phase::aca, "iterations", ""}}}, 1,
-       {search_params, colony_params, "", ""}, "tab:blue",
+       {search_params, colony_params, corridor_params, ""}, "tab:blue",
        "ant colony algorithm (thesis 3.2): ACS transition rule, local and global pheromone updates",
        &run_algorithm<algorithms::AntColony<>>},
       {Algorithm::ga_aca, "ga-aca", "GA-ACA", true, true, true,
@@ -102,7 +106,7 @@ inline const std::array<AlgorithmSpec, 5>& registry() {
        &run_algorithm<algorithms::GaAca>},
       {Algorithm::aca_ga, "aca-ga", "ACA-GA", true, true, false,
        {{{Phase::aca, "iterations", ""}}}, 1,
-       {search_params, colony_params, "crossover_rate", ""}, "tab:red",
+       {search_params, colony_params, "crossover_rate", corridor_params}, "tab:red",
        "ant colony whose iteration's best is crossed with another ant's path (thesis 4.3)",
        &run_algorithm<algorithms::AcaGa>},
       {Algorithm::sa, "sa", "SA", false, false, false,

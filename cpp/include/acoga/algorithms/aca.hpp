@@ -1,9 +1,11 @@
 // The ant colony algorithm (thesis 3.2.2): the colony's search loop (colony_search.hpp) on a
 // field of its own, with the improvement pipeline (pipeline.hpp) and an optional step of its
-// own after each iteration's construction (ACA-GA's crossover, aca_ga.hpp; nothing for ACA).
+// own after each iteration's construction (ACA-GA's crossover, aca_ga.hpp; nothing for ACA),
+// after the corridor phase when one is asked for (corridor.hpp).
 #pragma once
 
 #include "acoga/algorithms/colony_search.hpp"
+#include "acoga/algorithms/corridor.hpp"
 #include "acoga/algorithms/pipeline.hpp"
 #include "acoga/algorithms/recorder.hpp"
 #include "acoga/ops/pheromone.hpp"
@@ -25,7 +27,8 @@ struct AntColony {
     Recorder rec(result, p);
     const ColonySearch<Improve> search{improve};
     Pipeline<ColonySearch<Improve>> pipeline(p, true, search);
-    search.iterate(problem, p, rng, tau, rec, pipeline);
+    const std::size_t corridor_moves = lead_with_corridor(problem, p, rng, tau, rec, pipeline);
+    search.iterate(problem, p, rng, tau, rec, pipeline, corridor_moves);
     result.ants = p.ants;
     if (final_pheromone) *final_pheromone = tau.values();
   }

@@ -65,6 +65,16 @@ class Recorder {
     }
   }
 
+  // A path found before the first row (the corridor phase, algorithms/corridor.hpp): its
+  // found_iteration is 0, and the stall counts from the first row.
+  void offer_before_rows(const Path& path, double length) {
+    if (r_.history.size() == 0 && length < r_.length - 1e-9) {
+      r_.length = length;
+      r_.path = path;
+      r_.found_iteration = 0;
+    }
+  }
+
   void end_iteration(double iteration_best, double mean, int arrived, Phase phase) {
     History& h = r_.history;
     h.best.push_back(r_.length);

@@ -1,0 +1,177 @@
+// An ant colony on the abstraction (abstract_query.hpp): Ant Colony System's rules, as the
+// library's colony on the grid has them (ops/transition.hpp, ops/pheromone_update.hpp), on the
+// abstract graph's edges. Each ant walks from the start node to the goal node, never revisiting
+// a node (tabu); the pseudo-random-proportional rule picks the next node among the unvisited
+// neighbours by tau^alpha * eta^beta with eta = C / distance(node, goal) (ops::heuristic_weight,
+// the grid colony's weight); ACS's local update pulls every edge an ant takes towards tau0; the
+// global update reinforces the iteration's (or the run's) best route with Q / L.
+//
+// Why not the grid colony's operators themselves: TransitionRule and the pheromone field are
+// built for eight directions a cell (a byte of candidates, a row of eight values), where a node
+// here has any number of edges. What carries over unchanged is the rule's arithmetic (the q0
+// draw, ties broken uniformly, the roulette), the heuristic's weight and the levels
+// (ops::resolve_levels).
+//
+// Differences from the grid colony, and why: an ant with no unvisited neighbour steps back
+// (depth-first: a route always exists when the goal is reachable, and the graph is small enough
+// for that to be cheap); the ants walk one after the other, not in synchronous steps (the local
+// update therefore acts within the iteration as well); and the model is ACS whatever
+// `pheromone` says.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "acoga/abstract_query.hpp"
+#include "acoga/ops/heuristic.hpp"
+#include "acoga/ops/pheromone.hpp"
+#include "acoga/params.hpp"
+#include "acoga/rng.hpp"
+
+namespace acoga::ops {
+
+struct AbstractColonyConfig {
+  int ants = 20, iterations = 50, stall = 10;
+  double alpha = 1, beta = 5, q0 = 0.9, rho = 0.5, rate = 0.5, Q = 1, C = 1, walk_limit = 6;
+  Reinforce reinforce = Reinforce::iteration_best;
+
+  static AbstractColonyConfig of(const Params& p) noexcept {
+    return {p.ants, p.corridor_iterations, p.corridor_stall, p.alpha, p.beta, p.q0,
+            p.rho,  p.global_rate,         p.Q,              p.C,     p.walk_limit, p.reinforce};
+  }
+};
+
+struct AbstractColonyResult {
+  AbstractRoute route;
+  double length = std::numeric_limits<double>::infinity();
+  int found_iteration = 0;  // 1-based
+  int iterations = 0;
+  long long steps = 0;  // ant moves, backtracking included
+};
+
+class AbstractColony {
+ public:
+  explicit AbstractColony(const AbstractColonyConfig& config) : c_(config) {}
+
+  // The best route the colony finds, or none when no ant reached the goal.
+  std::optional<AbstractColonyResult> operator()(const AbstractQuery& q, const PheromoneLevels& levels, Rng& rng) {
+    levels_ = levels;
+    tau_.assign(q.edge_count(), levels.tau0);
+    eta_.assign(static_cast<std::size_t>(q.node_count()), -1.0);
+    visited_.assign(static_cast<std::size_t>(q.node_count()), 0);
+    stamp_ = 0;
+    AbstractColonyResult best;
+    std::vector<std::size_t> best_edges;
+    for (int it = 1; it <= c_.iterations; ++it) {
+      if (c_.stall > 0 && best.found_iteration > 0 && it - best.found_iteration > c_.stall) break;
+      best.iterations = it;
+      double row_length = std::numeric_limits<double>::infinity();
+      AbstractRoute row_route;
+      std::vector<std::size_t> row_edges;
+      const long long cap = c_.walk_limit > 0 && !best.route.empty()
+                                ? static_cast<long long>(std::ceil(c_.walk_limit * double(best.route.size() - 1)))
+                                : 0;
+      for (int k = 0; k < c_.ants; ++k) {
+        double length = 0;
+        if (!walk(q, rng, cap, length, best.steps) || !(length < row_length)) continue;
+        row_length = length, row_route = route_, row_edges = edges_;
+      }
+      if (row_route.empty()) continue;
+      if (row_length < best.length - 1e-9) {
+        best.length = row_length, best.route = row_route, best.found_iteration = it;
+        best_edges = row_edges;
+      }
+      const bool run_best = c_.reinforce == Reinforce::best_so_far;
+      const double deposit = c_.Q / (run_best ? best.length : row_length);
+      for (std::size_t e : run_best ? best_edges : row_edges) set(e, (1 - c_.rate) * tau_[e] + c_.rate * deposit);
+    }
+    if (best.route.empty()) return std::nullopt;
+    return best;
+  }
+
+ private:
+  double eta(const AbstractQuery& q, std::int32_t n) {
+    double& w = eta_[static_cast<std::size_t>(n)];
+    if (w < 0) {
+      const Grid& grid = q.problem().grid();
+      const Cell c = q.cell(n), g = q.problem().goal();
+      const double dx = grid.x_of(c) - grid.x_of(g), dy = grid.y_of(c) - grid.y_of(g);
+      w = heuristic_weight(dx * dx + dy * dy, c_.C, c_.beta);
+    }
+    return w;
+  }
+  void set(std::size_t e, double v) { tau_[e] = std::min(std::max(v, levels_.tau_min), levels_.tau_max); }
+
+  // One ant's walk into route_ and edges_; false when it ran out of nodes or over `cap` moves.
+  bool walk(const AbstractQuery& q, Rng& rng, long long cap, double& length, long long& steps) {
+    ++stamp_;
+    route_.assign(1, q.start_node());
+    edges_.clear();
+    costs_.clear();
+    visited_[static_cast<std::size_t>(q.start_node())] = stamp_;
+    long long moves = 0;
+    while (route_.back() != q.goal_node()) {
+      if (cap > 0 && moves >= cap) return false;
+      to_.clear(), via_.clear(), cost_.clear(), weight_.clear();
+      q.for_each_edge(route_.back(), [&](std::int32_t to, double cost, std::size_t e) {
+        if (visited_[static_cast<std::size_t>(to)] == stamp_) return;
+        const double t = c_.alpha == 1 ? tau_[e] : std::pow(tau_[e], c_.alpha);
+        to_.push_back(to), via_.push_back(e), cost_.push_back(cost), weight_.push_back(t * eta(q, to));
+      });
+      ++steps;
+      if (to_.empty()) {  // a dead end: back one node, which stays tabu
+        route_.pop_back();
+        if (route_.empty()) return false;
+        edges_.pop_back(), costs_.pop_back();
+        continue;
+      }
+      const std::size_t i = choose(rng);
+      set(via_[i], (1 - c_.rho) * tau_[via_[i]] + c_.rho * levels_.tau0);  // ACS local update (eq. 6)
+      visited_[static_cast<std::size_t>(to_[i])] = stamp_;
+      route_.push_back(to_[i]), edges_.push_back(via_[i]), costs_.push_back(cost_[i]);
+      ++moves;
+    }
+    length = 0;
+    for (double c : costs_) length += c;
+    return true;
+  }
+
+  // The pseudo-random-proportional rule over weight_ (ops/transition.hpp's arithmetic).
+  std::size_t choose(Rng& rng) {
+    const std::size_t n = weight_.size();
+    if (n == 1) return 0;
+    const double u = rng.uniform();
+    if (u <= c_.q0) {
+      double top = weight_[0];
+      for (std::size_t i = 1; i < n; ++i) top = std::max(top, weight_[i]);
+      if (!(top > 0)) return static_cast<std::size_t>(rng.below(n));
+      ties_.clear();
+      for (std::size_t i = 0; i < n; ++i)
+        if (weight_[i] == top) ties_.push_back(i);
+      return ties_.size() == 1 ? ties_[0] : ties_[static_cast<std::size_t>(rng.below(ties_.size()))];
+    }
+    double total = 0;
+    for (double w : weight_) total += w;
+    if (!(total > 0)) return static_cast<std::size_t>(rng.below(n));
+    double r = (u - c_.q0) / (1 - c_.q0) * total;
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      if ((r -= weight_[i]) < 0) return i;
+    return n - 1;
+  }
+
+  AbstractColonyConfig c_;
+  PheromoneLevels levels_{};
+  // A colony belongs to one run: scratch kept between iterations, never shared between threads.
+  std::vector<double> tau_, eta_;
+  std::vector<std::uint32_t> visited_;
+  std::uint32_t stamp_ = 0;
+  AbstractRoute route_;
+  std::vector<std::size_t> edges_, via_, ties_;
+  std::vector<double> costs_, cost_, weight_;
+  std::vector<std::int32_t> to_;
+};
+
+}  // namespace acoga::ops
