@@ -28,6 +28,7 @@ enum class GaInit : std::uint8_t { walk, colony };
 enum class TautOn : std::uint8_t { off, best, all };
 enum class Corridor : std::uint8_t { off, colony, hpa };
 enum class CorridorHandoff : std::uint8_t { best, pheromone };
+enum class CorridorEta : std::uint8_t { through, goal };
 
 // Defaults are the library's documented choices (docs/parameters.md); the thesis preset
 // overrides the values the thesis prints.
@@ -74,6 +75,7 @@ struct Params {
   int corridor_iterations = 50;
   int corridor_stall = 10;
   CorridorHandoff corridor_handoff = CorridorHandoff::best;
+  CorridorEta corridor_eta = CorridorEta::through;
 
   bool operator==(const Params& o) const;
 };
@@ -235,6 +237,10 @@ inline const std::vector<ParamSpec>& param_specs() {
                                         "with corridor: the refined corridor path is the grid colony's best "
                                         "path to beat (best), and also reinforced on its field as the global "
                                         "update would (pheromone)"),
+      choice<&Params::corridor_eta>("corridor_eta", {"through", "goal", ""},
+                                    "with corridor = colony: the abstract colony's heuristic, eta = C / (edge "
+                                    "length + distance from the edge's end to the goal), or C / distance to the "
+                                    "goal as the grid colony's (eq. 5); to the beta either way"),
   };
   return specs;
 }

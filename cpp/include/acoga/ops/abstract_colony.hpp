@@ -2,9 +2,17 @@
 // library's colony on the grid has them (ops/transition.hpp, ops/pheromone_update.hpp), on the
 // abstract graph's edges. Each ant walks from the start node to the goal node, never revisiting
 // a node (tabu); the pseudo-random-proportional rule picks the next node among the unvisited
-// neighbours by tau^alpha * eta^beta with eta = C / distance(node, goal) (ops::heuristic_weight,
-// the grid colony's weight); ACS's local update pulls every edge an ant takes towards tau0; the
-// global update reinforces the iteration's (or the run's) best route with Q / L.
+// neighbours by tau^alpha * eta^beta; ACS's local update pulls every edge an ant takes towards
+// tau0; the global update reinforces the iteration's (or the run's) best route with Q / L; with
+// `shortcut`, each route is cut where a node has an edge to a later one (the grid shortcut's
+// rule on the graph).
+//
+// The heuristic (corridor_eta): on the grid every move is 1 or sqrt 2 long, so eq. 5's
+// eta = C / distance(next, goal) ranks moves by where they lead alone; an abstract edge is 1 to
+// about 30 cells long, and that rank sends ants along long detours to nodes a little nearer the
+// goal; eta = C / (edge + distance(next, goal)), the default `through`, ranks an edge by the
+// length of the shortest route it could be on (bench/README.md, "Corridor", measures both).
+// The `goal` form is eq. 5's weight (ops::heuristic_weight).
 //
 // Why not the grid colony's operators themselves: TransitionRule and the pheromone field are
 // built for eight directions a cell (a byte of candidates, a row of eight values), where a node
@@ -37,10 +45,13 @@ struct AbstractColonyConfig {
   int ants = 20, iterations = 50, stall = 10;
   double alpha = 1, beta = 5, q0 = 0.9, rho = 0.5, rate = 0.5, Q = 1, C = 1, walk_limit = 6;
   Reinforce reinforce = Reinforce::iteration_best;
+  bool shortcut = true;
+  bool through = true;  // eta = C / (edge + distance(node, goal)) instead of C / distance(node, goal)
 
   static AbstractColonyConfig of(const Params& p) noexcept {
     return {p.ants, p.corridor_iterations, p.corridor_stall, p.alpha, p.beta, p.q0,
-            p.rho,  p.global_rate,         p.Q,              p.C,     p.walk_limit, p.reinforce};
+            p.rho,  p.global_rate,         p.Q,              p.C,     p.walk_limit, p.reinforce,
+            p.shortcut == Switch::on, p.corridor_eta == CorridorEta::through};
   }
 };
 
@@ -103,6 +114,18 @@ class AbstractColony {
     }
     return w;
   }
+  // C / (cost + d), d the node's distance to the goal (eta_ holds d here), to the beta.
+  double eta_through(const AbstractQuery& q, std::int32_t n, double cost) {
+    double& d = eta_[static_cast<std::size_t>(n)];
+    if (d < 0) {
+      const Grid& grid = q.problem().grid();
+      const Cell c = q.cell(n), g = q.problem().goal();
+      const double dx = grid.x_of(c) - grid.x_of(g), dy = grid.y_of(c) - grid.y_of(g);
+      d = std::sqrt(dx * dx + dy * dy);
+    }
+    const double e = c_.C / std::max(cost + d, goal_distance_floor);
+    return acoga::detail::multiplied(c_.beta) ? acoga::detail::integer_power(e, static_cast<int>(c_.beta)) : std::pow(e, c_.beta);
+  }
   void set(std::size_t e, double v) { tau_[e] = std::min(std::max(v, levels_.tau_min), levels_.tau_max); }
 
   // One ant's walk into route_ and edges_; false when it ran out of nodes or over `cap` moves.
@@ -119,7 +142,8 @@ class AbstractColony {
       q.for_each_edge(route_.back(), [&](std::int32_t to, double cost, std::size_t e) {
         if (visited_[static_cast<std::size_t>(to)] == stamp_) return;
         const double t = c_.alpha == 1 ? tau_[e] : std::pow(tau_[e], c_.alpha);
-        to_.push_back(to), via_.push_back(e), cost_.push_back(cost), weight_.push_back(t * eta(q, to));
+        to_.push_back(to), via_.push_back(e), cost_.push_back(cost);
+        weight_.push_back(t * (c_.through ? eta_through(q, to, cost) : eta(q, to)));
       });
       ++steps;
       if (to_.empty()) {  // a dead end: back one node, which stays tabu
@@ -134,9 +158,40 @@ class AbstractColony {
       route_.push_back(to_[i]), edges_.push_back(via_[i]), costs_.push_back(cost_[i]);
       ++moves;
     }
+    if (c_.shortcut) cut(q);
     length = 0;
     for (double c : costs_) length += c;
     return true;
+  }
+
+  // The grid colony's shortcut (ops/shortcut.hpp) on a route: from each node, on to the last
+  // node of the route it has an edge to, when that edge is shorter than the stretch it skips
+  // (within a cluster it always is, but for a tie: its lengths are shortest paths there).
+  void cut(const AbstractQuery& q) {
+    if (mark_.size() != visited_.size()) mark_.assign(visited_.size(), 0), mark_cost_.assign(visited_.size(), 0), mark_edge_.assign(visited_.size(), 0);
+    std::size_t out = 0;
+    for (std::size_t i = 0; i + 1 < route_.size();) {
+      ++mark_stamp_;
+      q.for_each_edge(route_[i], [&](std::int32_t to, double cost, std::size_t e) {
+        mark_[static_cast<std::size_t>(to)] = mark_stamp_, mark_cost_[static_cast<std::size_t>(to)] = cost;
+        mark_edge_[static_cast<std::size_t>(to)] = e;
+      });
+      std::size_t j = route_.size() - 1;
+      double skipped = 0;
+      for (std::size_t k = i; k < j; ++k) skipped += costs_[k];
+      for (; j > i + 1; skipped -= costs_[--j])
+        if (mark_[static_cast<std::size_t>(route_[j])] == mark_stamp_ && mark_cost_[static_cast<std::size_t>(route_[j])] < skipped - 1e-9) break;
+      route_[out] = route_[i];
+      if (j > i + 1) {
+        edges_[out] = mark_edge_[static_cast<std::size_t>(route_[j])], costs_[out] = mark_cost_[static_cast<std::size_t>(route_[j])];
+      } else {
+        edges_[out] = edges_[i], costs_[out] = costs_[i];
+      }
+      ++out;
+      i = j;
+    }
+    route_[out] = route_.back();
+    route_.resize(out + 1), edges_.resize(out), costs_.resize(out);
   }
 
   // The pseudo-random-proportional rule over weight_ (ops/transition.hpp's arithmetic).
@@ -172,6 +227,10 @@ class AbstractColony {
   std::vector<std::size_t> edges_, via_, ties_;
   std::vector<double> costs_, cost_, weight_;
   std::vector<std::int32_t> to_;
+  std::vector<std::uint32_t> mark_;  // the shortcut's: neighbours of the node it cuts from
+  std::vector<double> mark_cost_;
+  std::vector<std::size_t> mark_edge_;
+  std::uint32_t mark_stamp_ = 0;
 };
 
 }  // namespace acoga::ops

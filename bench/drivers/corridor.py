@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""Issue 24's corridor phase on the three 1,024 x 1,024 city maps: ACA with corridor = off
+(today's default), colony and hpa (HPA* on the same abstraction: the exact-side yardstick), and
+one ant for one iteration with and without the corridor, against A*.
+
+Four scenarios a map (one from the bucket at a quarter, half and three quarters of the file's
+buckets, and one from its top bucket), rule only_when_no_obstacle, the default preset plus each
+setting's parameters, one thread. `run` writes bench/results/corridor/SEEDS/SETTING.jsonl.gz
+(seeds 0-1 were the ones looked at while choosing the settings; 3-5 were not), `table` prints
+the table bench/README.md and docs/benchmarks.md show.
+
+    python3 bench/run.py corridor run [--seed 0 --runs 2] [--settings NAME,...]
+    python3 bench/run.py corridor table [--seed 0 --runs 2]
+    python3 bench/run.py corridor build    # the abstraction's build time and size on each map
+
+The CPU ratio is the run's cpu_seconds over acoga-bench's `astar` pseudo-planner's on the same
+query (A* with the library's move table), a median over runs.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import statistics
+from typing import Dict, List, Optional
+
+from .common import RESULTS as ALL_RESULTS
+from .common import bench, fmt, med, movingai, read_jsonl_gz, scenarios, write_jsonl_gz
+
+RESULTS = ALL_RESULTS / "corridor"
+MAPS = ("Berlin_0_1024", "Boston_0_1024", "Paris_1_1024")
+RULE = "only_when_no_obstacle"
+ONE_ANT = ("ants=1", "iterations=1", "stall=0")
+# name -> (planner, parameters over the default preset)
+SETTINGS: Dict[str, tuple] = {
+    "off": ("aca", ()),
+    "colony": ("aca", ("corridor=colony",)),
+    "colony, pheromone handoff": ("aca", ("corridor=colony", "corridor_handoff=pheromone")),
+    "colony, corridor_eta=goal": ("aca", ("corridor=colony", "corridor_eta=goal")),
+    "hpa (exact side)": ("aca", ("corridor=hpa",)),
+    "one ant, off": ("aca", ONE_ANT),
+    "one ant, colony": ("aca", ONE_ANT + ("corridor=colony", "corridor_iterations=1")),
+    "one ant, hpa (exact side)": ("aca", ONE_ANT + ("corridor=hpa",)),
+    "aca-ga, colony": ("aca-ga", ("corridor=colony",)),
+}
+
+
+def picked_buckets(mapname: str) -> List[int]:
+    have = sorted({s.bucket for s in scenarios(movingai(mapname + ".map.scen"))})
+    return [have[round(q * (len(have) - 1))] for q in (0.25, 0.5, 0.75)] + [have[-1]]
+
+
+def folder(seed: int, runs: int):
+    return RESULTS / f"seeds{seed}-{seed + runs - 1}"
+
+
+def slug(name: str) -> str:
+    return "".join(ch if ch.isalnum() else "_" for ch in name)
+
+
+def task_run(args) -> None:
+    names = args.settings.split(",") if args.settings else list(SETTINGS)
+    for name in names:
+        planner, params = SETTINGS[name]
+        records = []
+        for m in MAPS:
+            mapfile = movingai(m + ".map")
+            sel = ["--scen", mapfile + ".scen", "--bucket", ",".join(map(str, picked_buckets(m))), "--per-bucket", "1"]
+            extra = [a for p in params for a in ("--param", p)]
+            for r in bench("--map", mapfile, *sel, "--algorithm", f"{planner},astar", "--runs", str(args.runs),
+                           "--seed", str(args.seed), "--threads", "1", "--diagonal", RULE, *extra):
+                r["setting"] = name
+                records.append(r)
+        write_jsonl_gz(folder(args.seed, args.runs) / f"{slug(name)}.jsonl.gz", records)
+
+
+def query_key(r: dict):
+    return (r["map"], r.get("scenario", r.get("case")), r["start"], r["goal"])
+
+
+def row(name: str, records: List[dict]) -> str:
+    astar = {query_key(r): r["cpu_seconds"] for r in records if r["algorithm"] == "astar"}
+    runs = [r for r in records if r["algorithm"] != "astar"]
+    gaps = sorted(100 * r["gap"] for r in runs)
+    p90 = gaps[min(len(gaps) - 1, math.ceil(0.9 * len(gaps)) - 1)]
+    within = lambda t: 100 * sum(g <= t for g in gaps) / len(gaps)  # noqa: E731
+    ratio = med(r["cpu_seconds"] / astar[query_key(r)] for r in runs)
+    lengths: Dict[tuple, set] = {}
+    for r in runs:
+        lengths.setdefault(query_key(r), set()).add(round(r["length"], 6))
+    distinct = statistics.fmean(len(v) for v in lengths.values())
+    return (f"| {name} | {len(runs)} | {fmt(med(gaps), '.2f')} % | {p90:.2f} % | {within(1):.0f} % | {within(3):.0f} % | "
+            f"{fmt(ratio, '.2f')} | {fmt(med(r['found_iteration'] for r in runs), '.0f')} | {distinct:.2f} |")
+
+
+def task_table(args) -> None:
+    base = folder(args.seed, args.runs)
+    print(f"Seeds {args.seed}-{args.seed + args.runs - 1}, 3 maps x 4 scenarios:\n")
+    print("| setting | runs | median gap | 90th pct gap | within 1 % | within 3 % | CPU / A* (median) | "
+          "found_iteration (median) | distinct lengths a query (mean) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name in SETTINGS:
+        path = base / f"{slug(name)}.jsonl.gz"
+        if path.exists():
+            print(row(name, read_jsonl_gz(path)))
+
+
+def task_build(args) -> None:
+    """The abstraction's build, billed to the first query: the first run's CPU against the next ones'."""
+    print("| map | first run CPU s | later runs' median CPU s |\n|---|---|---|")
+    for m in MAPS:
+        mapfile = movingai(m + ".map")
+        recs = bench("--map", mapfile, "--scen", mapfile + ".scen", "--bucket", str(picked_buckets(m)[0]),
+                     "--per-bucket", "1", "--algorithm", "aca", "--runs", "4", "--threads", "1", "--diagonal", RULE,
+                     "--param", "corridor=hpa", "--param", "ants=1", "--param", "iterations=1", "--no-reference")
+        cpu = [r["cpu_seconds"] for r in recs]
+        print(f"| {m} | {cpu[0]:.3f} | {statistics.median(cpu[1:]):.3f} |")
+
+
+def main(argv: Optional[List[str]] = None) -> None:
+    ap = argparse.ArgumentParser(prog="bench/run.py corridor", description=__doc__.split("\n\n")[0])
+    ap.add_argument("task", choices=("run", "table", "build"))
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--runs", type=int, default=2)
+    ap.add_argument("--settings", default="")
+    args = ap.parse_args(argv)
+    {"run": task_run, "table": task_table, "build": task_build}[args.task](args)
