@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Callable, Dict, Iterator, List, Tuple
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the drivers package beside this file
-from drivers import costs, large_maps, param_study, quality  # noqa: E402
+from drivers import corridor, costs, large_maps, param_study, quality  # noqa: E402
 from drivers.common import REPO, RESULTS  # noqa: E402
 
 # A marker is a line of its own (the prose that names one does not start a block).
@@ -48,6 +48,8 @@ GENERATORS: Dict[str, Tuple[str, Callable[..., List[str]]]] = {
     "scaling": ("one case a map, every planner and A*", lambda: costs.scaling_table()),
     "threads": ("1 thread against 2", lambda: costs.threads_table()),
     "python": ("acoga.plan against acoga-bench", lambda: costs.python_table()),
+    "corridor": ("issue 24's corridor phase on the 1,024² city maps; ARG: the seeds' folder (seeds0-1, seeds3-5)",
+                 lambda name: corridor.table(name)),
     "study": ("the parameter study's final tables; ARG: tuning or held_out [and a setting's folder]",
               lambda *arg: param_study.final_table(RESULTS / "study" / (arg[1] if len(arg) > 1 else ""), arg[0])),
 }

@@ -13,4 +13,5 @@ PROTOCOLS = {
     "soak_campaign": "a campaign on a failing Dask cluster",
     "query_setup": "what a query costs before it searches (move table, labels, A*'s memory), on 1,024² maps",
     "fuzz_loaders_report": "the runs of bench/fuzz_loaders.sh, from their logs",
+    "corridor": "issue 24: ACA with the corridor phase (colony, HPA*) on the 1,024² city maps, against A*",
 }

@@ -9,8 +9,8 @@ setting's parameters, one thread. `run` writes bench/results/corridor/SEEDS/SETT
 (seeds 0-1 were the ones looked at while choosing the settings; 3-5 were not), `table` prints
 the table bench/README.md and docs/benchmarks.md show.
 
-    python3 bench/run.py corridor run [--seed 0 --runs 2] [--settings NAME,...]
-    python3 bench/run.py corridor table [--seed 0 --runs 2]
+    python3 bench/run.py corridor run [--seed 0 --runs 2] [--settings "NAME;NAME..."]
+    python3 bench/run.py corridor table [--seed 0 --runs 2]   # bench/docs_numbers.py's `corridor seeds0-1`
     python3 bench/run.py corridor build    # the abstraction's build time and size on each map
 
 The CPU ratio is the run's cpu_seconds over acoga-bench's `astar` pseudo-planner's on the same
@@ -24,6 +24,7 @@ import statistics
 from typing import Dict, List, Optional
 
 from .common import RESULTS as ALL_RESULTS
+from .common import BENCH as BENCH_PATH
 from .common import bench, fmt, med, movingai, read_jsonl_gz, scenarios, write_jsonl_gz
 
 RESULTS = ALL_RESULTS / "corridor"
@@ -36,6 +37,7 @@ SETTINGS: Dict[str, tuple] = {
     "colony": ("aca", ("corridor=colony",)),
     "colony, pheromone handoff": ("aca", ("corridor=colony", "corridor_handoff=pheromone")),
     "colony, corridor_eta=goal": ("aca", ("corridor=colony", "corridor_eta=goal")),
+    "colony, grid colony 1 iteration": ("aca", ("corridor=colony", "iterations=1")),
     "hpa (exact side)": ("aca", ("corridor=hpa",)),
     "one ant, off": ("aca", ONE_ANT),
     "one ant, colony": ("aca", ONE_ANT + ("corridor=colony", "corridor_iterations=1")),
@@ -58,7 +60,7 @@ def slug(name: str) -> str:
 
 
 def task_run(args) -> None:
-    names = args.settings.split(",") if args.settings else list(SETTINGS)
+    names = args.settings.split(";") if args.settings else list(SETTINGS)
     for name in names:
         planner, params = SETTINGS[name]
         records = []
@@ -92,28 +94,43 @@ def row(name: str, records: List[dict]) -> str:
             f"{fmt(ratio, '.2f')} | {fmt(med(r['found_iteration'] for r in runs), '.0f')} | {distinct:.2f} |")
 
 
-def task_table(args) -> None:
-    base = folder(args.seed, args.runs)
-    print(f"Seeds {args.seed}-{args.seed + args.runs - 1}, 3 maps x 4 scenarios:\n")
-    print("| setting | runs | median gap | 90th pct gap | within 1 % | within 3 % | CPU / A* (median) | "
-          "found_iteration (median) | distinct lengths a query (mean) |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    for name in SETTINGS:
-        path = base / f"{slug(name)}.jsonl.gz"
+def table(name: str) -> List[str]:
+    """The table of one folder of results (seeds0-1, seeds3-5): a row a setting run."""
+    lines = ["| setting | runs | median gap | 90th pct gap | within 1 % | within 3 % | CPU / A* (median) | "
+             "found_iteration (median) | distinct lengths a query (mean) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for setting in SETTINGS:
+        path = RESULTS / name / f"{slug(setting)}.jsonl.gz"
         if path.exists():
-            print(row(name, read_jsonl_gz(path)))
+            lines.append(row(setting, read_jsonl_gz(path)))
+    return lines
+
+
+def task_table(args) -> None:
+    print(f"Seeds {args.seed}-{args.seed + args.runs - 1}, 3 maps x 4 scenarios:\n")
+    print("\n".join(table(folder(args.seed, args.runs).name)))
 
 
 def task_build(args) -> None:
-    """The abstraction's build, billed to the first query: the first run's CPU against the next ones'."""
-    print("| map | first run CPU s | later runs' median CPU s |\n|---|---|---|")
+    """The abstraction's build, billed to the first query that needs it: the first run's CPU
+    against the later runs' (one ant, one iteration, corridor = hpa), and acoga-bench's peak
+    resident memory with the abstraction and without (corridor = off)."""
+    import json  # noqa: PLC0415
+    import re  # noqa: PLC0415
+    from .common import run  # noqa: PLC0415
+    print("| map | first run CPU s | later runs' median CPU s | peak RSS, corridor=hpa | peak RSS, off |")
+    print("|---|---|---|---|---|")
     for m in MAPS:
         mapfile = movingai(m + ".map")
-        recs = bench("--map", mapfile, "--scen", mapfile + ".scen", "--bucket", str(picked_buckets(m)[0]),
+        rss, cpu = {}, []
+        for mode in ("hpa", "off"):
+            r = run([BENCH_PATH, "--map", mapfile, "--scen", mapfile + ".scen", "--bucket", str(picked_buckets(m)[0]),
                      "--per-bucket", "1", "--algorithm", "aca", "--runs", "4", "--threads", "1", "--diagonal", RULE,
-                     "--param", "corridor=hpa", "--param", "ants=1", "--param", "iterations=1", "--no-reference")
-        cpu = [r["cpu_seconds"] for r in recs]
-        print(f"| {m} | {cpu[0]:.3f} | {statistics.median(cpu[1:]):.3f} |")
+                     "--no-reference", "--no-progress", *[a for p in ONE_ANT + (f"corridor={mode}",) for a in ("--param", p)]])
+            rss[mode] = re.search(r"peak resident memory ([0-9.]+ MB)", r.stderr).group(1)
+            if mode == "hpa":
+                cpu = [json.loads(line)["cpu_seconds"] for line in r.stdout.splitlines()]
+        print(f"| {m} | {cpu[0]:.3f} | {statistics.median(cpu[1:]):.3f} | {rss['hpa']} | {rss['off']} |")
 
 
 def main(argv: Optional[List[str]] = None) -> None:

@@ -291,7 +291,8 @@ class Result:
 
     @property
     def found_iteration(self) -> int:
-        """The 1-based history row at which length was first reached; 0 if never."""
+        """The 1-based history row at which length was first reached; 0 if never, or if reached
+        before the first row (by the corridor phase)."""
         return self._core.found_iteration
 
     @property

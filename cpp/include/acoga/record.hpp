@@ -50,7 +50,8 @@ inline constexpr std::array<RecordField, 15> record_fields{{
      [](const RunResult& r) -> FieldValue { return r.length; }},
     {"optimal_length", "The exact optimum c* by the reference A*, in cells (inf when unreachable, NaN without a reference).",
      [](const RunResult& r) -> FieldValue { return r.optimal_length; }},
-    {"found_iteration", "The 1-based history row at which length was first reached; 0 if never.",
+    {"found_iteration", "The 1-based history row at which length was first reached; 0 if never, or if reached before the first "
+     "row (by the corridor phase).",
      [](const RunResult& r) -> FieldValue { return static_cast<long long>(r.found_iteration); }},
     {"iterations", "The history's rows, one an iteration run, GA generations included.",
      [](const RunResult& r) -> FieldValue { return static_cast<long long>(r.history.size()); }},
