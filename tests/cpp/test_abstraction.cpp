@@ -307,3 +307,22 @@ TEST(Corridor, OffDrawsNothingAndChangesNothing) {
   other.corridor_handoff = CorridorHandoff::pheromone;
   EXPECT_EQ(plan(problem, Algorithm::aca, off, 3).path, plan(problem, Algorithm::aca, other, 3).path);
 }
+
+TEST(Corridor, TheSameSeedGivesTheSameRunOnAnyThreadCount) {
+  // The abstraction is built by whichever thread asks first; a copy of the grid builds its own.
+  std::mt19937_64 rng(808);
+  const Grid g = random_grid(64, 64, 0.3, rng), copy = g;
+  std::uniform_int_distribution<Cell> cell(0, g.size() - 1);
+  Cell s = cell(rng), t = cell(rng);
+  while (g.blocked(s) || g.blocked(t) || !components(g, DiagonalRule::only_when_no_obstacle)->connected(s, t) ||
+         octile_distance(g, s, t, DiagonalRule::never) < 50)
+    s = cell(rng), t = cell(rng);
+  const Params p = corridor_params(Corridor::colony, 4, 3);
+  const auto together = plan_many(Problem(g, s, t), Algorithm::aca, p, test::seeds(6), 2);
+  const Problem alone(copy, s, t);
+  for (std::size_t i = 0; i < together.size(); ++i) {
+    const RunResult r = plan(alone, Algorithm::aca, p, i);
+    EXPECT_EQ(together[i].result.path, r.path) << "seed " << i;
+    EXPECT_EQ(together[i].result.ant_steps, r.ant_steps) << "seed " << i;
+  }
+}

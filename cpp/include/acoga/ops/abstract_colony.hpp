@@ -169,6 +169,8 @@ class AbstractColony {
   // (within a cluster it always is, but for a tie: its lengths are shortest paths there).
   void cut(const AbstractQuery& q) {
     if (mark_.size() != visited_.size()) mark_.assign(visited_.size(), 0), mark_cost_.assign(visited_.size(), 0), mark_edge_.assign(visited_.size(), 0);
+    prefix_.assign(1, 0.0);  // prefix_[k]: the route's length up to its node k
+    for (double c : costs_) prefix_.push_back(prefix_.back() + c);
     std::size_t out = 0;
     for (std::size_t i = 0; i + 1 < route_.size();) {
       ++mark_stamp_;
@@ -177,10 +179,10 @@ class AbstractColony {
         mark_edge_[static_cast<std::size_t>(to)] = e;
       });
       std::size_t j = route_.size() - 1;
-      double skipped = 0;
-      for (std::size_t k = i; k < j; ++k) skipped += costs_[k];
-      for (; j > i + 1; skipped -= costs_[--j])
-        if (mark_[static_cast<std::size_t>(route_[j])] == mark_stamp_ && mark_cost_[static_cast<std::size_t>(route_[j])] < skipped - 1e-9) break;
+      for (; j > i + 1; --j) {
+        const auto v = static_cast<std::size_t>(route_[j]);
+        if (mark_[v] == mark_stamp_ && mark_cost_[v] < prefix_[j] - prefix_[i] - 1e-9) break;
+      }
       route_[out] = route_[i];
       if (j > i + 1) {
         edges_[out] = mark_edge_[static_cast<std::size_t>(route_[j])], costs_[out] = mark_cost_[static_cast<std::size_t>(route_[j])];
@@ -228,7 +230,7 @@ class AbstractColony {
   std::vector<double> costs_, cost_, weight_;
   std::vector<std::int32_t> to_;
   std::vector<std::uint32_t> mark_;  // the shortcut's: neighbours of the node it cuts from
-  std::vector<double> mark_cost_;
+  std::vector<double> mark_cost_, prefix_;
   std::vector<std::size_t> mark_edge_;
   std::uint32_t mark_stamp_ = 0;
 };
