@@ -20,15 +20,9 @@
 #include "test_support.hpp"
 
 using namespace acoga;
+using test::random_grid;
 
 namespace {
-
-Grid random_grid(int w, int h, double density, std::mt19937_64& rng) {
-  std::bernoulli_distribution blocked(density);
-  std::vector<std::uint8_t> cells(static_cast<std::size_t>(w * h));
-  for (auto& c : cells) c = blocked(rng);
-  return Grid(w, h, cells);
-}
 
 Grid mirrored(const Grid& g) {
   std::vector<std::uint8_t> cells(static_cast<std::size_t>(g.size()));

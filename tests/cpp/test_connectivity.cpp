@@ -11,16 +11,9 @@
 #include "test_support.hpp"
 
 using namespace acoga;
+using test::random_grid;
 
 namespace {
-
-// A w x h grid with each cell blocked with probability `density`, from a seeded engine.
-Grid random_grid(int w, int h, double density, std::mt19937_64& rng) {
-  std::bernoulli_distribution blocked(density);
-  std::vector<std::uint8_t> cells(static_cast<std::size_t>(w * h));
-  for (auto& c : cells) c = blocked(rng);
-  return Grid(w, h, cells);
-}
 
 // Every free pair's label agreement against A*'s reachability, on a sample of pairs.
 void expect_labels_agree_with_astar(const Grid& g, DiagonalRule rule, std::mt19937_64& rng, int pairs) {

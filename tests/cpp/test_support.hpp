@@ -1,5 +1,6 @@
 #pragma once
 
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,6 +30,14 @@ inline std::vector<std::uint64_t> seeds(int n) {
   std::vector<std::uint64_t> s;
   for (int i = 0; i < n; ++i) s.push_back(static_cast<std::uint64_t>(i));
   return s;
+}
+
+// A w x h grid with each cell blocked with probability `density`, from a seeded engine.
+inline Grid random_grid(int w, int h, double density, std::mt19937_64& rng) {
+  std::bernoulli_distribution blocked(density);
+  std::vector<std::uint8_t> cells(static_cast<std::size_t>(w * h));
+  for (auto& c : cells) c = blocked(rng);
+  return Grid(w, h, cells);
 }
 
 // A grid from rows drawn top row first, '#' or '@' blocked, anything else free.

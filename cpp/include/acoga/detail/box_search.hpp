@@ -1,16 +1,18 @@
-// An exact search confined to a box of at most 16 x 16 cells (a cluster of the abstraction,
-// abstraction.hpp): the distances from one cell to every cell of the box it reaches without
+// An exact search confined to a box of at most 16 x 16 cells (a window of ops/polish.hpp, a
+// cluster of the abstraction, abstraction.hpp): the distances from one cell to every cell of the box it reaches without
 // leaving it, and a shortest path to any of them drawn uniformly at random, so that neither the
 // order of the directions nor the way the map faces picks among equal paths.
 //
-// Costs are integers, 985 an orthogonal move and 1393 a diagonal, as in ops/polish.hpp: within
-// a box equal costs mean equal move counts (985 and 1393 are coprime), so ties are exact; the
-// length in cells is then orthogonal + sqrt 2 diagonal moves, from the counts.
+// Costs are integers, 985 an orthogonal move and 1393 a diagonal (1393 / 985 is within 4e-7 of
+// sqrt 2): within a box equal costs mean equal move counts (985 and 1393 are coprime), so ties
+// are exact and no two different counts are misordered; the length in cells is then
+// orthogonal + sqrt 2 diagonal moves, from the counts.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -34,10 +36,25 @@ struct Box {
 
 class BoxSearch {
  public:
+  static constexpr std::int64_t orthogonal = 985, diagonal = 1393;
+  static constexpr std::int64_t unreached = std::numeric_limits<std::int64_t>::max();
+  static std::int64_t move_cost(int d) noexcept { return is_diagonal(d) ? diagonal : orthogonal; }
+  // The octile distance in these costs: a lower bound of every way, under every rule.
+  static std::int64_t octile(std::int64_t dx, std::int64_t dy) noexcept {
+    dx = std::abs(dx), dy = std::abs(dy);
+    return std::min(dx, dy) * diagonal + (std::max(dx, dy) - std::min(dx, dy)) * orthogonal;
+  }
+
   // Every cell of `box` that `from` (free, inside it) reaches by legal moves between cells of
-  // the box, with its distance and the number of shortest paths to it.
-  void run(const Grid& grid, const MoveTable& moves, const Box& box, Cell from) {
+  // the box, with its distance and the number of shortest paths to it. With a `target` and a
+  // `bound`, only what a way to the target shorter than the bound needs: the search stops at the
+  // target, and passes over a cell from which the target cannot be reached under the bound
+  // (neither changes the target's distance, its shortest paths' counts or what is drawn).
+  void run(const Grid& grid, const MoveTable& moves, const Box& box, Cell from, Cell target = -1,
+           std::int64_t bound = unreached) {
     grid_ = &grid, moves_ = &moves, box_ = box;
+    const int lb = target >= 0 ? local(target) : -1;
+    const int bx = lb >= 0 ? lb % box.width() : 0, by = lb >= 0 ? lb / box.width() : 0;
     const int w = box.width(), n = w * box.height();
     cost_.assign(static_cast<std::size_t>(n), unreached);
     diagonals_.assign(static_cast<std::size_t>(n), 0);
@@ -53,6 +70,7 @@ class BoxSearch {
       open.pop();
       const auto iu = static_cast<std::size_t>(lu);
       if (g > cost_[iu]) continue;
+      if (lu == lb || g >= bound) break;
       const int ux = lu % w, uy = lu / w;
       for (unsigned m = moves.mask(global(ux, uy)); m; m &= m - 1) {
         const int d = lowest_direction(m);
@@ -60,6 +78,7 @@ class BoxSearch {
         if (x < 0 || x >= w || y < 0 || y >= box.height()) continue;
         const auto iv = static_cast<std::size_t>(x + y * w);
         const std::int64_t nd = g + move_cost(d);
+        if (bound != unreached && nd + octile(x - bx, y - by) >= bound) continue;
         if (nd < cost_[iv]) {
           cost_[iv] = nd;
           diagonals_[iv] = diagonals_[iu] + (is_diagonal(d) ? 1 : 0);
@@ -72,7 +91,9 @@ class BoxSearch {
     }
   }
 
-  bool reached(Cell c) const { return cost_[static_cast<std::size_t>(local(c))] != unreached; }
+  bool reached(Cell c) const { return cost(c) != unreached; }
+  // The distance in these costs (unreached when not reached).
+  std::int64_t cost(Cell c) const { return cost_[static_cast<std::size_t>(local(c))]; }
 
   // The length in cells of a shortest path from the search's cell to c (reached).
   double length(Cell c) const {
@@ -114,10 +135,8 @@ class BoxSearch {
   std::size_t bytes() const noexcept { return cost_.capacity() * 8 + diagonals_.capacity() * 4 + count_.capacity() * 8; }
 
  private:
-  static constexpr std::int64_t orthogonal = 985, diagonal = 1393;
-  static constexpr std::int64_t unreached = std::numeric_limits<std::int64_t>::max();
+  // Path counts are capped so that sums never overflow; a 16 x 16 box stays far below it.
   static constexpr std::uint64_t count_cap = std::uint64_t{1} << 60;
-  static std::int64_t move_cost(int d) noexcept { return is_diagonal(d) ? diagonal : orthogonal; }
 
   int local(Cell c) const { return (grid_->x_of(c) - box_.x0) + (grid_->y_of(c) - box_.y0) * box_.width(); }
   Cell global(int lx, int ly) const { return grid_->index(box_.x0 + lx, box_.y0 + ly); }
