@@ -91,14 +91,15 @@ def row(name: str, records: List[dict]) -> str:
         lengths.setdefault(query_key(r), set()).add(round(r["length"], 6))
     distinct = statistics.fmean(len(v) for v in lengths.values())
     return (f"| {name} | {len(runs)} | {fmt(med(gaps), '.2f')} % | {p90:.2f} % | {within(1):.0f} % | {within(3):.0f} % | "
-            f"{fmt(ratio, '.2f')} | {fmt(med(r['found_iteration'] for r in runs), '.0f')} | {distinct:.2f} |")
+            f"{fmt(ratio, '.2f')} | {fmt(med(r['found_iteration'] for r in runs), '.0f')} | "
+            f"{100 * sum(r['found_iteration'] > 0 for r in runs) / len(runs):.0f} % | {distinct:.2f} |")
 
 
 def table(name: str) -> List[str]:
     """The table of one folder of results (seeds0-1, seeds3-5): a row a setting run."""
     lines = ["| setting | runs | median gap | 90th pct gap | within 1 % | within 3 % | CPU / A* (median) | "
-             "found_iteration (median) | distinct lengths a query (mean) |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "found_iteration (median) | found by the grid colony | distinct lengths a query (mean) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for setting in SETTINGS:
         path = RESULTS / name / f"{slug(setting)}.jsonl.gz"
         if path.exists():
@@ -111,26 +112,40 @@ def task_table(args) -> None:
     print("\n".join(table(folder(args.seed, args.runs).name)))
 
 
+BUILD = RESULTS / "build.json"
+
+
 def task_build(args) -> None:
     """The abstraction's build, billed to the first query that needs it: the first run's CPU
     against the later runs' (one ant, one iteration, corridor = hpa), and acoga-bench's peak
-    resident memory with the abstraction and without (corridor = off)."""
+    resident memory with the abstraction and without (corridor = off); into BUILD."""
     import json  # noqa: PLC0415
     import re  # noqa: PLC0415
-    from .common import run  # noqa: PLC0415
-    print("| map | first run CPU s | later runs' median CPU s | peak RSS, corridor=hpa | peak RSS, off |")
-    print("|---|---|---|---|---|")
+    from .common import run, write_json  # noqa: PLC0415
+    rows = []
     for m in MAPS:
         mapfile = movingai(m + ".map")
-        rss, cpu = {}, []
+        row = {"map": m}
         for mode in ("hpa", "off"):
             r = run([BENCH_PATH, "--map", mapfile, "--scen", mapfile + ".scen", "--bucket", str(picked_buckets(m)[0]),
                      "--per-bucket", "1", "--algorithm", "aca", "--runs", "4", "--threads", "1", "--diagonal", RULE,
                      "--no-reference", "--no-progress", *[a for p in ONE_ANT + (f"corridor={mode}",) for a in ("--param", p)]])
-            rss[mode] = re.search(r"peak resident memory ([0-9.]+ MB)", r.stderr).group(1)
-            if mode == "hpa":
-                cpu = [json.loads(line)["cpu_seconds"] for line in r.stdout.splitlines()]
-        print(f"| {m} | {cpu[0]:.3f} | {statistics.median(cpu[1:]):.3f} | {rss['hpa']} | {rss['off']} |")
+            row[f"peak_rss_mb_{mode}"] = float(re.search(r"peak resident memory ([0-9.]+) MB", r.stderr).group(1))
+            row[f"cpu_seconds_{mode}"] = [json.loads(line)["cpu_seconds"] for line in r.stdout.splitlines()]
+        rows.append(row)
+    write_json(BUILD, rows)
+    print("\n".join(build_table()))
+
+
+def build_table() -> List[str]:
+    import json  # noqa: PLC0415
+    lines = ["| map | first run CPU s, hpa | later runs, median | first run CPU s, off | peak RSS MB, hpa | peak RSS MB, off |",
+             "|---|---|---|---|---|---|"]
+    for r in json.loads(BUILD.read_text()):
+        hpa, off = r["cpu_seconds_hpa"], r["cpu_seconds_off"]
+        lines.append(f"| {r['map']} | {hpa[0]:.3f} | {statistics.median(hpa[1:]):.3f} | {off[0]:.3f} | "
+                     f"{r['peak_rss_mb_hpa']:.1f} | {r['peak_rss_mb_off']:.1f} |")
+    return lines
 
 
 def main(argv: Optional[List[str]] = None) -> None:
