@@ -50,6 +50,7 @@ GENERATORS: Dict[str, Tuple[str, Callable[..., List[str]]]] = {
     "python": ("acoga.plan against acoga-bench", lambda: costs.python_table()),
     "corridor": ("issue 24's corridor phase on the 1,024² city maps; ARG: the seeds' folder (seeds0-1, seeds3-5)",
                  lambda name: corridor.table(name)),
+    "corridor_build": ("the corridor's abstraction: first query's CPU and peak memory", lambda: corridor.build_table()),
     "study": ("the parameter study's final tables; ARG: tuning or held_out [and a setting's folder]",
               lambda *arg: param_study.final_table(RESULTS / "study" / (arg[1] if len(arg) > 1 else ""), arg[0])),
 }
