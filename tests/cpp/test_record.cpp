@@ -51,9 +51,10 @@ TEST(Record, FieldsInTheirOrderWithTheirTypes) {
     types += s.kind == ParamSpec::Kind::choice ? 's' : s.kind == ParamSpec::Kind::integer ? 'i' : 'd';
   }
   for (const char* name : {"status", "length", "optimal_length", "found_iteration", "iterations", "ga_generations",
-                           "ants", "ant_steps", "seconds", "cpu_seconds", "stopped_by"})
+                           "ants", "ant_steps", "seconds", "cpu_seconds", "reference_seconds",
+                           "reference_cpu_seconds", "stopped_by"})
     expected.push_back(name);
-  types += "sddiiiiidds";
+  types += "sddiiiiidddds";
   std::vector<std::string> names;
   std::string got_types;
   for (const Field& f : fields_of(RunResult{})) names.push_back(f.name), got_types += f.type;
