@@ -333,6 +333,11 @@ class Result:
         return self._core.reference_seconds
 
     @property
+    def reference_cpu_seconds(self) -> float:
+        """CPU time of the thread that ran the reference A*, in seconds (0 without one)."""
+        return self._core.reference_cpu_seconds
+
+    @property
     def stopped_by(self) -> str:
         """What ended the run's last phase, one of "iterations", "time_limit" or "stall"."""
         return self._core.stopped_by

@@ -24,7 +24,8 @@ def test_record_fields_in_order(grid):
     assert list(run(grid).record()) == (
         ["seed", "diagonal"] + [f"param_{n}" for n in names]
         + ["status", "length", "optimal_length", "found_iteration", "iterations", "ga_generations", "ants",
-           "ant_steps", "seconds", "cpu_seconds", "stopped_by"])
+           "ant_steps", "seconds", "cpu_seconds", "reference_seconds", "reference_cpu_seconds",
+           "stopped_by"])
 
 
 def test_record_values_are_the_results(grid):

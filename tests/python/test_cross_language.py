@@ -65,7 +65,7 @@ def test_cli_record_and_to_dict_are_one_schema(tmp_path):
     record = r.to_dict()
     assert set(record) <= set(bench)
     assert set(bench) - set(record) == _bench_only_fields()
-    timing = {"seconds", "cpu_seconds"}
+    timing = {"seconds", "cpu_seconds", "reference_seconds", "reference_cpu_seconds"}
     assert {k: bench[k] for k in set(record) - timing} == {k: record[k] for k in set(record) - timing}
     assert list(bench["history"]) == [c["name"] for c in acoga._core.history_columns()]
     assert all(bench[k] >= 0 and record[k] >= 0 for k in timing)
