@@ -78,7 +78,7 @@ inline constexpr std::string_view colony_params =
     "reinforce local_update";
 // ACA's and ACA-GA's corridor phase (algorithms/corridor.hpp).
 inline constexpr std::string_view corridor_params =
-    "corridor cluster corridor_iterations corridor_stall corridor_handoff";
+    "corridor cluster corridor_iterations corridor_stall corridor_handoff corridor_eta";
 inline constexpr std::string_view ga_params = "population crossover_rate mutation_rate elitism ga_init";
 }  // namespace detail
 
