@@ -102,6 +102,15 @@ py::list declaration(const std::array<Row, N>& rows, const char* type_key, TypeO
   return out;
 }
 
+// The names of a declaration's rows that are measured times (their `timing` flag).
+template <class Row, std::size_t N>
+py::tuple timing_names(const std::array<Row, N>& rows) {
+  py::list out;
+  for (const Row& r : rows)
+    if (r.timing) out.append(std::string(r.name));
+  return py::tuple(out);
+}
+
 // A 1-D array viewing one history column of the result that `owner` holds.
 template <class T>
 py::array column(const std::vector<T>& v, const py::object& owner) {
@@ -229,18 +238,10 @@ void register_planners(py::module_& m) {
   m.def("record_fields", [] {
     return declaration(record_fields, "type", [](const RecordField& f) { return field_python_types[f.get(RunResult{}).index()]; });
   }, "The run record's scalar fields in order, parameters aside: dicts of name, type and doc.");
-  m.def("timing_fields", [] {
-    py::list out;
-    for (const RecordField& f : record_fields)
-      if (f.timing) out.append(std::string(f.name));
-    return py::tuple(out);
-  }, "The record's measured times: two runs of one seed agree on every other field.");
-  m.def("timing_columns", [] {
-    py::list out;
-    for (const HistoryColumn& c : history_columns)
-      if (c.timing) out.append(std::string(c.name));
-    return py::tuple(out);
-  }, "The history's measured columns, as timing_fields() for the record's fields.");
+  m.def("timing_fields", [] { return timing_names(record_fields); },
+        "The record's measured times: two runs of one seed agree on every other field.");
+  m.def("timing_columns", [] { return timing_names(history_columns); },
+        "The history's measured columns, as timing_fields() for the record's fields.");
   m.def("history_columns", [] {
     return declaration(history_columns, "dtype", [](const HistoryColumn& c) { return column_dtypes[c.member.index()]; });
   }, "The history's columns in order: dicts of name, dtype and doc.");
