@@ -79,18 +79,16 @@ class Progress {
 
 // The record's parameters are the invocation's, for A* as for the planners.
 RunResult astar_run(const Problem& problem, const Params& params, std::uint64_t seed) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = detail::thread_cpu_seconds();
-  const auto sp = shortest_path(problem.grid(), problem.moves(), problem.start(), problem.goal());
+  const Reference ref = reference_of(problem);  // the A* every planner's reference is, timed alike
   RunResult r;
-  r.path = sp.path;
-  r.length = r.optimal_length = sp.length;
-  r.status = sp.reachable() ? Status::solved : Status::unreachable;
+  r.path = ref.optimum.path;
+  r.length = r.optimal_length = ref.optimum.length;
+  r.status = ref.optimum.reachable() ? Status::solved : Status::unreachable;
   r.seed = seed;
   r.rule = problem.rule();
   r.params = params;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.cpu_seconds = detail::thread_cpu_seconds() - cpu0;
+  r.seconds = ref.seconds;
+  r.cpu_seconds = ref.cpu_seconds;
   return r;
 }
 
