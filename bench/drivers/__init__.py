@@ -14,5 +14,6 @@ PROTOCOLS = {
     "anytime": "the best path so far against planner CPU, per map family, every planner, A*'s CPU beside",
     "query_setup": "what a query costs before it searches (move table, labels, A*'s memory), on 1,024² maps",
     "fuzz_loaders_report": "the runs of bench/fuzz_loaders.sh, from their logs",
-    "corridor": "issue 24: ACA with the corridor phase (colony, HPA*) on the 1,024² city maps, against A*",
+    "corridor": "ACA with the corridor phase (colony, HPA*) on the 1,024² city maps, against A*",
+    "ablation": "what does the work on large maps: every planner, one mechanism off at a time, restarts beside",
 }

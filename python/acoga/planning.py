@@ -793,7 +793,7 @@ def plan_many(
     goal : int or tuple of int
         The goal cell, as ``start``.
     algorithm : str
-        ``"ga"``, ``"aca"``, ``"ga-aca"`` or ``"aca-ga"`` (:data:`acoga.ALGORITHMS`).
+        A planner's name, one of :data:`acoga.ALGORITHMS`.
     seeds : int or iterable of int
         An int ``n`` means seeds 0 to n - 1; otherwise the seeds themselves, each 0 to
         2^64 - 1. At most ``MAX_PLAN_MANY_RUNS`` (1,000,000) runs a call.

@@ -219,12 +219,12 @@ TEST(Corridor, PathsAreValidNeverShorterThanAStarAndSeeded) {
       while (g.blocked(s) || g.blocked(t) || !components(g, rule)->connected(s, t) || s == t) s = cell(rng), t = cell(rng);
       const Problem problem(g, s, t, rule);
       const double optimum = shortest_path(g, s, t, rule).length;
-      for (Algorithm alg : {Algorithm::aca, Algorithm::aca_ga})
+      for (Algorithm alg : all_algorithms())
         for (Corridor mode : {Corridor::colony, Corridor::hpa})
           for (std::uint64_t seed : {0u, 1u}) {
             const Params p = corridor_params(mode, 3, 2);
             const RunResult r = plan(problem, alg, p, seed);
-            ASSERT_TRUE(check_path(g, problem.moves(), s, t, r.path).valid) << to_string(rule);
+            ASSERT_TRUE(check_path(g, problem.moves(), s, t, r.path).valid) << to_string(rule) << " " << to_string(alg);
             EXPECT_GE(r.length, optimum - 1e-9);
             const RunResult again = plan(problem, alg, p, seed);
             EXPECT_EQ(again.path, r.path);
@@ -299,7 +299,48 @@ TEST(Corridor, OffDrawsNothingAndChangesNothing) {
   Params off = test::quick_params(4, 3, 1), other = off;
   other.cluster = 5, other.corridor_iterations = 2, other.corridor_stall = 1;
   other.corridor_handoff = CorridorHandoff::pheromone;
-  EXPECT_EQ(plan(problem, Algorithm::aca, off, 3).path, plan(problem, Algorithm::aca, other, 3).path);
+  for (Algorithm alg : all_algorithms()) {
+    const RunResult a = plan(problem, alg, off, 3), b = plan(problem, alg, other, 3);
+    EXPECT_EQ(a.path, b.path) << to_string(alg);
+    EXPECT_EQ(a.history.best, b.history.best) << to_string(alg);
+    EXPECT_EQ(a.ant_steps, b.ant_steps) << to_string(alg);
+  }
+}
+
+// Every planner is handed the corridor's path and never ends longer than it: with HPA*'s
+// corridor (deterministic but for ties among equal refinements) each planner's mean gap over
+// fixed seeds and queries is below half its mean gap without a corridor, on maps where the planners
+// alone are not optimal. Quick runs (3 ants, 2 iterations, no relay) so that the planners' own
+// search is weak, as on a large map.
+TEST(Corridor, EveryPlannerStartsFromTheCorridorsPath) {
+  std::mt19937_64 rng(9090);
+  const Grid g = random_grid(80, 80, 0.3, rng);
+  const auto labels = components(g, DiagonalRule::only_when_no_obstacle);
+  std::uniform_int_distribution<Cell> cell(0, g.size() - 1);
+  std::vector<std::pair<Cell, Cell>> queries;
+  while (queries.size() < 5) {
+    const Cell s = cell(rng), t = cell(rng);
+    if (!g.blocked(s) && !g.blocked(t) && labels->connected(s, t) && octile_distance(g, s, t, DiagonalRule::never) >= 60)
+      queries.emplace_back(s, t);
+  }
+  for (Algorithm alg : all_algorithms()) {
+    double with = 0, without = 0;
+    for (const auto& [s, t] : queries) {
+      const Problem problem(g, s, t);
+      const double optimum = shortest_path(g, s, t).length;
+      Params off = test::quick_params(3, 2, 1);
+      off.relay = 0;
+      Params hpa = off;
+      hpa.corridor = Corridor::hpa, hpa.cluster = 8;
+      for (std::uint64_t seed = 0; seed < 4; ++seed) {
+        const RunResult a = plan(problem, alg, hpa, seed), b = plan(problem, alg, off, seed);
+        ASSERT_TRUE(!a.path.empty() && !b.path.empty()) << to_string(alg);
+        with += a.length / optimum - 1, without += b.length / optimum - 1;
+      }
+    }
+    EXPECT_LT(with, 0.5 * without) << to_string(alg) << ": summed gap " << with << " with the corridor, " << without
+                                   << " without";
+  }
 }
 
 TEST(Corridor, TheSameSeedGivesTheSameRunOnAnyThreadCount) {
@@ -312,11 +353,13 @@ TEST(Corridor, TheSameSeedGivesTheSameRunOnAnyThreadCount) {
          octile_distance(g, s, t, DiagonalRule::never) < 50)
     s = cell(rng), t = cell(rng);
   const Params p = corridor_params(Corridor::colony, 4, 3);
-  const auto together = plan_many(Problem(g, s, t), Algorithm::aca, p, test::seeds(6), 2);
-  const Problem alone(copy, s, t);
-  for (std::size_t i = 0; i < together.size(); ++i) {
-    const RunResult r = plan(alone, Algorithm::aca, p, i);
-    EXPECT_EQ(together[i].result.path, r.path) << "seed " << i;
-    EXPECT_EQ(together[i].result.ant_steps, r.ant_steps) << "seed " << i;
+  for (Algorithm alg : all_algorithms()) {
+    const auto together = plan_many(Problem(g, s, t), alg, p, test::seeds(6), 2);
+    const Problem alone(copy, s, t);
+    for (std::size_t i = 0; i < together.size(); ++i) {
+      const RunResult r = plan(alone, alg, p, i);
+      EXPECT_EQ(together[i].result.path, r.path) << to_string(alg) << " seed " << i;
+      EXPECT_EQ(together[i].result.ant_steps, r.ant_steps) << to_string(alg) << " seed " << i;
+    }
   }
 }

@@ -23,9 +23,16 @@ namespace acoga {
 // its tabu bits and a share of its walk, and one set more (the closed cells). On a large map a
 // run touches only what its ants reach, so this is an upper bound (bench/memory_by_map_size.py
 // measured 59 bytes a cell for 40 ants under the defaults before issue 13, when this said 55).
+//
+// With a corridor, the abstraction (kept with the grid) and the abstract colony's pheromone, at
+// most 24 bytes an edge: a cluster of c cells a side has at most 2c/3 entrance pairs on each of
+// its four borders (runs of two free pairs between single blocked ones), so at most (8c/3)^2
+// edges, about 7 a cell whatever c. Real maps have far fewer (bench/README.md, "Corridor",
+// measured no change in peak memory on the 1,024^2 maps).
 inline double run_bytes(const Grid& grid, const Params& p) noexcept {
   const double cells = grid.size();
-  return cells * (8 * 4 + 8 + 4) + double(std::max(p.ants, p.population) + 1) * (cells / 8 + 4 * cells / 16);
+  const double corridor = p.corridor == Corridor::off ? 0 : cells * (64.0 / 9) * 24;
+  return cells * (8 * 4 + 8 + 4) + double(std::max(p.ants, p.population) + 1) * (cells / 8 + 4 * cells / 16) + corridor;
 }
 
 inline double physical_memory_bytes() noexcept {

@@ -220,10 +220,11 @@ inline const std::vector<ParamSpec>& param_specs() {
       real<&Params::sa_cooling>("sa_cooling", 0, 1, true,
                                 "SA: the temperature's factor from one row to the next (geometric cooling)"),
       choice<&Params::corridor>("corridor", {"off", "colony", "hpa"},
-                                "a colony's first corridor chosen on the map's cluster abstraction (HPA*'s "
-                                "clusters and entrances), refined on the grid and improved as a best path, "
-                                "before the grid colony runs: by an ant colony on the abstract graph, or, as "
-                                "an exact-side yardstick, by A* on it (HPA*); off = none (beyond the thesis)"),
+                                "a first corridor chosen on the map's cluster abstraction (HPA*'s clusters "
+                                "and entrances) and refined on the grid before the planner's search runs: the "
+                                "colonies' best to beat, the GA's first individual, SA's first path; chosen by "
+                                "an ant colony on the abstract graph, or, as an exact-side yardstick, by A* on "
+                                "it (HPA*); off = none (beyond the thesis)"),
       integer<&Params::cluster>("cluster", 2, 16,
                                 "with corridor: the abstraction's clusters, this many cells a side (exact "
                                 "searches stay within one cluster)"),
@@ -234,9 +235,9 @@ inline const std::vector<ParamSpec>& param_specs() {
                                        "with corridor = colony: it stops after this many iterations without "
                                        "a shorter route; 0 = never"),
       choice<&Params::corridor_handoff>("corridor_handoff", {"best", "pheromone", ""},
-                                        "with corridor: the refined corridor path is the grid colony's best "
-                                        "path to beat (best), and also reinforced on its field as the global "
-                                        "update would (pheromone)"),
+                                        "with corridor, ACA and ACA-GA: the refined corridor path is the grid "
+                                        "colony's best path to beat (best), and also reinforced on its field as "
+                                        "the global update would (pheromone)"),
       choice<&Params::corridor_eta>("corridor_eta", {"through", "goal", ""},
                                     "with corridor = colony: the abstract colony's heuristic, eta = C / (edge "
                                     "length + distance from the edge's end to the goal), or C / distance to the "

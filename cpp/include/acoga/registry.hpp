@@ -57,7 +57,7 @@ struct AlgorithmSpec {
   int phase_count;
   // The parameters it reads, in groups of space-separated names (tests/cpp/test_registry.cpp
   // checks that no other parameter changes its result).
-  std::array<std::string_view, 4> params;
+  std::array<std::string_view, 5> params;
   std::string_view color;    // its colour in figures (a Matplotlib colour)
   std::string_view summary;  // one line, for --help and the docs
   RunAlgorithm run;
@@ -76,9 +76,9 @@ inline constexpr std::string_view search_params =
 inline constexpr std::string_view colony_params =
     "ants alpha beta rho global_rate q0 C Q tau0 tau_min tau_max max_steps walk_limit dead_end pheromone "
     "reinforce local_update";
-// ACA's and ACA-GA's corridor phase (algorithms/corridor.hpp).
-inline constexpr std::string_view corridor_params =
-    "corridor cluster corridor_iterations corridor_stall corridor_handoff corridor_eta";
+// The corridor phase (algorithms/corridor.hpp), which every planner has; how the path is handed
+// over (corridor_handoff) only matters to a colony that runs after it.
+inline constexpr std::string_view corridor_params = "corridor cluster corridor_iterations corridor_stall corridor_eta";
 inline constexpr std::string_view ga_params = "population crossover_rate mutation_rate elitism ga_init";
 }  // namespace detail
 
@@ -91,27 +91,27 @@ inline const std::array<AlgorithmSpec, 5>& registry() {
   static const std::array<AlgorithmSpec, 5> table = {{
       {Algorithm::ga, "ga", "GA", true, false, true,
        {{{Phase::ga, "iterations", "population"}}}, 1,
-       {search_params, colony_params, ga_params, ""}, "tab:green",
+       {search_params, colony_params, ga_params, corridor_params, ""}, "tab:green",
        "genetic algorithm (thesis 4.1): roulette selection, crossover at a shared cell, mutation",
        &run_algorithm<algorithms::GeneticAlgorithm>},
       {Algorithm::aca, "aca", "ACA", true, true, false,
        {{{Phase::aca, "iterations", ""}}}, 1,
-       {search_params, colony_params, corridor_params, ""}, "tab:blue",
+       {search_params, colony_params, corridor_params, "corridor_handoff", ""}, "tab:blue",
        "ant colony algorithm (thesis 3.2): ACS transition rule, local and global pheromone updates",
        &run_algorithm<algorithms::AntColony<>>},
       {Algorithm::ga_aca, "ga-aca", "GA-ACA", true, true, true,
        {{{Phase::ga, "generations", "population"}, {Phase::aca, "iterations", ""}}}, 2,
-       {search_params, colony_params, ga_params, "generations ga_seeding"}, "tab:orange",
+       {search_params, colony_params, ga_params, "generations ga_seeding", corridor_params}, "tab:orange",
        "GA phase whose final population lays the colony's initial pheromone (thesis 4.2)",
        &run_algorithm<algorithms::GaAca>},
       {Algorithm::aca_ga, "aca-ga", "ACA-GA", true, true, false,
        {{{Phase::aca, "iterations", ""}}}, 1,
-       {search_params, colony_params, "crossover_rate", corridor_params}, "tab:red",
+       {search_params, colony_params, "crossover_rate", corridor_params, "corridor_handoff"}, "tab:red",
        "ant colony whose iteration's best is crossed with another ant's path (thesis 4.3)",
        &run_algorithm<algorithms::AcaGa>},
       {Algorithm::sa, "sa", "SA", false, false, false,
        {{{Phase::ga, "iterations", ""}}}, 1,
-       {search_params, colony_params, "ga_init", "sa_moves sa_temperature sa_cooling"}, "tab:purple",
+       {search_params, colony_params, "ga_init", "sa_moves sa_temperature sa_cooling", corridor_params}, "tab:purple",
        "simulated annealing on one path: mutation, insertion and deletion moves, Metropolis rule",
        &run_algorithm<algorithms::SimulatedAnnealing>},
   }};

@@ -1,6 +1,7 @@
 // Simulated annealing in path space (beyond the thesis's four planners; its chapter 2 reviews SA,
 // refs [21] and [23]). One current path, from the same first path as the GA's individuals (a
-// colony's heuristic walk, or a random walk under ga_init = walk). Each history row proposes
+// colony's heuristic walk, or a random walk under ga_init = walk), or from the corridor's path
+// when there is a corridor (corridor.hpp). Each history row proposes
 // sa_moves neighbours of the current path, each drawn from three moves of the library's own
 // operators with equal odds:
 //
@@ -24,6 +25,7 @@
 #include <optional>
 #include <vector>
 
+#include "acoga/algorithms/corridor.hpp"
 #include "acoga/algorithms/pipeline.hpp"
 #include "acoga/algorithms/recorder.hpp"
 #include "acoga/ops/colony_population.hpp"
@@ -76,15 +78,20 @@ struct SimulatedAnnealing {
     Recorder rec(result, p);
     result.ants = p.sa_moves;
     long long steps = 0;
-    std::vector<Path> first = p.ga_init == GaInit::colony
-                                  ? ops::ColonyPopulation{}(problem, ops::ColonyWalkConfig::of(p), 1, rng, steps)
-                                  : ops::initial_population(problem, 1, rng);
+    std::vector<Path> first;
+    if (std::optional<Path> lead = corridor_path(problem, p, rng, rec))  // draws nothing when off
+      first.push_back(std::move(*lead));
+    else if (p.corridor == Corridor::off)
+      first = p.ga_init == GaInit::colony
+                  ? ops::ColonyPopulation{}(problem, ops::ColonyWalkConfig::of(p), 1, rng, steps)
+                  : ops::initial_population(problem, 1, rng);
     rec.count_steps(steps);
     if (first.empty()) return;
     Pipeline<> pipeline(p);
     Path current = std::move(first.front());
     pipeline.each(problem, current, rng);
     double current_length = path_length(grid, current);
+    if (p.corridor != Corridor::off) rec.offer_before_rows(current, current_length);  // the corridor's
     double temperature = p.sa_temperature;
     Path row_best;
     rec.begin_phase();

@@ -69,6 +69,13 @@ class AbstractColony {
 
   // The best route the colony finds, or none when no ant reached the goal.
   std::optional<AbstractColonyResult> operator()(const AbstractQuery& q, const PheromoneLevels& levels, Rng& rng) {
+    return (*this)(q, levels, rng, [] { return false; });
+  }
+  // The same, ending before an iteration (but the first) when `stop()` says so: the run's
+  // time_limit is spent.
+  template <class Stop>
+  std::optional<AbstractColonyResult> operator()(const AbstractQuery& q, const PheromoneLevels& levels, Rng& rng,
+                                                 Stop&& stop) {
     levels_ = levels;
     tau_.assign(q.edge_count(), levels.tau0);
     eta_.assign(static_cast<std::size_t>(q.node_count()), -1.0);
@@ -78,6 +85,7 @@ class AbstractColony {
     std::vector<std::size_t> best_edges;
     for (int it = 1; it <= c_.iterations; ++it) {
       if (c_.stall > 0 && best.found_iteration > 0 && it - best.found_iteration > c_.stall) break;
+      if (it > 1 && stop()) break;
       best.iterations = it;
       double row_length = std::numeric_limits<double>::infinity();
       AbstractRoute row_route;
