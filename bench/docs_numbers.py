@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Callable, Dict, Iterator, List, Tuple
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the drivers package beside this file
-from drivers import anytime, corridor, costs, large_maps, param_study, quality, query_setup  # noqa: E402
+from drivers import ablation, anytime, corridor, costs, large_maps, param_study, quality, query_setup  # noqa: E402
 from drivers.common import REPO, RESULTS  # noqa: E402
 
 # A marker is a line of its own (the prose that names one does not start a block).
@@ -53,9 +53,11 @@ GENERATORS: Dict[str, Tuple[str, Callable[..., List[str]]]] = {
     "python": ("acoga.plan against acoga-bench", lambda: costs.python_table()),
     "anytime": ("the anytime view's medians per planner; ARG: the map family", lambda family: anytime.summary_table(family)),
     "query_setup": ("a query's setup on the 1,024² maps: adjacent cells", lambda: query_setup.table()),
-    "corridor": ("issue 24's corridor phase on the 1,024² city maps; ARG: the seeds' folder (seeds0-1, seeds3-5)",
+    "corridor": ("the corridor phase on the 1,024² city maps; ARG: the seeds' folder (seeds0-1, seeds3-5)",
                  lambda name: corridor.table(name)),
     "corridor_build": ("the corridor's abstraction: first query's CPU and peak memory", lambda: corridor.build_table()),
+    "ablation": ("what does the work on large maps, every planner; ARG: the first seed (3)",
+                 lambda seed: ablation.table(int(seed))),
     "study": ("the parameter study's final tables; ARG: tuning or held_out [and a setting's folder]",
               lambda *arg: param_study.final_table(RESULTS / "study" / (arg[1] if len(arg) > 1 else ""), arg[0])),
 }

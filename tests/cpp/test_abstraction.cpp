@@ -363,3 +363,25 @@ TEST(Corridor, TheSameSeedGivesTheSameRunOnAnyThreadCount) {
     }
   }
 }
+
+// A spent time_limit ends the abstract colony after its first iteration, whatever
+// corridor_iterations asks: the run ends with a path and says why it stopped. (The limit is
+// spent before the run starts, so nothing here depends on how fast the machine is.)
+TEST(Corridor, ASpentTimeLimitEndsTheAbstractColony) {
+  std::mt19937_64 rng(2024);
+  const Grid g = random_grid(64, 64, 0.3, rng);
+  std::uniform_int_distribution<Cell> cell(0, g.size() - 1);
+  Cell s = cell(rng), t = cell(rng);
+  while (g.blocked(s) || g.blocked(t) || !components(g, DiagonalRule::only_when_no_obstacle)->connected(s, t) ||
+         octile_distance(g, s, t, DiagonalRule::never) < 40)
+    s = cell(rng), t = cell(rng);
+  const Problem problem(g, s, t);
+  Params p = corridor_params(Corridor::colony, 4, 1000);
+  p.corridor_iterations = 10000000, p.corridor_stall = 0, p.time_limit = 1e-9;
+  for (Algorithm alg : all_algorithms()) {
+    const RunResult r = plan(problem, alg, p, 1);
+    ASSERT_TRUE(check_path(g, problem.moves(), s, t, r.path).valid) << to_string(alg);
+    EXPECT_EQ(r.stopped_by, StopReason::time_limit) << to_string(alg);
+    EXPECT_LT(r.ant_steps, 4LL * 1000 * g.size()) << to_string(alg);  // far fewer than 10^7 iterations' worth
+  }
+}
