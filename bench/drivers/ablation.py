@@ -22,22 +22,25 @@ query: its CPU per search, the mean of 5, in milliseconds beside the ratio. A pl
 the record's `cpu_seconds` (its setup included; the abstraction, built once a map, is billed to
 the first corridor run on the map).
 
-    python3 bench/run.py ablation run [--seed 3] [--planners aca,ga] [--settings "NAME;NAME"]
+    python3 bench/run.py ablation run [--seed 3] [--planners aca,ga] [--settings "NAME;NAME"] [--maps A,B --out DIR]
     python3 bench/run.py ablation table [--seed 3]     # bench/docs_numbers.py's `ablation seeds3-4`
 
 Results: bench/results/ablation/seedsS-T/PLANNER.jsonl.gz, one summary record a run (no path,
-no history) with its setting, map, family and query.
+no history) with its setting, map, family and query; host-PLANNERS.json beside them says which
+commit, version and machine made them.
 """
 from __future__ import annotations
 
 import argparse
 import math
+import os
 import statistics
 import subprocess
 from itertools import product
+from pathlib import Path
 from typing import Dict, List, Optional, Sequence, Tuple
 
-from .common import REPO, RESULTS as ALL_RESULTS, fmt, med, movingai, read_jsonl_gz, write_jsonl_gz
+from .common import REPO, RESULTS as ALL_RESULTS, fmt, med, movingai, read_jsonl_gz, write_json, write_jsonl_gz
 from .corridor import picked_buckets
 
 RESULTS = ALL_RESULTS / "ablation"
@@ -62,8 +65,8 @@ SETTINGS: Dict[str, object] = {
     "hpa (exact side)": {"corridor": "hpa"},
     "one ant, hpa (exact side)": {**ONE_ANT, "corridor": "hpa"},
 }
-KEEP = ("algorithm", "seed", "status", "length", "optimal_length", "gap", "cpu_seconds", "seconds", "ant_steps",
-        "found_iteration", "iterations_run", "stopped_by")
+KEEP = ("algorithm", "seed", "status", "length", "cpu_seconds", "seconds", "ant_steps", "found_iteration",
+        "iterations", "stopped_by")
 
 
 def family(name: str) -> str:
@@ -79,11 +82,11 @@ def family(name: str) -> str:
 FAMILIES = ("city 1024", "city 256", "room", "maze", "random")
 
 
-def queries() -> List[Tuple[str, object]]:
-    """(map name, scenario) for every query of the protocol."""
+def queries(maps: Sequence[str] = QUERY_MAPS) -> List[Tuple[str, object]]:
+    """(map name, scenario) for every query of the protocol on `maps`."""
     import acoga  # noqa: PLC0415
     out = []
-    for name in QUERY_MAPS:
+    for name in maps:
         scen = acoga.read_scenarios(REPO / movingai(name + ".map.scen"))
         for bucket in picked_buckets(name):
             out.append((name, next(s for s in scen if s.bucket == bucket)))
@@ -102,27 +105,44 @@ def astar_ms(name: str, sc) -> float:
     return 1e3 * float(seconds)
 
 
-def summary(result, **fields) -> dict:
+def summary(result, optimum: float) -> dict:
+    """The fields the tables read; the gap is to the scenario file's c* (the runs compute no
+    reference A*: astar_ref checks the file's c* instead)."""
     record = result.to_dict(history=False)
-    return {**{k: record[k] for k in KEEP}, **fields}
+    gap = record["length"] / optimum - 1 if record["status"] == "solved" else math.nan
+    return {**{k: record[k] for k in KEEP}, "optimal_length": optimum, "gap": gap}
 
 
-def restarts(m, s, g, planner: str, params: dict, seed: int, steps: int) -> dict:
-    """The best of one-ant runs until their steps reach `steps`: a summary record of them all."""
+def plan(m, s, g, planner: str, seeds: List[int], params: dict):
     import acoga  # noqa: PLC0415
+    return acoga.plan_many(m, s, g, planner, seeds, workers=1, diagonal=RULE, reference=False, **params)
+
+
+def restarts(m, s, g, planner: str, params: dict, seed: int, steps: int, optimum: float) -> dict:
+    """The best of one-ant runs until their steps reach `steps`: a summary record of them all."""
     best, cpu, used, runs, k = None, 0.0, 0, 0, 0
     base = RESTART_SEED * (seed + 1)
     while used < max(1, steps):
-        batch = acoga.plan_many(m, s, g, planner, [base + k + i for i in range(8)], workers=1, diagonal=RULE, **params)
+        batch = plan(m, s, g, planner, [base + k + i for i in range(8)], params)
         for r in batch:
             if used >= max(1, steps):
                 break
             runs, k, used, cpu = runs + 1, k + 1, used + r.ant_steps, cpu + r.cpu_seconds
             if r.status == "solved" and (best is None or r.length < best.length - 1e-9):
                 best = r
-    record = summary(best) if best is not None else {"algorithm": planner, "status": "no_path", "gap": math.nan}
+    record = summary(best, optimum) if best is not None else {"algorithm": planner, "status": "no_path", "gap": math.nan}
     record.update(seed=seed, cpu_seconds=cpu, ant_steps=used, restarts=runs)
     return record
+
+
+def host_record() -> dict:
+    """What the run was made with and on: the commit, the package's version, the machine."""
+    import platform  # noqa: PLC0415
+    import acoga  # noqa: PLC0415
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO, capture_output=True, text=True).stdout
+    return {"commit": commit.strip(), "version": acoga.__version__, "host": platform.node(),
+            "machine": platform.machine(), "cpus": os.cpu_count(), "load_average": os.getloadavg(),
+            "python": platform.python_version()}
 
 
 def task_run(args) -> None:
@@ -133,10 +153,12 @@ def task_run(args) -> None:
     if unknown:
         raise SystemExit(f"unknown settings {unknown}; known: {list(SETTINGS)}")
     seeds = [args.seed, args.seed + 1]
-    qs = queries()
+    names_of_maps = args.maps.split(",") if args.maps else QUERY_MAPS
+    qs = queries(names_of_maps)
     astar = {(n, sc.line): astar_ms(n, sc) for n, sc in qs}
-    maps = {n: acoga.load_map(str(REPO / movingai(n + ".map"))) for n in QUERY_MAPS}
-    folder = RESULTS / f"seeds{seeds[0]}-{seeds[-1]}"
+    maps = {n: acoga.load_map(str(REPO / movingai(n + ".map"))) for n in names_of_maps}
+    folder = Path(args.out) if args.out else RESULTS / f"seeds{seeds[0]}-{seeds[-1]}"
+    write_json(folder / f"host-{'-'.join(planners)}.json", host_record())
     for planner in planners:
         path = folder / f"{planner}.jsonl.gz"
         records = read_jsonl_gz(path) if path.exists() else []
@@ -155,9 +177,9 @@ def task_run(args) -> None:
                     steps = done.get((matched, n, sc.line, seed)) or next(
                         r["ant_steps"] for r in records
                         if (r["setting"], r["map"], r["line"], r["seed"]) == (matched, n, sc.line, seed))
-                    rec = restarts(m, s, g, planner, SETTINGS[one], seed, steps)
+                    rec = restarts(m, s, g, planner, SETTINGS[one], seed, steps, sc.optimal_length)
                 else:
-                    rec = summary(acoga.plan_many(m, s, g, planner, [seed], workers=1, diagonal=RULE, **spec)[0])
+                    rec = summary(plan(m, s, g, planner, [seed], spec)[0], sc.optimal_length)
                 rec.update(where)
                 done[(name, n, sc.line, seed)] = rec["ant_steps"]
                 records.append(rec)
@@ -190,7 +212,8 @@ def row(planner: str, setting: str, runs: List[dict]) -> str:
     for r in runs:
         lengths.setdefault((r["map"], r["line"]), set()).add(round(r["length"] or -1, 6))
     distinct = statistics.fmean(len(v) for v in lengths.values())
-    fams = " / ".join(f"{within(1, [r for r in runs if r['family'] == f]):.0f}" for f in FAMILIES)
+    fams = " / ".join(f"{within(1, [r for r in runs if r['family'] == f]):.0f}"
+                      if any(r["family"] == f for r in runs) else "-" for f in FAMILIES)
     return (f"| {planner} | {setting} | {len(runs)} | {fmt(med(gaps), '.2f')} % | {percentile(gaps, 0.9):.2f} % | "
             f"{within(1):.0f} % | {within(3):.0f} % | {fams} | {fmt(ratio, '.2f')} | "
             f"{fmt(med(r['cpu_seconds'] * 1e3 for r in runs), '.0f')} | {fmt(med(r['astar_ms'] for r in runs), '.1f')} | "
@@ -257,5 +280,7 @@ def main(argv: Optional[List[str]] = None) -> None:
     ap.add_argument("--seed", type=int, default=3, help="the first of the two seeds (default 3)")
     ap.add_argument("--planners", default="", help="comma-separated planners (default: every planner)")
     ap.add_argument("--settings", default="", help="';'-separated settings (default: all of SETTINGS)")
+    ap.add_argument("--maps", default="", help="comma-separated maps of QUERY_MAPS (default: all; a trial)")
+    ap.add_argument("--out", default="", help="the results' folder (default: bench/results/ablation/seedsS-T)")
     args = ap.parse_args(argv)
     {"run": task_run, "table": task_table}[args.task](args)
