@@ -55,16 +55,17 @@ RESTART_SEED = 1_000_003
 SETTINGS: Dict[str, object] = {
     "default": {},
     "corridor": CORRIDOR,
+    "one ant": ONE_ANT,
+    "one ant, corridor": {**ONE_ANT, **CORRIDOR, "corridor_iterations": 1},
+    "hpa (exact side)": {"corridor": "hpa"},
     "corridor, alpha=0": {**CORRIDOR, "alpha": 0},
     "corridor, no taut": {**CORRIDOR, "taut": "off"},
     "corridor, no relay": {**CORRIDOR, "relay": 0},
-    "one ant": ONE_ANT,
-    "one ant, corridor": {**ONE_ANT, **CORRIDOR, "corridor_iterations": 1},
     "restarts of one ant, steps of default": ("restarts", "one ant", "default"),
     "restarts of one ant with corridor, steps of corridor": ("restarts", "one ant, corridor", "corridor"),
-    "hpa (exact side)": {"corridor": "hpa"},
     "one ant, hpa (exact side)": {**ONE_ANT, "corridor": "hpa"},
-}
+}  # run in this order (the restarts, the dearest, after what they match), every planner a setting
+
 KEEP = ("algorithm", "seed", "status", "length", "cpu_seconds", "seconds", "ant_steps", "found_iteration",
         "iterations", "stopped_by")
 
@@ -159,13 +160,12 @@ def task_run(args) -> None:
     maps = {n: acoga.load_map(str(REPO / movingai(n + ".map"))) for n in names_of_maps}
     folder = Path(args.out) if args.out else RESULTS / f"seeds{seeds[0]}-{seeds[-1]}"
     write_json(folder / f"host-{'-'.join(planners)}.json", host_record())
-    for planner in planners:
-        path = folder / f"{planner}.jsonl.gz"
-        records = read_jsonl_gz(path) if path.exists() else []
-        records = [r for r in records if r["setting"] not in names]
-        done: Dict[tuple, dict] = {}
-        for name in sorted(names, key=lambda n: isinstance(SETTINGS[n], tuple)):  # restarts after what they match
-            spec = SETTINGS[name]
+    paths = {p: folder / f"{p}.jsonl.gz" for p in planners}
+    records = {p: [r for r in (read_jsonl_gz(paths[p]) if paths[p].exists() else []) if r["setting"] not in names]
+               for p in planners}
+    for name in [n for n in SETTINGS if n in names]:
+        spec = SETTINGS[name]
+        for planner in planners:
             print(f"{planner}: {name}", flush=True)
             for (n, sc), seed in product(qs, seeds):
                 m = maps[n]
@@ -174,16 +174,14 @@ def task_run(args) -> None:
                              astar_ms=astar[(n, sc.line)])
                 if isinstance(spec, tuple):
                     _, one, matched = spec
-                    steps = done.get((matched, n, sc.line, seed)) or next(
-                        r["ant_steps"] for r in records
-                        if (r["setting"], r["map"], r["line"], r["seed"]) == (matched, n, sc.line, seed))
+                    steps = next(r["ant_steps"] for r in records[planner]
+                                 if (r["setting"], r["map"], r["line"], r["seed"]) == (matched, n, sc.line, seed))
                     rec = restarts(m, s, g, planner, SETTINGS[one], seed, steps, sc.optimal_length)
                 else:
                     rec = summary(plan(m, s, g, planner, [seed], spec)[0], sc.optimal_length)
                 rec.update(where)
-                done[(name, n, sc.line, seed)] = rec["ant_steps"]
-                records.append(rec)
-        write_jsonl_gz(path, records)
+                records[planner].append(rec)
+            write_jsonl_gz(paths[planner], records[planner])  # after every setting: a long run keeps what it did
 
 
 def percentile(xs: Sequence[float], q: float) -> float:
