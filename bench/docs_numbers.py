@@ -56,7 +56,7 @@ GENERATORS: Dict[str, Tuple[str, Callable[..., List[str]]]] = {
     "corridor": ("the corridor phase on the 1,024² city maps; ARG: the seeds' folder (seeds0-1, seeds3-5)",
                  lambda name: corridor.table(name)),
     "corridor_build": ("the corridor's abstraction: first query's CPU and peak memory", lambda: corridor.build_table()),
-    "ablation": ("what does the work on large maps, every planner; ARG: the first seed (3)",
+    "ablation": ("what does the work on large maps, every planner; ARG: the first of the two seeds (3)",
                  lambda seed: ablation.table(int(seed))),
     "study": ("the parameter study's final tables; ARG: tuning or held_out [and a setting's folder]",
               lambda *arg: param_study.final_table(RESULTS / "study" / (arg[1] if len(arg) > 1 else ""), arg[0])),

@@ -159,7 +159,7 @@ def task_run(args) -> None:
     astar = {(n, sc.line): astar_ms(n, sc) for n, sc in qs}
     maps = {n: acoga.load_map(str(REPO / movingai(n + ".map"))) for n in names_of_maps}
     folder = Path(args.out) if args.out else RESULTS / f"seeds{seeds[0]}-{seeds[-1]}"
-    write_json(folder / f"host-{'-'.join(planners)}.json", host_record())
+    write_json(folder / f"host-{'+'.join(planners)}.json", host_record())
     paths = {p: folder / f"{p}.jsonl.gz" for p in planners}
     records = {p: [r for r in (read_jsonl_gz(paths[p]) if paths[p].exists() else []) if r["setting"] not in names]
                for p in planners}
