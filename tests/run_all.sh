@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Sets up and runs every test. It installs only what is missing: GoogleTest, and clang with its
-# runtime (for the fuzz build), from Debian; the Python packages of pyproject.toml's build
+# Sets up and runs every test. It installs only what is missing: GoogleTest, ccache (every
+# build goes through it), and clang with its runtime (for the fuzz build), from Debian; the Python packages of pyproject.toml's build
 # requirements, dependencies and test and dask extras that are not installed at a version it
 # allows, from PyPI. acoga itself it reinstalls every time (it is what is under test), without
 # its dependencies and built in build/pip, so that only what changed is compiled again.
@@ -38,6 +38,7 @@ SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 apt_packages=()
 [ "$python_only" -eq 1 ] || [ -f /usr/include/gtest/gtest.h ] || apt_packages+=(libgtest-dev)
+command -v ccache >/dev/null || apt_packages+=(ccache)
 # libFuzzer comes with clang's runtime (Debian: libclang-rt-<version>-dev); --quick builds no fuzzer.
 if [ "$quick" -eq 0 ] && { ! command -v clang++ >/dev/null ||
     [ ! -f "$(clang++ -print-resource-dir)/lib/linux/libclang_rt.fuzzer-x86_64.a" ]; }; then
@@ -86,6 +87,14 @@ for r in wanted:
         print(r)
 EOF
 )
+# Every build below (the extension's too) goes through ccache: a fresh clone of a commit built
+# before on this machine compiles nothing again. Paths under the clone are hashed relative to it
+# and the build folder is not hashed, so two clones share the cache; no object embeds the
+# clone's path (the C++ tests find the repository at run time, tests/cpp/test_support.hpp).
+if command -v ccache >/dev/null; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
+fi
+
 if [ -n "$missing" ]; then
   mapfile -t missing_list <<<"$missing"
   echo "== installing ${missing_list[*]} with pip"

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdlib>
+#include <filesystem>
 #include <random>
 #include <sstream>
 #include <string>
@@ -11,7 +13,22 @@
 
 namespace acoga::test {
 
-inline std::string repo_path(const std::string& rel) { return std::string(ACOGA_SOURCE_DIR) + "/" + rel; }
+// The repository's root: ACOGA_SOURCE_DIR from the environment (ctest sets it), or else the
+// first directory from the working one up that holds maps/thesis.toml (the binary run by hand
+// from a build folder inside the repository). Not a compile-time path, so that the objects of
+// two clones are the same and a compiler cache serves both (tests/run_all.sh).
+inline const std::string& source_dir() {
+  static const std::string dir = [] {
+    if (const char* env = std::getenv("ACOGA_SOURCE_DIR"); env && *env) return std::string(env);
+    for (std::filesystem::path p = std::filesystem::current_path();; p = p.parent_path()) {
+      if (std::filesystem::exists(p / "maps" / "thesis.toml")) return p.string();
+      if (p == p.parent_path()) return std::string(".");
+    }
+  }();
+  return dir;
+}
+
+inline std::string repo_path(const std::string& rel) { return source_dir() + "/" + rel; }
 
 // Small runs for tests: a colony of `ants` (and a GA population as large) for `iterations`,
 // GA-ACA's GA phase `generations` long, every one of them run (no stall limit); the rest the
