@@ -38,7 +38,7 @@ SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 apt_packages=()
 [ "$python_only" -eq 1 ] || [ -f /usr/include/gtest/gtest.h ] || apt_packages+=(libgtest-dev)
-command -v ccache >/dev/null || apt_packages+=(ccache)
+[ "$python_only" -eq 1 ] || command -v ccache >/dev/null || apt_packages+=(ccache)
 # libFuzzer comes with clang's runtime (Debian: libclang-rt-<version>-dev); --quick builds no fuzzer.
 if [ "$quick" -eq 0 ] && { ! command -v clang++ >/dev/null ||
     [ ! -f "$(clang++ -print-resource-dir)/lib/linux/libclang_rt.fuzzer-x86_64.a" ]; }; then
