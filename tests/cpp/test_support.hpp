@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
@@ -22,7 +23,11 @@ inline const std::string& source_dir() {
     if (const char* env = std::getenv("ACOGA_SOURCE_DIR"); env && *env) return std::string(env);
     for (std::filesystem::path p = std::filesystem::current_path();; p = p.parent_path()) {
       if (std::filesystem::exists(p / "maps" / "thesis.toml")) return p.string();
-      if (p == p.parent_path()) return std::string(".");
+      if (p == p.parent_path()) {
+        std::fprintf(stderr, "acoga tests: no maps/thesis.toml above %s; set ACOGA_SOURCE_DIR to the repository\n",
+                     std::filesystem::current_path().string().c_str());
+        return std::string(".");
+      }
     }
   }();
   return dir;
