@@ -40,7 +40,7 @@ from itertools import product
 from pathlib import Path
 from typing import Dict, List, Optional, Sequence, Tuple
 
-from .common import REPO, RESULTS as ALL_RESULTS, fmt, med, movingai, read_jsonl_gz, write_json, write_jsonl_gz
+from .common import REPO, RESULTS as ALL_RESULTS, fmt, med, movingai, percentile, read_jsonl_gz, write_json, write_jsonl_gz
 from .corridor import picked_buckets
 
 RESULTS = ALL_RESULTS / "ablation"
@@ -121,14 +121,14 @@ def plan(m, s, g, planner: str, seeds: List[int], params: dict):
 
 def restarts(m, s, g, planner: str, params: dict, seed: int, steps: int, optimum: float) -> dict:
     """The best of one-ant runs until their steps reach `steps`: a summary record of them all."""
-    best, cpu, used, runs, k = None, 0.0, 0, 0, 0
+    best, cpu, used, runs = None, 0.0, 0, 0
     base = RESTART_SEED * (seed + 1)
     while used < max(1, steps):
-        batch = plan(m, s, g, planner, [base + k + i for i in range(8)], params)
+        batch = plan(m, s, g, planner, [base + runs + i for i in range(8)], params)
         for r in batch:
             if used >= max(1, steps):
                 break
-            runs, k, used, cpu = runs + 1, k + 1, used + r.ant_steps, cpu + r.cpu_seconds
+            runs, used, cpu = runs + 1, used + r.ant_steps, cpu + r.cpu_seconds
             if r.status == "solved" and (best is None or r.length < best.length - 1e-9):
                 best = r
     record = summary(best, optimum) if best is not None else {"algorithm": planner, "status": "no_path", "gap": math.nan}
@@ -182,11 +182,6 @@ def task_run(args) -> None:
                 rec.update(where)
                 records[planner].append(rec)
             write_jsonl_gz(paths[planner], records[planner])  # after every setting: a long run keeps what it did
-
-
-def percentile(xs: Sequence[float], q: float) -> float:
-    v = sorted(xs)
-    return v[min(len(v) - 1, math.ceil(q * len(v)) - 1)] if v else math.nan
 
 
 def wilcoxon_less(a: Sequence[float], b: Sequence[float]) -> float:

@@ -96,6 +96,12 @@ def med(xs: Iterable[float]) -> float:
     return statistics.median(v) if v else math.nan
 
 
+def percentile(xs: Iterable[float], q: float) -> float:
+    """The q-th quantile by the nearest-rank rule (the smallest value with a share q at or below it)."""
+    v = sorted(xs)
+    return v[min(len(v) - 1, math.ceil(q * len(v)) - 1)] if v else math.nan
+
+
 def mean(xs: Iterable[float]) -> float:
     v = [x for x in xs if x is not None]
     return statistics.fmean(v) if v else math.nan

@@ -19,13 +19,12 @@ query (A* with the library's move table), a median over runs.
 from __future__ import annotations
 
 import argparse
-import math
 import statistics
 from typing import Dict, List, Optional
 
 from .common import RESULTS as ALL_RESULTS
 from .common import BENCH as BENCH_PATH
-from .common import bench, fmt, med, movingai, read_jsonl_gz, scenarios, write_jsonl_gz
+from .common import bench, fmt, med, movingai, percentile, read_jsonl_gz, scenarios, write_jsonl_gz
 
 RESULTS = ALL_RESULTS / "corridor"
 MAPS = ("Berlin_0_1024", "Boston_0_1024", "Paris_1_1024")
@@ -83,7 +82,7 @@ def row(name: str, records: List[dict]) -> str:
     astar = {query_key(r): r["cpu_seconds"] for r in records if r["algorithm"] == "astar"}
     runs = [r for r in records if r["algorithm"] != "astar"]
     gaps = sorted(100 * r["gap"] for r in runs)
-    p90 = gaps[min(len(gaps) - 1, math.ceil(0.9 * len(gaps)) - 1)]
+    p90 = percentile(gaps, 0.9)
     within = lambda t: 100 * sum(g <= t for g in gaps) / len(gaps)  # noqa: E731
     ratio = med(r["cpu_seconds"] / astar[query_key(r)] for r in runs)
     lengths: Dict[tuple, set] = {}
