@@ -146,6 +146,27 @@ TEST(Colony, RefinedPathsAreWhatTheAntsGiveAfterwards) {
                                                      c.arrived.begin())]));
 }
 
+// An improved path may have more moves than the walk it replaces (orthogonal moves for diagonal
+// ones): the ant's step record grows to hold it (under AddressSanitizer, a write past its end fails).
+TEST(Colony, ARefinedPathWithMoreMovesThanTheWalkIsKeptWhole) {
+  const Grid g(10, 10);
+  const Problem problem(g, 0, 90, DiagonalRule::always);
+  ops::Colony colony(problem, 3);
+  const Outcome r = construct(colony, problem, DeadEnd::backtrack, 5, 4);  // beta 4: near-straight walks
+  ASSERT_FALSE(r.construction.arrived.empty());
+  Path snake;  // row by row, alternating direction: 99 moves, a valid path from 0 to 90
+  for (int y = 0; y < 10; ++y)
+    for (int i = 0; i < 10; ++i) snake.push_back(g.index(y % 2 == 0 ? i : 9 - i, y));
+  ASSERT_EQ(snake.back(), Cell(90)) << "the snake must end at the goal";
+  ASSERT_TRUE(check_path(g, problem.moves(), 0, 90, snake).valid);
+  for (int k : r.construction.arrived) ASSERT_LT(colony.ant(k).path.size(), snake.size() / 2);
+  const ops::Construction c = colony.refine(r.construction, [&](Path& p) { return p = snake, true; });
+  for (int k : c.arrived) {
+    EXPECT_EQ(colony.ant(k).path, snake);
+    EXPECT_DOUBLE_EQ(colony.length(k), 99.0);
+  }
+}
+
 // On a 512 x 512 map of rooms, greedy ants search room after room: with DeadEnd::share the
 // first ant to exhaust a room closes it to the others, and the colony takes a fraction of the
 // steps. Every path is still valid; closing may cut an ant off (it is then dropped), but not most.

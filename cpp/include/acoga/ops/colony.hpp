@@ -178,6 +178,8 @@ class Colony {
       if (!improve(scratch_)) continue;
       a.length = path_length(problem_->grid(), scratch_);
       a.steps = scratch_.size() - 1;
+      // A shorter path can have more moves (orthogonal ones for diagonal ones).
+      if (a.way.size() < a.steps) a.way.resize(a.steps);
       for (std::size_t i = 0; i < a.steps; ++i)
         a.way[i] = static_cast<std::uint8_t>(moves.direction_between(scratch_[i], scratch_[i + 1]));
       a.path_written = false;
@@ -222,8 +224,7 @@ class Colony {
       for (Ant** it = walking; it != end; ++it) {
         Ant* const a = *it;
         const Cell here = a->here;
-        unsigned closed = a->tabu.around(a->at);
-        if (Shared) closed |= closed_.around(a->at);
+        const unsigned closed = Shared ? a->tabu.around(a->at, closed_) : a->tabu.around(a->at);
         const int d = rule(here, legal[here] & ~closed, rng);
         if (d < 0) {
           if (dead_end != DeadEnd::drop && a->steps > 0) {

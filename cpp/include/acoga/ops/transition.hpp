@@ -41,7 +41,7 @@ struct TransitionRule {
     // equal largest weights uniformly at random.
     // `Random` has uniform() and below(n) (Rng, PairedUniform).
     template <class Random>
-    int operator()(Cell c, unsigned candidates, Random& rng) const {
+    [[gnu::always_inline]] int operator()(Cell c, unsigned candidates, Random& rng) const {
       if (candidates == 0) return -1;
       if ((candidates & (candidates - 1)) == 0) return lowest_direction(candidates);  // a single choice
       const double* eta = WithHeuristic ? eta_beta + c : nullptr;

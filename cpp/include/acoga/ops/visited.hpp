@@ -109,6 +109,18 @@ class VisitedSet {
     const unsigned below = load2(w) & mask, level = load2(w + row) & mask, above = load2(w + 2 * row) & mask;
     return acoga::detail::neighbourhood_directions[(below | level << 3 | above << 6) >> shift];
   }
+  // The same for the union of this set and `also`, a set of the same grid (so the same layout):
+  // the words of both are read at the same place and one table lookup serves the two.
+  unsigned around(Bit b, const VisitedSet& also) const noexcept {
+    const Bit corner = b - stride_ - 1;
+    const std::size_t at = corner >> 4, row = stride_ >> 4;
+    const std::uint16_t* w = words_ + at;
+    const std::uint16_t* v = also.words_ + at;
+    const unsigned shift = corner & 15, mask = 7u << shift;
+    const unsigned below = (load2(w) | load2(v)) & mask, level = (load2(w + row) | load2(v + row)) & mask,
+                   above = (load2(w + 2 * row) | load2(v + 2 * row)) & mask;
+    return acoga::detail::neighbourhood_directions[(below | level << 3 | above << 6) >> shift];
+  }
 
  private:
   // Words w[0] and w[1] as one 32-bit number, w[0] the low half.
