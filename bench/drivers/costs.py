@@ -7,7 +7,7 @@ module's ``*_table`` functions of them.
 
 Tasks:
   steps     instructions per ant step: valgrind --tool=callgrind on ACA, map04 1 -> 100,
-            counted in the construction (the ants' steps) and in the whole run (plan_with); where
+            counted in the construction (the ants' steps) and in the whole run (the planner's run_algorithm); where
             the run's go, by source file (a -g build, build/prof)
   iteration-cost  one short query on open maps from 16 x 16 to 1024 x 1024: an iteration's cost
             against the per-run setup
@@ -43,6 +43,9 @@ MOVINGAI = [("random-32-32-10", "random-32-32-10-random-1.scen"), ("arena", "are
             ("maze512-8-4", "maze512-8-4.map.scen"), ("random512-40-5", "random512-40-5.map.scen")]
 # 256 x 256 and 512 x 512 (64room_005 is 512 x 512: 64 rooms): runs of seconds to a minute each
 LARGE = ("Berlin_0_256", "64room_005", "maze512-8-4", "random512-40-5")
+# The whole run: the planner's own function of the registry's table (one a planner, called through
+# it, so never inlined), without the problem's setup and the reference A*.
+RUN_FN = "*acoga::detail::run_algorithm<*"
 STEP_CASES = [("default", "always"), ("thesis", "always"), ("default", "only_when_no_obstacle")]
 
 
@@ -50,17 +53,19 @@ STEP_CASES = [("default", "always"), ("thesis", "always"), ("default", "only_whe
 def task_steps(args) -> None:
     """Two counts a case: the construction alone (Colony::walk: the ants' steps with the
     rule, the tabu test and the local update), which is what an ant step costs, and the whole
-    run (plan_with: also the per-path work after each construction: writing paths out, the
+    run (the planner's run_algorithm: also the per-path work after each construction: writing paths out, the
     shortcut, the global update, the history)."""
     out = {"cases": []}
     for preset, rule in STEP_CASES:
         row = {"preset": preset, "diagonal": rule}
-        for part, fn in (("construction", "*acoga::ops::Colony::walk<*"), ("run", "acoga::plan_with(*")):
+        for part, fn in (("construction", "*acoga::ops::Colony::walk<*"), ("run", RUN_FN)):
             cmd = ["valgrind", "--tool=callgrind", f"--toggle-collect={fn}", "--callgrind-out-file=/dev/null", BENCH,
                    "--map", "maps/map04.map", "--start", "1", "--goal", "100", "--diagonal", rule, "--preset", preset,
                    "--algorithm", "aca", "--runs", "3", "--threads", "1", "--no-progress"]
             r = run(cmd)
             collected = int(re.search(r"Collected : ([\d,]+)", r.stderr).group(1).replace(",", ""))
+            if collected == 0:  # the function was inlined or renamed: no count is not a count of 0
+                sys.exit(f"costs steps: callgrind collected nothing in {fn} (is it still a function of its own?)")
             row["ant_steps"] = sum(json.loads(line)["ant_steps"] for line in r.stdout.splitlines())
             row[f"{part}_instructions"] = collected
             row[f"{part}_per_step"] = collected / row["ant_steps"]
@@ -74,7 +79,7 @@ def task_steps(args) -> None:
              "-DBUILD_TESTING=OFF"])
     run(["cmake", "--build", PROF, "--target", "acoga-bench", "-j", "2"])
     cg = PROF / "callgrind.map04.out"
-    r = run(["valgrind", "--tool=callgrind", "--toggle-collect=acoga::plan_with(*", f"--callgrind-out-file={cg}",
+    r = run(["valgrind", "--tool=callgrind", f"--toggle-collect={RUN_FN}", f"--callgrind-out-file={cg}",
              PROF / "bench" / "acoga-bench", "--map", "maps/map04.map", "--start", "1", "--goal", "100",
              "--diagonal", "always", "--algorithm", "aca", "--runs", "3", "--threads", "1", "--no-progress"])
     steps = sum(json.loads(line)["ant_steps"] for line in r.stdout.splitlines())
