@@ -261,6 +261,80 @@ TEST(Corridor, TheAbstractColonysRouteDependsOnTheSeed) {
   EXPECT_GE(routes.size(), 2u);
 }
 
+// corridor_routes: the colony keeps the best route of each of up to k corridors, its best route
+// first; keeping them draws nothing, so its best route and the engine's state after it are those
+// of k = 1. Kept routes are valid routes of distinct corridors (each shares at most half the
+// clusters of the one crossing fewer), none shorter than the first.
+TEST(Corridor, TheColonyKeepsTheBestRouteOfEachOfKCorridors) {
+  std::mt19937_64 rng(77);
+  int several = 0;
+  for (int i = 0; i < 6; ++i) {
+    const Grid g = random_grid(96, 96, 0.25, rng);
+    std::uniform_int_distribution<Cell> cell(0, g.size() - 1);
+    const auto labels = components(g, DiagonalRule::only_when_no_obstacle);
+    Cell s = cell(rng), t = cell(rng);
+    while (g.blocked(s) || g.blocked(t) || !labels->connected(s, t) || octile_distance(g, s, t, DiagonalRule::never) < 80)
+      s = cell(rng), t = cell(rng);
+    const Problem problem(g, s, t);
+    const AbstractQuery q(problem, abstraction(g, problem.rule(), 8));
+    const ops::PheromoneLevels levels = ops::resolve_levels(problem, {});
+    ops::AbstractColonyConfig one;
+    one.ants = 6, one.iterations = 6, one.q0 = 0.5;  // exploring ants: routes through several corridors
+    ops::AbstractColonyConfig many = one;
+    many.routes = 4;
+    Rng a(static_cast<std::uint64_t>(i)), b(static_cast<std::uint64_t>(i));
+    const auto best = ops::AbstractColony(one)(q, levels, a);
+    const auto kept = ops::AbstractColony(many)(q, levels, b);
+    ASSERT_TRUE(best && kept);
+    EXPECT_EQ(a(), b()) << "keeping routes drew from the engine";
+    ASSERT_EQ(best->routes, std::vector<AbstractRoute>{best->route});
+    EXPECT_EQ(kept->route, best->route);
+    EXPECT_EQ(kept->steps, best->steps);
+    ASSERT_FALSE(kept->routes.empty());
+    ASSERT_LE(kept->routes.size(), 4u);
+    EXPECT_EQ(kept->routes.front(), kept->route);
+    std::vector<std::set<int>> clusters;
+    for (const AbstractRoute& r : kept->routes) {
+      EXPECT_EQ(r.front(), q.start_node());
+      EXPECT_EQ(r.back(), q.goal_node());
+      EXPECT_GE(route_length(q, r), kept->length - 1e-9);
+      std::set<int> c;
+      for (std::int32_t n : r) c.insert(q.graph().cluster_of(g, q.cell(n)));
+      for (const std::set<int>& other : clusters) {
+        std::size_t shared = 0;
+        for (int k : c) shared += other.count(k);
+        EXPECT_LE(2 * shared, std::min(c.size(), other.size())) << "two kept routes of one corridor";
+      }
+      clusters.push_back(c);
+    }
+    several += kept->routes.size() > 1;
+  }
+  EXPECT_GE(several, 3) << "the test needs queries with more than one corridor";
+}
+
+// With k corridors every planner's path is still valid and never shorter than A*, and seeded.
+TEST(Corridor, PathsFromSeveralCorridorsAreValidNeverShorterThanAStar) {
+  std::mt19937_64 rng(4243);
+  for (DiagonalRule rule : all_diagonal_rules)
+    for (int i = 0; i < 3; ++i) {
+      const Grid g = random_grid(64, 48, 0.3, rng);
+      std::uniform_int_distribution<Cell> cell(0, g.size() - 1);
+      Cell s = cell(rng), t = cell(rng);
+      while (g.blocked(s) || g.blocked(t) || !components(g, rule)->connected(s, t) || s == t) s = cell(rng), t = cell(rng);
+      const Problem problem(g, s, t, rule);
+      const double optimum = shortest_path(g, s, t, rule).length;
+      for (Algorithm alg : all_algorithms()) {
+        Params p = corridor_params(Corridor::colony, 3, 2);
+        p.corridor_routes = 3;
+        p.q0 = 0.5;
+        const RunResult r = plan(problem, alg, p, 5);
+        ASSERT_TRUE(check_path(g, problem.moves(), s, t, r.path).valid) << to_string(rule) << " " << to_string(alg);
+        EXPECT_GE(r.length, optimum - 1e-9);
+        EXPECT_EQ(plan(problem, alg, p, 5).history.best, r.history.best);
+      }
+    }
+}
+
 TEST(Corridor, AMirroredMapGivesTheSameGapsWithinATolerance) {
   // The mirrored map's abstraction is the mirror image (above) but its nodes are numbered in
   // another order, so seed by seed the runs differ; over seeds the gaps must agree.

@@ -74,6 +74,7 @@ struct Params {
   int cluster = 16;  // cells a side
   int corridor_iterations = 50;
   int corridor_stall = 10;
+  int corridor_routes = 1;
   CorridorHandoff corridor_handoff = CorridorHandoff::best;
   CorridorEta corridor_eta = CorridorEta::through;
 
@@ -234,6 +235,12 @@ inline const std::vector<ParamSpec>& param_specs() {
       integer<&Params::corridor_stall>("corridor_stall", 0, 1e7,
                                        "with corridor = colony: it stops after this many iterations without "
                                        "a shorter route; 0 = never"),
+      integer<&Params::corridor_routes>("corridor_routes", 1, 64,
+                                        "with corridor = colony: the abstract colony keeps the shortest route of "
+                                        "each of this many corridors (two routes are one corridor when more than "
+                                        "half the clusters of the one crossing fewer are the other's too); each is "
+                                        "refined on the grid and improved, the colonies take the shortest, the GA "
+                                        "all of them as first individuals; 1 = the colony's best route alone"),
       choice<&Params::corridor_handoff>("corridor_handoff", {"best", "pheromone", ""},
                                         "with corridor, ACA and ACA-GA: the refined corridor path is the grid "
                                         "colony's best path to beat (best), and also reinforced on its field as "

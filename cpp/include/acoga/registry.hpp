@@ -78,7 +78,7 @@ inline constexpr std::string_view colony_params =
     "reinforce local_update";
 // The corridor phase (algorithms/corridor.hpp), which every planner has; how the path is handed
 // over (corridor_handoff) only matters to a colony that runs after it.
-inline constexpr std::string_view corridor_params = "corridor cluster corridor_iterations corridor_stall corridor_eta";
+inline constexpr std::string_view corridor_params = "corridor cluster corridor_iterations corridor_stall corridor_eta corridor_routes";
 inline constexpr std::string_view ga_params = "population crossover_rate mutation_rate elitism ga_init";
 }  // namespace detail
 

@@ -14,7 +14,8 @@
 #pragma once
 
 #include <cstddef>
-#include <optional>
+#include <limits>
+#include <vector>
 
 #include "acoga/abstract_astar.hpp"
 #include "acoga/abstract_query.hpp"
@@ -28,47 +29,69 @@
 
 namespace acoga::algorithms {
 
-// The corridor's path, refined on the grid and not yet improved; nothing when the phase is off
-// (it then draws nothing) or found no route. Its ant steps are counted in `rec`; the abstract
-// colony stops early when the run's time_limit is spent.
-inline std::optional<Path> corridor_path(const Problem& problem, const Params& p, const ops::PheromoneLevels& levels,
-                                         Rng& rng, Recorder& rec) {
-  if (p.corridor == Corridor::off) return std::nullopt;
+// The corridor's paths, refined on the grid and not yet improved: one a corridor the abstract
+// colony kept (corridor_routes; HPA*'s one route), its best route's first; none when the phase is
+// off (it then draws nothing) or found no route. Their ant steps are counted in `rec`; the
+// abstract colony stops early when the run's time_limit is spent.
+inline std::vector<Path> corridor_paths(const Problem& problem, const Params& p, const ops::PheromoneLevels& levels,
+                                        Rng& rng, Recorder& rec) {
+  if (p.corridor == Corridor::off) return {};
   const AbstractQuery query(problem, abstraction(problem.grid(), problem.rule(), p.cluster));
-  std::optional<AbstractRoute> route;
+  std::vector<AbstractRoute> routes;
   if (p.corridor == Corridor::hpa) {
-    route = abstract_astar(query);
+    if (auto route = abstract_astar(query)) routes.push_back(std::move(*route));
   } else {
     ops::AbstractColony colony(ops::AbstractColonyConfig::of(p));
     if (auto found = colony(query, levels, rng, [&] { return rec.seconds_left() <= 0; })) {
       rec.count_steps(found->steps);
-      route = std::move(found->route);
+      routes = std::move(found->routes);
     }
   }
-  if (!route) return std::nullopt;  // unreachable: the planner finds that out as it would without
-  return query.refine(*route, rng);
+  // None when unreachable: the planner finds that out as it would without.
+  std::vector<Path> paths;
+  for (const AbstractRoute& route : routes) paths.push_back(query.refine(route, rng));
+  return paths;
 }
 
 // The same for a planner without a field of its own (GA, GA-ACA's GA phase, SA): the abstract
 // colony's levels are those a field would have.
-inline std::optional<Path> corridor_path(const Problem& problem, const Params& p, Rng& rng, Recorder& rec) {
-  if (p.corridor == Corridor::off) return std::nullopt;
-  return corridor_path(problem, p, ops::resolve_levels(problem, ops::LevelsConfig::of(p)), rng, rec);
+inline std::vector<Path> corridor_paths(const Problem& problem, const Params& p, Rng& rng, Recorder& rec) {
+  if (p.corridor == Corridor::off) return {};
+  return corridor_paths(problem, p, ops::resolve_levels(problem, ops::LevelsConfig::of(p)), rng, rec);
 }
 
-// A colony's corridor phase: offers the corridor's path, improved as a best path, to `rec`
-// before the first row and returns its moves (0 when the phase is off or found no route).
+// Of the corridor's paths, each improved (`improve(path)` returns its length then) and offered
+// to `rec` before the first row, in turn (so that relay works only on a path that could be the
+// run's best), the index of the shortest; the paths keep their improvements.
+template <class Improve>
+std::size_t shortest_improved(std::vector<Path>& paths, Recorder& rec, Improve&& improve) {
+  std::size_t best = 0;
+  double best_length = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    const double length = improve(paths[i]);
+    rec.offer_before_rows(paths[i], length);
+    if (length < best_length - 1e-9) best = i, best_length = length;
+  }
+  return best;
+}
+
+// A colony's corridor phase: offers the corridor's paths, improved as best paths, to `rec`
+// before the first row and returns the moves of the shortest (0 when the phase is off or found
+// no route).
 template <class Field, class Pipeline>
 std::size_t lead_with_corridor(const Problem& problem, const Params& p, Rng& rng, Field& tau, Recorder& rec,
                                Pipeline& pipeline) {
-  std::optional<Path> found = corridor_path(problem, p, tau.levels(), rng, rec);
-  if (!found) return 0;
-  Path& path = *found;
-  pipeline.each(problem, path, rng);
-  double length = path_length(problem.grid(), path);
-  pipeline.best(problem, path, length, rng, rec);
-  rec.offer_before_rows(path, length);
-  if (p.corridor_handoff == CorridorHandoff::pheromone) tau.reinforce(problem.moves(), path, length, p.global_rate, p.Q);
+  std::vector<Path> found = corridor_paths(problem, p, tau.levels(), rng, rec);
+  if (found.empty()) return 0;
+  const std::size_t best = shortest_improved(found, rec, [&](Path& path) {
+    pipeline.each(problem, path, rng);
+    double length = path_length(problem.grid(), path);
+    pipeline.best(problem, path, length, rng, rec);
+    return length;
+  });
+  const Path& path = found[best];
+  if (p.corridor_handoff == CorridorHandoff::pheromone)
+    tau.reinforce(problem.moves(), path, path_length(problem.grid(), path), p.global_rate, p.Q);
   return path.size() - 1;
 }
 

@@ -2,12 +2,11 @@
 // generation fitness, roulette selection (with optional elitism), single-point crossover at a
 // shared cell with probability Pc for each pair, and mutation with probability Pm for each
 // individual. Every individual stays a valid path throughout: the operators repair or refuse.
-// With a corridor (corridor.hpp), the corridor's path is one individual of the first population.
+// With a corridor (corridor.hpp), the corridor's paths are individuals of the first population.
 #pragma once
 
 #include <cmath>
 #include <limits>
-#include <optional>
 #include <vector>
 
 #include "acoga/algorithms/corridor.hpp"
@@ -38,22 +37,23 @@ struct GeneticAlgorithm {
                            Recorder& rec, bool relay) const {
     const Grid& grid = problem.grid();
     long long steps = 0;
-    // With a corridor (corridor.hpp) its path is the first individual; it is drawn before the
-    // population, so that with corridor = off every draw is as it was.
-    std::optional<Path> lead = corridor_path(problem, p, rng, rec);
+    // With a corridor (corridor.hpp) its paths are the first individuals; they are drawn before
+    // the population, so that with corridor = off every draw is as it was.
+    std::vector<Path> leads = corridor_paths(problem, p, rng, rec);
     std::vector<Path> pop =
         p.ga_init == GaInit::colony
             ? ops::ColonyPopulation{}(problem, ops::ColonyWalkConfig::of(p), p.population, rng, steps)
             : ops::initial_population(problem, p.population, rng);
     rec.count_steps(steps);
-    if (lead) {
-      if (pop.empty()) pop.assign(static_cast<std::size_t>(p.population), *lead);  // the walks all failed
-      pop.front() = std::move(*lead);
+    if (!leads.empty()) {
+      if (pop.empty()) pop.assign(static_cast<std::size_t>(p.population), leads.front());  // the walks all failed
+      leads.resize(std::min(leads.size(), pop.size()));
+      std::move(leads.begin(), leads.end(), pop.begin());
     }
     if (pop.empty()) return pop;
     Pipeline<> pipeline(p, relay);
     for (Path& x : pop) pipeline.cut(problem, x);
-    if (p.corridor != Corridor::off) rec.offer_before_rows(pop.front(), path_length(grid, pop.front()));
+    for (std::size_t i = 0; i < leads.size(); ++i) rec.offer_before_rows(pop[i], path_length(grid, pop[i]));
     // lengths[i] is pop[i]'s length, measured once a generation after the operators.
     std::vector<double> lengths(pop.size()), fit(pop.size());
     for (std::size_t i = 0; i < pop.size(); ++i) lengths[i] = path_length(grid, pop[i]);

@@ -78,20 +78,24 @@ struct SimulatedAnnealing {
     Recorder rec(result, p);
     result.ants = p.sa_moves;
     long long steps = 0;
-    std::vector<Path> first;
-    if (std::optional<Path> lead = corridor_path(problem, p, rng, rec))  // draws nothing when off
-      first.push_back(std::move(*lead));
-    else if (p.corridor == Corridor::off)
+    std::vector<Path> first = corridor_paths(problem, p, rng, rec);  // draws nothing when off
+    if (p.corridor == Corridor::off)
       first = p.ga_init == GaInit::colony
                   ? ops::ColonyPopulation{}(problem, ops::ColonyWalkConfig::of(p), 1, rng, steps)
                   : ops::initial_population(problem, 1, rng);
     rec.count_steps(steps);
     if (first.empty()) return;
     Pipeline<> pipeline(p);
-    Path current = std::move(first.front());
-    pipeline.each(problem, current, rng);
+    std::size_t pick = 0;
+    if (p.corridor != Corridor::off)  // the shortest of the corridor's paths improved, each offered
+      pick = shortest_improved(first, rec, [&](Path& path) {
+        pipeline.each(problem, path, rng);
+        return path_length(grid, path);
+      });
+    else
+      pipeline.each(problem, first.front(), rng);
+    Path current = std::move(first[pick]);
     double current_length = path_length(grid, current);
-    if (p.corridor != Corridor::off) rec.offer_before_rows(current, current_length);  // the corridor's
     double temperature = p.sa_temperature;
     Path row_best;
     rec.begin_phase();

@@ -27,6 +27,7 @@
 // `pheromone` says.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -42,14 +43,14 @@
 namespace acoga::ops {
 
 struct AbstractColonyConfig {
-  int ants = 20, iterations = 50, stall = 10;
+  int ants = 20, iterations = 50, stall = 10, routes = 1;
   double alpha = 1, beta = 5, q0 = 0.9, rho = 0.5, rate = 0.5, Q = 1, C = 1, walk_limit = 6;
   Reinforce reinforce = Reinforce::iteration_best;
   bool shortcut = true;
   bool through = true;  // eta = C / (edge + distance(node, goal)) instead of C / distance(node, goal)
 
   static AbstractColonyConfig of(const Params& p) noexcept {
-    return {p.ants, p.corridor_iterations, p.corridor_stall, p.alpha, p.beta, p.q0,
+    return {p.ants, p.corridor_iterations, p.corridor_stall, p.corridor_routes, p.alpha, p.beta, p.q0,
             p.rho,  p.global_rate,         p.Q,              p.C,     p.walk_limit, p.reinforce,
             p.shortcut == Switch::on, p.corridor_eta == CorridorEta::through};
   }
@@ -61,6 +62,8 @@ struct AbstractColonyResult {
   int found_iteration = 0;  // 1-based
   int iterations = 0;
   long long steps = 0;  // ant moves, backtracking included
+  // The shortest route of each corridor kept (config `routes`), `route` first, then by length.
+  std::vector<AbstractRoute> routes;
 };
 
 class AbstractColony {
@@ -81,6 +84,7 @@ class AbstractColony {
     eta_.assign(static_cast<std::size_t>(q.node_count()), -1.0);
     visited_.assign(static_cast<std::size_t>(q.node_count()), 0);
     stamp_ = 0;
+    kept_.clear();
     AbstractColonyResult best;
     std::vector<std::size_t> best_edges;
     for (int it = 1; it <= c_.iterations; ++it) {
@@ -95,7 +99,9 @@ class AbstractColony {
                                 : 0;
       for (int k = 0; k < c_.ants; ++k) {
         double length = 0;
-        if (!walk(q, rng, cap, length, best.steps) || !(length < row_length)) continue;
+        if (!walk(q, rng, cap, length, best.steps)) continue;
+        if (c_.routes > 1) keep(q, length);
+        if (!(length < row_length)) continue;
         row_length = length, row_route = route_, row_edges = edges_;
       }
       if (row_route.empty()) continue;
@@ -108,6 +114,11 @@ class AbstractColony {
       for (std::size_t e : run_best ? best_edges : row_edges) set(e, (1 - c_.rate) * tau_[e] + c_.rate * deposit);
     }
     if (best.route.empty()) return std::nullopt;
+    best.routes.push_back(best.route);
+    std::stable_sort(kept_.begin(), kept_.end(), [](const Kept& a, const Kept& b) { return a.length < b.length; });
+    for (Kept& k : kept_)
+      if (k.route != best.route) best.routes.push_back(std::move(k.route));
+    best.routes.resize(std::min(best.routes.size(), static_cast<std::size_t>(std::max(c_.routes, 1))));
     return best;
   }
 
@@ -134,6 +145,55 @@ class AbstractColony {
     const double e = c_.C / std::max(cost + d, goal_distance_floor);
     return acoga::detail::multiplied(c_.beta) ? acoga::detail::integer_power(e, static_cast<int>(c_.beta)) : std::pow(e, c_.beta);
   }
+  // The corridors (config `routes`): the clusters a route crosses, sorted, and the shortest route
+  // seen crossing them. A route is one with a kept corridor when they share more than half the
+  // clusters of whichever of the two crosses fewer; it replaces those it is one with when it is
+  // shorter than each, or is a corridor of its own, in place of the longest kept once there are
+  // `routes` of them. So the colony's best route is always kept, and the others are the best of
+  // routes that go other ways: what the
+  // corridor's refinement on the grid (algorithms/corridor.hpp) then chooses among, since a
+  // route's length on the abstract graph only estimates its length once refined and improved.
+  struct Kept {
+    double length;
+    AbstractRoute route;
+    std::vector<int> clusters;
+  };
+  void keep(const AbstractQuery& q, double length) {
+    clusters_.clear();
+    for (std::int32_t n : route_) clusters_.push_back(q.graph().cluster_of(q.problem().grid(), q.cell(n)));
+    std::sort(clusters_.begin(), clusters_.end());
+    clusters_.erase(std::unique(clusters_.begin(), clusters_.end()), clusters_.end());
+    // The kept corridors this route is one with: it takes their place if it is shorter than all
+    // of them (then no two kept routes are of one corridor), else it adds nothing.
+    bool matched = false;
+    for (const Kept& k : kept_) {
+      if (!same_corridor(k.clusters, clusters_)) continue;
+      if (!(length < k.length - 1e-9)) return;
+      matched = true;
+    }
+    if (matched) {
+      kept_.erase(std::remove_if(kept_.begin(), kept_.end(), [&](const Kept& k) { return same_corridor(k.clusters, clusters_); }),
+                  kept_.end());
+      kept_.push_back({length, route_, clusters_});
+      return;
+    }
+    if (kept_.size() < static_cast<std::size_t>(c_.routes)) {
+      kept_.push_back({length, route_, clusters_});
+      return;
+    }
+    auto longest = std::max_element(kept_.begin(), kept_.end(), [](const Kept& a, const Kept& b) { return a.length < b.length; });
+    if (length < longest->length - 1e-9) *longest = {length, route_, clusters_};
+  }
+  static bool same_corridor(const std::vector<int>& a, const std::vector<int>& b) {
+    std::size_t shared = 0;
+    for (std::size_t i = 0, j = 0; i < a.size() && j < b.size();) {
+      if (a[i] == b[j]) ++shared, ++i, ++j;
+      else if (a[i] < b[j]) ++i;
+      else ++j;
+    }
+    return 2 * shared > std::min(a.size(), b.size());
+  }
+
   void set(std::size_t e, double v) { tau_[e] = std::min(std::max(v, levels_.tau_min), levels_.tau_max); }
 
   // One ant's walk into route_ and edges_; false when it ran out of nodes or over `cap` moves.
@@ -237,6 +297,8 @@ class AbstractColony {
   std::vector<std::size_t> edges_, via_, ties_;
   std::vector<double> costs_, cost_, weight_;
   std::vector<std::int32_t> to_;
+  std::vector<Kept> kept_;
+  std::vector<int> clusters_;
   std::vector<std::uint32_t> mark_;  // the shortcut's: neighbours of the node it cuts from
   std::vector<double> mark_cost_, prefix_;
   std::vector<std::size_t> mark_edge_;
