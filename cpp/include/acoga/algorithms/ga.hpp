@@ -5,6 +5,7 @@
 // With a corridor (corridor.hpp), the corridor's paths are individuals of the first population.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
