@@ -61,8 +61,11 @@ SETTINGS: Dict[str, object] = {
     "corridor, alpha=0": {**CORRIDOR, "alpha": 0},
     "corridor, no taut": {**CORRIDOR, "taut": "off"},
     "corridor, no relay": {**CORRIDOR, "relay": 0},
+    "corridor, 4 routes": {**CORRIDOR, "corridor_routes": 4},
     "restarts of one ant, steps of default": ("restarts", "one ant", "default"),
     "restarts of one ant with corridor, steps of corridor": ("restarts", "one ant, corridor", "corridor"),
+    "restarts of one ant with corridor, steps of corridor, 4 routes": ("restarts", "one ant, corridor",
+                                                                       "corridor, 4 routes"),
     "one ant, hpa (exact side)": {**ONE_ANT, "corridor": "hpa"},
 }  # run in this order (the restarts, the dearest, after what they match), every planner a setting
 
@@ -227,7 +230,9 @@ def tests_1024(planner: str, recs: List[dict]) -> List[str]:
     out = []
     for setting, one, rest in (("default", "one ant", "restarts of one ant, steps of default"),
                                ("corridor", "one ant, corridor",
-                                "restarts of one ant with corridor, steps of corridor")):
+                                "restarts of one ant with corridor, steps of corridor"),
+                               ("corridor, 4 routes", "one ant, corridor",
+                                "restarts of one ant with corridor, steps of corridor, 4 routes")):
         if not by(setting) or not by(rest):
             continue
         w = lambda rs: 100 * sum(g <= 1 for g in gaps_pct(rs)) / max(1, len(rs))  # noqa: E731
