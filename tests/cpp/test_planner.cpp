@@ -183,7 +183,7 @@ TEST(Planner, AStallLimitEndsEachPhaseAfterThatManyIterationsWithoutABetterPath)
       // from its GA phase's rows, and runs one iteration at least.
       const int colony_start = a == Algorithm::ga_aca ? r.ga_generations : 0;
       EXPECT_EQ(rows, std::max(last + 1 + 7, colony_start + 1)) << to_string(a) << " " << generations;
-      if (a == Algorithm::ga_aca && generations == 3) EXPECT_EQ(r.ga_generations, 3);
+      if (a == Algorithm::ga_aca && generations == 3) { EXPECT_EQ(r.ga_generations, 3); }
       if (a == Algorithm::ga_aca && generations == 300) {
         EXPECT_LT(r.ga_generations, 300);  // the GA phase stopped on its own stall
         EXPECT_EQ(r.ga_generations, last_improvement(r.ga_generations) + 1 + 7);

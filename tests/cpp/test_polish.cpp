@@ -54,7 +54,7 @@ TEST(Polish, SmallWindowsKeepPathsValidNeverLongerNorBelowTheOptimum) {
         else EXPECT_NEAR(path_length(g, p), before, 1e-12);
         EXPECT_GE(path_length(g, p), optimum - 1e-9);
       }
-      if (window >= 3) EXPECT_GT(changed, 15) << "random walks are far from exact in small windows";
+      if (window >= 3) { EXPECT_GT(changed, 15) << "random walks are far from exact in small windows"; }
     }
 }
 

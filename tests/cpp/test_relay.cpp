@@ -135,8 +135,10 @@ TEST(Relay, ThePlannersRelayTheirBestPathOnAMazeOfSingleCells) {
     EXPECT_EQ(a.ant_steps, b.ant_steps) << to_string(algorithm);
     // GA-ACA's colony relays a path only when it beats the GA's best, which here it may not; its
     // GA phase, a seeding phase, relays nothing. The GA relays its new best individuals.
-    if (algorithm != Algorithm::ga_aca) EXPECT_GT(a.ant_steps, c.ant_steps) << to_string(algorithm) << ": the legs' ant steps are the run's";
-    if (algorithm == Algorithm::ga) EXPECT_LT(a.length, c.length) << "relay shortened the GA's path here";
+    if (algorithm != Algorithm::ga_aca) {
+      EXPECT_GT(a.ant_steps, c.ant_steps) << to_string(algorithm) << ": the legs' ant steps are the run's";
+    }
+    if (algorithm == Algorithm::ga) { EXPECT_LT(a.length, c.length) << "relay shortened the GA's path here"; }
   }
 }
 
