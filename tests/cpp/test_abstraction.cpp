@@ -9,6 +9,7 @@
 #include <random>
 #include <set>
 #include <tuple>
+#include <utility>
 
 #include "acoga/abstract_astar.hpp"
 #include "acoga/abstract_query.hpp"
@@ -220,9 +221,10 @@ TEST(Corridor, PathsAreValidNeverShorterThanAStarAndSeeded) {
       const Problem problem(g, s, t, rule);
       const double optimum = shortest_path(g, s, t, rule).length;
       for (Algorithm alg : all_algorithms())
-        for (Corridor mode : {Corridor::colony, Corridor::hpa})
+        for (auto [mode, routes] : std::initializer_list<std::pair<Corridor, int>>{{Corridor::colony, 1}, {Corridor::colony, 3}, {Corridor::hpa, 1}})
           for (std::uint64_t seed : {0u, 1u}) {
-            const Params p = corridor_params(mode, 3, 2);
+            Params p = corridor_params(mode, 3, 2);
+            p.corridor_routes = routes;  // 3: the paths of several corridors refined, the shortest kept
             const RunResult r = plan(problem, alg, p, seed);
             ASSERT_TRUE(check_path(g, problem.moves(), s, t, r.path).valid) << to_string(rule) << " " << to_string(alg);
             EXPECT_GE(r.length, optimum - 1e-9);
@@ -310,29 +312,6 @@ TEST(Corridor, TheColonyKeepsTheBestRouteOfEachOfKCorridors) {
     several += kept->routes.size() > 1;
   }
   EXPECT_GE(several, 3) << "the test needs queries with more than one corridor";
-}
-
-// With k corridors every planner's path is still valid and never shorter than A*, and seeded.
-TEST(Corridor, PathsFromSeveralCorridorsAreValidNeverShorterThanAStar) {
-  std::mt19937_64 rng(4243);
-  for (DiagonalRule rule : all_diagonal_rules)
-    for (int i = 0; i < 3; ++i) {
-      const Grid g = random_grid(64, 48, 0.3, rng);
-      std::uniform_int_distribution<Cell> cell(0, g.size() - 1);
-      Cell s = cell(rng), t = cell(rng);
-      while (g.blocked(s) || g.blocked(t) || !components(g, rule)->connected(s, t) || s == t) s = cell(rng), t = cell(rng);
-      const Problem problem(g, s, t, rule);
-      const double optimum = shortest_path(g, s, t, rule).length;
-      for (Algorithm alg : all_algorithms()) {
-        Params p = corridor_params(Corridor::colony, 3, 2);
-        p.corridor_routes = 3;
-        p.q0 = 0.5;
-        const RunResult r = plan(problem, alg, p, 5);
-        ASSERT_TRUE(check_path(g, problem.moves(), s, t, r.path).valid) << to_string(rule) << " " << to_string(alg);
-        EXPECT_GE(r.length, optimum - 1e-9);
-        EXPECT_EQ(plan(problem, alg, p, 5).history.best, r.history.best);
-      }
-    }
 }
 
 TEST(Corridor, AMirroredMapGivesTheSameGapsWithinATolerance) {
