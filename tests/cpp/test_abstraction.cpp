@@ -74,6 +74,17 @@ double route_length(const AbstractQuery& q, const AbstractRoute& r) {
   return total;
 }
 
+// A start and a goal of g, free, connected under only_when_no_obstacle and at least `apart`
+// (octile, no diagonals) apart, drawn uniformly.
+std::pair<Cell, Cell> distant_pair(const Grid& g, double apart, std::mt19937_64& rng) {
+  std::uniform_int_distribution<Cell> cell(0, g.size() - 1);
+  const auto labels = components(g, DiagonalRule::only_when_no_obstacle);
+  Cell s = cell(rng), t = cell(rng);
+  while (g.blocked(s) || g.blocked(t) || !labels->connected(s, t) || octile_distance(g, s, t, DiagonalRule::never) < apart)
+    s = cell(rng), t = cell(rng);
+  return {s, t};
+}
+
 Params corridor_params(Corridor mode, int ants, int iterations) {
   Params p = test::quick_params(ants, iterations, 1);
   p.corridor = mode;
@@ -238,11 +249,7 @@ TEST(Corridor, PathsAreValidNeverShorterThanAStarAndSeeded) {
 TEST(Corridor, TheAbstractColonysRouteDependsOnTheSeed) {
   std::mt19937_64 rng(31);
   const Grid g = random_grid(64, 64, 0.3, rng);
-  std::uniform_int_distribution<Cell> cell(0, g.size() - 1);
-  const auto labels = components(g, DiagonalRule::only_when_no_obstacle);
-  Cell s = cell(rng), t = cell(rng);
-  while (g.blocked(s) || g.blocked(t) || !labels->connected(s, t) || octile_distance(g, s, t, DiagonalRule::never) < 60)
-    s = cell(rng), t = cell(rng);
+  const auto [s, t] = distant_pair(g, 60, rng);
   const Problem problem(g, s, t);
   const AbstractQuery q(problem, abstraction(g, problem.rule(), 8));
   ops::AbstractColonyConfig c;
@@ -272,11 +279,7 @@ TEST(Corridor, TheColonyKeepsTheBestRouteOfEachOfKCorridors) {
   int several = 0;
   for (int i = 0; i < 6; ++i) {
     const Grid g = random_grid(96, 96, 0.25, rng);
-    std::uniform_int_distribution<Cell> cell(0, g.size() - 1);
-    const auto labels = components(g, DiagonalRule::only_when_no_obstacle);
-    Cell s = cell(rng), t = cell(rng);
-    while (g.blocked(s) || g.blocked(t) || !labels->connected(s, t) || octile_distance(g, s, t, DiagonalRule::never) < 80)
-      s = cell(rng), t = cell(rng);
+    const auto [s, t] = distant_pair(g, 80, rng);
     const Problem problem(g, s, t);
     const AbstractQuery q(problem, abstraction(g, problem.rule(), 8));
     const ops::PheromoneLevels levels = ops::resolve_levels(problem, {});
