@@ -248,9 +248,9 @@ def tests_1024(planner: str, recs: List[dict]) -> List[str]:
     return out
 
 
-def table(seed: int) -> List[str]:
+def table(seed: int, folder: Optional[Path] = None) -> List[str]:
     import acoga  # noqa: PLC0415
-    folder = RESULTS / f"seeds{seed}-{seed + 1}"
+    folder = folder or RESULTS / f"seeds{seed}-{seed + 1}"
     lines = list(HEADER)
     tests = ["| planner | setting | within 1 % | one ant, within 1 % | points above | 90th pct gap | "
              "restarts' 90th pct gap | Wilcoxon p (below the restarts) |", "|---|---|---|---|---|---|---|---|"]
@@ -268,7 +268,7 @@ def table(seed: int) -> List[str]:
 
 
 def task_table(args) -> None:
-    print("\n".join(table(args.seed)))
+    print("\n".join(table(args.seed, Path(args.out) if args.out else None)))
 
 
 def main(argv: Optional[List[str]] = None) -> None:
