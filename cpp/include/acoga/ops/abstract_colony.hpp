@@ -150,9 +150,9 @@ class AbstractColony {
   // clusters of whichever of the two crosses fewer; it replaces those it is one with when it is
   // shorter than each, or is a corridor of its own, in place of the longest kept once there are
   // `routes` of them. So the colony's best route is always kept, and the others are the best of
-  // routes that go other ways: what the
-  // corridor's refinement on the grid (algorithms/corridor.hpp) then chooses among, since a
-  // route's length on the abstract graph only estimates its length once refined and improved.
+  // routes that go other ways: what the corridor's refinement on the grid (corridor.hpp) chooses
+  // among, since a route's length on the abstract graph only estimates its length once refined
+  // and improved.
   struct Kept {
     double length;
     AbstractRoute route;
