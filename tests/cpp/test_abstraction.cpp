@@ -322,14 +322,10 @@ TEST(Corridor, AMirroredMapGivesTheSameGapsWithinATolerance) {
   // another order, so seed by seed the runs differ; over seeds the gaps must agree.
   std::mt19937_64 rng(5150);
   const Grid g = random_grid(64, 48, 0.3, rng), m = mirrored(g);
-  const auto labels = components(g, DiagonalRule::only_when_no_obstacle);
-  std::uniform_int_distribution<Cell> cell(0, g.size() - 1);
   double gap_g = 0, gap_m = 0;
   int runs = 0;
   for (int query = 0; query < 6; ++query) {
-    Cell s = cell(rng), t = cell(rng);
-    while (g.blocked(s) || g.blocked(t) || !labels->connected(s, t) || octile_distance(g, s, t, DiagonalRule::never) < 40)
-      s = cell(rng), t = cell(rng);
+    const auto [s, t] = distant_pair(g, 40, rng);
     const double optimum = shortest_path(g, s, t).length;
     const Problem pg(g, s, t), pm(m, mirror_cell(g, s), mirror_cell(g, t));
     Params p = corridor_params(Corridor::colony, 2, 1);
