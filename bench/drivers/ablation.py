@@ -49,24 +49,39 @@ RULE = "only_when_no_obstacle"
 QUERY_MAPS = ("Berlin_0_1024", "Boston_0_1024", "Paris_1_1024",
               "Berlin_0_256", "Boston_0_256", "64room_005", "maze512-32-9", "maze512-8-4", "random512-40-5")
 ONE_ANT = {"ants": 1, "population": 2, "iterations": 1, "generations": 1, "sa_moves": 1, "stall": 0}
-CORRIDOR = {"corridor": "colony"}
+# The settings say their corridor in full, so that they mean what they meant when the committed
+# results were run: "default" is the preset as it was then, without the corridor (the
+# corridor, with its band, became the default later); "corridor, band 2" is today's default.
+OFF = {"corridor": "off"}
+CORRIDOR = {"corridor": "colony", "corridor_band": 0}
+BAND = {"corridor": "colony", "corridor_band": 2}
 RESTART_SEED = 1_000_003
 # name -> parameters over the default preset, or ("restarts", one-ant setting, setting matched)
 SETTINGS: Dict[str, object] = {
-    "default": {},
+    "default": OFF,
     "corridor": CORRIDOR,
-    "one ant": ONE_ANT,
+    "corridor, band 2": BAND,
+    "one ant": {**ONE_ANT, **OFF},
     "one ant, corridor": {**ONE_ANT, **CORRIDOR, "corridor_iterations": 1},
-    "hpa (exact side)": {"corridor": "hpa"},
+    "one ant, corridor, band 2": {**ONE_ANT, **BAND, "corridor_iterations": 1},
+    "hpa (exact side)": {"corridor": "hpa", "corridor_band": 0},
     "corridor, alpha=0": {**CORRIDOR, "alpha": 0},
     "corridor, no taut": {**CORRIDOR, "taut": "off"},
     "corridor, no relay": {**CORRIDOR, "relay": 0},
     "corridor, 4 routes": {**CORRIDOR, "corridor_routes": 4},
+    "corridor, band 2, stall 1": {**BAND, "stall": 1},
+    "corridor, band 2, grid score": {**BAND, "corridor_score": "grid"},
+    "restarts of one ant with corridor, steps of corridor, band 2, grid score": ("restarts", "one ant, corridor, band 2",
+                                                                                 "corridor, band 2, grid score"),
     "restarts of one ant, steps of default": ("restarts", "one ant", "default"),
     "restarts of one ant with corridor, steps of corridor": ("restarts", "one ant, corridor", "corridor"),
     "restarts of one ant with corridor, steps of corridor, 4 routes": ("restarts", "one ant, corridor",
                                                                        "corridor, 4 routes"),
-    "one ant, hpa (exact side)": {**ONE_ANT, "corridor": "hpa"},
+    "restarts of one ant with corridor, steps of corridor, band 2": ("restarts", "one ant, corridor, band 2",
+                                                                     "corridor, band 2"),
+    "restarts of one ant with corridor, steps of corridor, band 2, stall 1": ("restarts", "one ant, corridor, band 2",
+                                                                              "corridor, band 2, stall 1"),
+    "one ant, hpa (exact side)": {**ONE_ANT, "corridor": "hpa", "corridor_band": 0},
 }  # run in this order (the restarts, the dearest, after what they match), every planner a setting
 
 KEEP = ("algorithm", "seed", "status", "length", "cpu_seconds", "seconds", "ant_steps", "found_iteration",
@@ -232,7 +247,11 @@ def tests_1024(planner: str, recs: List[dict]) -> List[str]:
                                ("corridor", "one ant, corridor",
                                 "restarts of one ant with corridor, steps of corridor"),
                                ("corridor, 4 routes", "one ant, corridor",
-                                "restarts of one ant with corridor, steps of corridor, 4 routes")):
+                                "restarts of one ant with corridor, steps of corridor, 4 routes"),
+                               ("corridor, band 2", "one ant, corridor, band 2",
+                                "restarts of one ant with corridor, steps of corridor, band 2"),
+                               ("corridor, band 2, stall 1", "one ant, corridor, band 2",
+                                "restarts of one ant with corridor, steps of corridor, band 2, stall 1")):
         if not by(setting) or not by(rest):
             continue
         w = lambda rs: 100 * sum(g <= 1 for g in gaps_pct(rs)) / max(1, len(rs))  # noqa: E731

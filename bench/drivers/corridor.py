@@ -30,18 +30,21 @@ RESULTS = ALL_RESULTS / "corridor"
 MAPS = ("Berlin_0_1024", "Boston_0_1024", "Paris_1_1024")
 RULE = "only_when_no_obstacle"
 ONE_ANT = ("ants=1", "iterations=1", "stall=0")
+# Every setting says its corridor in full, as the results were run before the corridor and its
+# band (corridor_band) were the default.
+NO_BAND = ("corridor_band=0",)
 # name -> (planner, parameters over the default preset)
 SETTINGS: Dict[str, tuple] = {
-    "off": ("aca", ()),
-    "colony": ("aca", ("corridor=colony",)),
-    "colony, pheromone handoff": ("aca", ("corridor=colony", "corridor_handoff=pheromone")),
-    "colony, corridor_eta=goal": ("aca", ("corridor=colony", "corridor_eta=goal")),
-    "colony, grid colony 1 iteration": ("aca", ("corridor=colony", "iterations=1")),
-    "hpa (exact side)": ("aca", ("corridor=hpa",)),
-    "one ant, off": ("aca", ONE_ANT),
-    "one ant, colony": ("aca", ONE_ANT + ("corridor=colony", "corridor_iterations=1")),
-    "one ant, hpa (exact side)": ("aca", ONE_ANT + ("corridor=hpa",)),
-    "aca-ga, colony": ("aca-ga", ("corridor=colony",)),
+    "off": ("aca", ("corridor=off",)),
+    "colony": ("aca", ("corridor=colony",) + NO_BAND),
+    "colony, pheromone handoff": ("aca", ("corridor=colony", "corridor_handoff=pheromone") + NO_BAND),
+    "colony, corridor_eta=goal": ("aca", ("corridor=colony", "corridor_eta=goal") + NO_BAND),
+    "colony, grid colony 1 iteration": ("aca", ("corridor=colony", "iterations=1") + NO_BAND),
+    "hpa (exact side)": ("aca", ("corridor=hpa",) + NO_BAND),
+    "one ant, off": ("aca", ONE_ANT + ("corridor=off",)),
+    "one ant, colony": ("aca", ONE_ANT + ("corridor=colony", "corridor_iterations=1") + NO_BAND),
+    "one ant, hpa (exact side)": ("aca", ONE_ANT + ("corridor=hpa",) + NO_BAND),
+    "aca-ga, colony": ("aca-ga", ("corridor=colony",) + NO_BAND),
 }
 
 

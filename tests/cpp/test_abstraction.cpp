@@ -14,6 +14,7 @@
 #include "acoga/abstract_astar.hpp"
 #include "acoga/abstract_query.hpp"
 #include "acoga/abstraction.hpp"
+#include "acoga/algorithms/corridor.hpp"
 #include "acoga/astar.hpp"
 #include "acoga/connectivity.hpp"
 #include "acoga/ops/abstract_colony.hpp"
@@ -236,6 +237,7 @@ TEST(Corridor, PathsAreValidNeverShorterThanAStarAndSeeded) {
           for (std::uint64_t seed : {0u, 1u}) {
             Params p = corridor_params(mode, 3, 2);
             p.corridor_routes = routes;  // 3: the paths of several corridors refined, the shortest kept
+            if (routes == 3) p.corridor_band = 0;  // and no fence (the default's band 2 otherwise)
             const RunResult r = plan(problem, alg, p, seed);
             ASSERT_TRUE(check_path(g, problem.moves(), s, t, r.path).valid) << to_string(rule) << " " << to_string(alg);
             EXPECT_GE(r.length, optimum - 1e-9);
@@ -348,9 +350,11 @@ TEST(Corridor, OffDrawsNothingAndChangesNothing) {
   while (g.blocked(t)) --t;
   if (!components(g, DiagonalRule::only_when_no_obstacle)->connected(s, t)) GTEST_SKIP() << "drawn map disconnected";
   const Problem problem(g, s, t);
-  Params off = test::quick_params(4, 3, 1), other = off;
+  Params off = test::quick_params(4, 3, 1);
+  off.corridor = Corridor::off;
+  Params other = off;
   other.cluster = 5, other.corridor_iterations = 2, other.corridor_stall = 1;
-  other.corridor_handoff = CorridorHandoff::pheromone;
+  other.corridor_handoff = CorridorHandoff::pheromone, other.corridor_band = 1, other.corridor_routes = 3;
   for (Algorithm alg : all_algorithms()) {
     const RunResult a = plan(problem, alg, off, 3), b = plan(problem, alg, other, 3);
     EXPECT_EQ(a.path, b.path) << to_string(alg);
@@ -435,5 +439,38 @@ TEST(Corridor, ASpentTimeLimitEndsTheAbstractColony) {
     ASSERT_TRUE(check_path(g, problem.moves(), s, t, r.path).valid) << to_string(alg);
     EXPECT_EQ(r.stopped_by, StopReason::time_limit) << to_string(alg);
     EXPECT_LT(r.ant_steps, 4LL * 1000 * g.size()) << to_string(alg);  // far fewer than 10^7 iterations' worth
+  }
+}
+
+// corridor_band = b fences every cell but those of the clusters within b - 1 clusters (across,
+// down or diagonally) of one the paths cross; the paths' own cells are never fenced. And a
+// planner run with a band still returns a valid path, never shorter than A*'s.
+TEST(Corridor, TheBandFencesAllButTheClustersNearThePaths) {
+  std::mt19937_64 rng(909);
+  const Grid g = random_grid(70, 45, 0.25, rng);  // clusters of 8: part ones at both ends
+  const auto [s, t] = distant_pair(g, 50, rng);
+  const Problem problem(g, s, t);
+  const auto graph = abstraction(g, problem.rule(), 8);
+  const std::vector<Path> paths{shortest_path(g, s, t, problem.rule()).path};
+  const int across = graph->across();
+  std::set<int> crossed;
+  for (Cell c : paths[0]) crossed.insert(graph->cluster_of(g, c));
+  for (int band : {1, 2, 3}) {
+    const ops::VisitedSet fence = algorithms::corridor_fence(problem, *graph, paths, band);
+    for (Cell c = 0; c < g.size(); ++c) {
+      const int k = graph->cluster_of(g, c);
+      bool near = false;
+      for (int q : crossed)
+        near = near || (std::abs(q % across - k % across) < band && std::abs(q / across - k / across) < band);
+      ASSERT_EQ(fence.contains(c), !near) << "band " << band << " cell " << c;
+    }
+    for (Cell c : paths[0]) EXPECT_FALSE(fence.contains(c));
+    Params p = corridor_params(Corridor::colony, 4, 3);
+    p.corridor_band = band;
+    for (Algorithm alg : {Algorithm::aca, Algorithm::aca_ga}) {
+      const RunResult r = plan(problem, alg, p, 5);
+      ASSERT_TRUE(check_path(g, problem.moves(), s, t, r.path).valid) << to_string(alg);
+      EXPECT_GE(r.length, shortest_path(g, s, t, problem.rule()).length - 1e-9);
+    }
   }
 }

@@ -202,3 +202,35 @@ TEST(Colony, WalkLimitDropsTheAntsStillWalking) {
   r = construct(colony, problem, DeadEnd::backtrack, 2);
   EXPECT_EQ(r.construction.arrived.size(), 20u);
 }
+
+// A fence (the corridor's band) closes its cells to every ant under every dead-end policy, from
+// every construction on: on an open grid fenced down to a two-row strip, every arriving path
+// stays in the strip, and backtracking ants all arrive (the strip connects start and goal).
+TEST(Colony, NoAntEntersAFencedCellUnderAnyDeadEndPolicy) {
+  const Grid g(12, 8);
+  ops::VisitedSet fence(g.size(), g.width());
+  fence.fill();
+  for (int x = 0; x < 12; ++x)
+    for (int y = 0; y < 2; ++y) fence.erase(g.index(x, y));
+  const Problem problem(g, g.index(0, 0), g.index(11, 1), DiagonalRule::always);
+  for (DeadEnd policy : {DeadEnd::drop, DeadEnd::backtrack, DeadEnd::share}) {
+    ops::Colony colony(problem, 8);
+    colony.fence(&fence);
+    for (std::uint64_t seed : {1u, 2u}) {  // the second construction starts from the fence again
+      const Outcome r = construct(colony, problem, policy, seed);
+      if (policy != DeadEnd::drop) EXPECT_EQ(r.construction.arrived.size(), 8u) << static_cast<int>(policy);
+      EXPECT_FALSE(r.construction.arrived.empty()) << static_cast<int>(policy);
+      for (int k : r.construction.arrived)
+        for (Cell c : colony.ant(k).path) EXPECT_LT(g.y_of(c), 2) << static_cast<int>(policy);
+    }
+  }
+  // Unfenced, the same ants leave the strip.
+  ops::Colony free_colony(problem, 8);
+  bool left = false;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const Outcome r = construct(free_colony, problem, DeadEnd::backtrack, seed);
+    for (int k : r.construction.arrived)
+      for (Cell c : free_colony.ant(k).path) left = left || g.y_of(c) >= 2;
+  }
+  EXPECT_TRUE(left);
+}

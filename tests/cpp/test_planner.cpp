@@ -9,7 +9,13 @@
 using namespace acoga;
 
 namespace {
-Params quick() { return test::quick_params(10, 15, 5); }
+// The planners' own search: without the corridor, whose phase would hand them their path before
+// the first row (test_abstraction.cpp tests the planners with it).
+Params quick() {
+  Params p = test::quick_params(10, 15, 5);
+  p.corridor = Corridor::off;
+  return p;
+}
 using test::seeds;
 
 void expect_same(const RunResult& a, const RunResult& b) {

@@ -124,6 +124,7 @@ TEST(Relay, ThePlannersRelayTheirBestPathOnAMazeOfSingleCells) {
   for (Algorithm algorithm : {Algorithm::aca, Algorithm::aca_ga, Algorithm::ga_aca, Algorithm::ga}) {
     Params p;
     p.relay = 16;
+    p.corridor = Corridor::off;  // what is relayed is the planners' own best path
     Params off = p;
     off.relay = 0;
     const RunResult a = plan(problem, algorithm, p, 3), b = plan(problem, algorithm, p, 3), c = plan(problem, algorithm, off, 3);

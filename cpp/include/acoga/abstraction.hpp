@@ -43,7 +43,8 @@ class Abstraction {
 
   Abstraction(const Grid& grid, const MoveTable& moves, int cluster)
       : width_(grid.width()), height_(grid.height()), cluster_(cluster),
-        across_((grid.width() + cluster - 1) / cluster), down_((grid.height() + cluster - 1) / cluster) {
+        ox_(centring(grid.width(), cluster)), oy_(centring(grid.height(), cluster)),
+        across_((grid.width() + ox_ + cluster - 1) / cluster), down_((grid.height() + oy_ + cluster - 1) / cluster) {
     if (cluster < 2 || cluster > max_cluster)
       throw InvalidArgument("cluster size " + std::to_string(cluster) + " is outside [2, 16]");
     std::vector<std::pair<Cell, Cell>> pairs;  // entrance pairs, each once
@@ -82,13 +83,15 @@ class Abstraction {
   }
 
   int cluster() const noexcept { return cluster_; }
+  int across() const noexcept { return across_; }  // clusters in a row
+  int down() const noexcept { return down_; }      // rows of clusters
   int cluster_count() const noexcept { return across_ * down_; }
   int cluster_of(const Grid& grid, Cell c) const noexcept {
-    return grid.y_of(c) / cluster_ * across_ + grid.x_of(c) / cluster_;
+    return (grid.y_of(c) + oy_) / cluster_ * across_ + (grid.x_of(c) + ox_) / cluster_;
   }
   detail::Box box(int k) const noexcept {
-    const int x0 = k % across_ * cluster_, y0 = k / across_ * cluster_;
-    return {x0, y0, std::min(width_, x0 + cluster_) - 1, std::min(height_, y0 + cluster_) - 1};
+    const int x0 = k % across_ * cluster_ - ox_, y0 = k / across_ * cluster_ - oy_;
+    return {std::max(x0, 0), std::max(y0, 0), std::min(width_, x0 + cluster_) - 1, std::min(height_, y0 + cluster_) - 1};
   }
 
   std::int32_t node_count() const noexcept { return static_cast<std::int32_t>(cells_.size()); }
@@ -167,7 +170,17 @@ class Abstraction {
       }
   }
 
-  int width_, height_, cluster_, across_, down_;
+  // The clusters are laid out from the map's centre, not its corner: a side that is no multiple
+  // of `cluster` leaves part clusters at both ends, as wide as each other when the remainder
+  // allows (an even side), so the mirrored or rotated map has the mirrored or rotated clusters
+  // and a planner's corridor does not depend on the map's orientation (tests/python/
+  // test_symmetry.py). On an odd side the two ends differ by one cell.
+  static int centring(int side, int cluster) noexcept {
+    const int rest = side % cluster;
+    return rest == 0 ? 0 : (cluster - rest) / 2;
+  }
+
+  int width_, height_, cluster_, ox_, oy_, across_, down_;
   std::vector<Cell> cells_;                  // node -> cell
   std::vector<std::int32_t> cluster_first_;  // cluster -> its first node
   std::vector<std::size_t> edge_first_;      // node -> its first edge

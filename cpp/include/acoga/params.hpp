@@ -29,6 +29,7 @@ enum class TautOn : std::uint8_t { off, best, all };
 enum class Corridor : std::uint8_t { off, colony, hpa };
 enum class CorridorHandoff : std::uint8_t { best, pheromone };
 enum class CorridorEta : std::uint8_t { through, goal };
+enum class CorridorScore : std::uint8_t { abstract, grid };
 
 // Defaults are the library's documented choices (docs/parameters.md); the thesis preset
 // overrides the values the thesis prints.
@@ -70,13 +71,15 @@ struct Params {
   int sa_moves = 20;
   double sa_temperature = 2.0;  // cells of length
   double sa_cooling = 0.95;
-  Corridor corridor = Corridor::off;
+  Corridor corridor = Corridor::colony;
   int cluster = 16;  // cells a side
   int corridor_iterations = 50;
   int corridor_stall = 10;
   int corridor_routes = 1;
+  int corridor_band = 2;  // clusters; 0: no fence
   CorridorHandoff corridor_handoff = CorridorHandoff::best;
   CorridorEta corridor_eta = CorridorEta::through;
+  CorridorScore corridor_score = CorridorScore::abstract;
 
   bool operator==(const Params& o) const;
 };
@@ -225,7 +228,7 @@ inline const std::vector<ParamSpec>& param_specs() {
                                 "and entrances) and refined on the grid before the planner's search runs: the "
                                 "colonies' best to beat, the GA's first individual, SA's first path; chosen by "
                                 "an ant colony on the abstract graph, or, as an exact-side yardstick, by A* on "
-                                "it (HPA*); off = none (beyond the thesis)"),
+                                "it (HPA*); off = none (beyond the thesis; off in the thesis and plain presets)"),
       integer<&Params::cluster>("cluster", 2, 16,
                                 "with corridor: the abstraction's clusters, this many cells a side (exact "
                                 "searches stay within one cluster)"),
@@ -241,10 +244,19 @@ inline const std::vector<ParamSpec>& param_specs() {
                                         "half the clusters of the one crossing fewer are the other's too); each is "
                                         "refined on the grid and improved, the colonies take the shortest, the GA "
                                         "all of them as first individuals; 1 = the colony's best route alone"),
+      integer<&Params::corridor_band>("corridor_band", 0, 64,
+                                      "with corridor, ACA and ACA-GA: the grid colony's ants walk only in the "
+                                      "clusters the corridor's refined paths cross and the band - 1 rings of "
+                                      "clusters around them (1 = those clusters alone); 0 = anywhere"),
       choice<&Params::corridor_handoff>("corridor_handoff", {"best", "pheromone", ""},
                                         "with corridor, ACA and ACA-GA: the refined corridor path is the grid "
                                         "colony's best path to beat (best), and also reinforced on its field as "
                                         "the global update would (pheromone)"),
+      choice<&Params::corridor_score>("corridor_score", {"abstract", "grid", ""},
+                                      "with corridor = colony: what an iteration's best route is worth to the "
+                                      "abstract colony, its length on the abstract graph, or its length once "
+                                      "refined on the grid and repaired (taut window, relay), which its global "
+                                      "update then deposits by (each distinct route repaired once)"),
       choice<&Params::corridor_eta>("corridor_eta", {"through", "goal", ""},
                                     "with corridor = colony: the abstract colony's heuristic, eta = C / (edge "
                                     "length + distance from the edge's end to the goal), or C / distance to the "
@@ -385,16 +397,17 @@ struct PresetInfo {
 inline constexpr std::array<PresetInfo, 3> preset_table = {{
     {"default",
      "the library's documented values: the heuristic (beta 5), dead ends shared, the walk limit, a GA "
-     "seeded by a colony's walks, stall 10, and the improvement steps (shortcut, taut window, relay)",
-     "short paths on large maps; the improvement steps do most of the work there and even out the "
-     "planners' differences"},
+     "seeded by a colony's walks, stall 10, the improvement steps (shortcut, taut window, relay), and "
+     "the corridor: a route chosen by an ant colony on the map's cluster abstraction, the colonies' "
+     "ants kept to the clusters it crosses and those next to them",
+     "short paths on large maps; the corridor and the improvement steps do most of the work there"},
     {"thesis",
      "the values chapter 5.3 prints (40 ants, 100 iterations, beta 0, ants dropped in dead ends, no "
      "elitism) and nothing beyond the thesis",
      "reproducing the thesis on its 10 x 10 maps; on large maps ACA and ACA-GA rarely arrive"},
     {"plain",
      "the thesis's values plus only what makes the planners arrive on real maps: beta 5, dead-end "
-     "backtracking, the walk limit 6; no shortcut, taut window or relay",
+     "backtracking, the walk limit 6; no shortcut, taut window, relay or corridor",
      "comparing the algorithms themselves on real maps"},
 }};
 
@@ -437,6 +450,7 @@ inline Params preset(std::string_view name) {
     p.stall = 0;
     p.population = 40;
     p.generations = 20;
+    p.corridor = Corridor::off;
     if (name == "plain") {
       p.beta = defaults.beta;
       p.dead_end = DeadEnd::backtrack;

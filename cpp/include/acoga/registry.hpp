@@ -78,7 +78,7 @@ inline constexpr std::string_view colony_params =
     "reinforce local_update";
 // The corridor phase (algorithms/corridor.hpp), which every planner has; how the path is handed
 // over (corridor_handoff) only matters to a colony that runs after it.
-inline constexpr std::string_view corridor_params = "corridor cluster corridor_iterations corridor_stall corridor_eta corridor_routes";
+inline constexpr std::string_view corridor_params = "corridor cluster corridor_iterations corridor_stall corridor_eta corridor_routes corridor_score";
 inline constexpr std::string_view ga_params = "population crossover_rate mutation_rate elitism ga_init";
 }  // namespace detail
 
@@ -96,7 +96,7 @@ inline const std::array<AlgorithmSpec, 5>& registry() {
        &run_algorithm<algorithms::GeneticAlgorithm>},
       {Algorithm::aca, "aca", "ACA", true, true, false,
        {{{Phase::aca, "iterations", ""}}}, 1,
-       {search_params, colony_params, corridor_params, "corridor_handoff", ""}, "tab:blue",
+       {search_params, colony_params, corridor_params, "corridor_handoff corridor_band", ""}, "tab:blue",
        "ant colony algorithm (thesis 3.2): ACS transition rule, local and global pheromone updates",
        &run_algorithm<algorithms::AntColony<>>},
       {Algorithm::ga_aca, "ga-aca", "GA-ACA", true, true, true,
@@ -106,7 +106,7 @@ inline const std::array<AlgorithmSpec, 5>& registry() {
        &run_algorithm<algorithms::GaAca>},
       {Algorithm::aca_ga, "aca-ga", "ACA-GA", true, true, false,
        {{{Phase::aca, "iterations", ""}}}, 1,
-       {search_params, colony_params, "crossover_rate", corridor_params, "corridor_handoff"}, "tab:red",
+       {search_params, colony_params, "crossover_rate", corridor_params, "corridor_handoff corridor_band"}, "tab:red",
        "ant colony whose iteration's best is crossed with another ant's path (thesis 4.3)",
        &run_algorithm<algorithms::AcaGa>},
       {Algorithm::sa, "sa", "SA", false, false, false,

@@ -27,8 +27,8 @@ struct AntColony {
     Recorder rec(result, p);
     const ColonySearch<Improve> search{improve};
     Pipeline<ColonySearch<Improve>> pipeline(p, true, search);
-    const std::size_t corridor_moves = lead_with_corridor(problem, p, rng, tau, rec, pipeline);
-    search.iterate(problem, p, rng, tau, rec, pipeline, corridor_moves);
+    const CorridorLead lead = lead_with_corridor(problem, p, rng, tau, rec, pipeline);
+    search.iterate(problem, p, rng, tau, rec, pipeline, lead.moves, lead.fence ? &*lead.fence : nullptr);
     result.ants = p.ants;
     if (final_pheromone) *final_pheromone = tau.values();
   }

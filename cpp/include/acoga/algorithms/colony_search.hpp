@@ -33,13 +33,15 @@ struct ColonySearch {
   // Runs p.iterations iterations on `tau`, recording each as a history row of the colony phase;
   // `pipeline` improves the ants' paths (its relay plans legs with a search like this one).
   // `known_moves`: the moves of a path known before the run (a relay leg's), which bounds the
-  // walks from the first iteration on, as the best path's moves do later.
+  // walks from the first iteration on, as the best path's moves do later. `fence`: cells the
+  // ants never enter (the corridor's band).
   template <class Field, class Pipeline>
   void iterate(const Problem& problem, const Params& p, Rng& rng, Field& tau, Recorder& rec, Pipeline& pipeline,
-               std::size_t known_moves = 0) const {
+               std::size_t known_moves = 0, const ops::VisitedSet* fence = nullptr) const {
     const ops::TransitionRule rule{p.alpha, p.q0};
     ops::Heuristic eta_beta = ops::make_heuristic(problem, p.C, p.beta);
     ops::Colony colony(problem, p.ants, p.max_steps);
+    colony.fence(fence);
     const auto limit_walks = [&](std::size_t moves) {
       if (p.walk_limit > 0 && moves > 0) colony.limit_walks(static_cast<long long>(std::ceil(p.walk_limit * double(moves))));
     };

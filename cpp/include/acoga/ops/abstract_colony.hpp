@@ -79,6 +79,15 @@ class AbstractColony {
   template <class Stop>
   std::optional<AbstractColonyResult> operator()(const AbstractQuery& q, const PheromoneLevels& levels, Rng& rng,
                                                  Stop&& stop) {
+    return (*this)(q, levels, rng, stop, [](const AbstractRoute&, double length) { return length; });
+  }
+  // The same with each iteration's best route (the shortest of its ants' on the abstract graph)
+  // scored by `score(route, length)`: the length the best-so-far comparison, the stall count and
+  // the global update's deposit Q / L then use (corridor_score = grid: the route's length once
+  // refined and repaired on the grid). `length` in the result is the score.
+  template <class Stop, class Score>
+  std::optional<AbstractColonyResult> operator()(const AbstractQuery& q, const PheromoneLevels& levels, Rng& rng,
+                                                 Stop&& stop, Score&& score) {
     levels_ = levels;
     tau_.assign(q.edge_count(), levels.tau0);
     eta_.assign(static_cast<std::size_t>(q.node_count()), -1.0);
@@ -105,6 +114,7 @@ class AbstractColony {
         row_length = length, row_route = route_, row_edges = edges_;
       }
       if (row_route.empty()) continue;
+      row_length = score(row_route, row_length);
       if (row_length < best.length - 1e-9) {
         best.length = row_length, best.route = row_route, best.found_iteration = it;
         best_edges = row_edges;

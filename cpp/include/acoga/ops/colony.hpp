@@ -95,6 +95,10 @@ class Colony {
   // From the next construction on, ants still walking after `steps` synchronous steps are dropped
   // too (the smaller of this and the constructor's limit; 0: only the constructor's).
   void limit_walks(long long steps) noexcept { walk_limit_ = steps > 0 ? steps : -1; }
+  // From the next construction on, no ant enters a cell of `fence` (a set of this problem's
+  // grid that outlives the colony; nullptr: none): it is read with the closed set, which each
+  // construction starts from it instead of from empty.
+  void fence(const VisitedSet* fence) noexcept { fence_ = fence; }
   // The ant with its path written out (once an iteration).
   const Ant& ant(int k) {
     Ant& a = ants_[static_cast<std::size_t>(k)];
@@ -147,8 +151,9 @@ class Colony {
     Rng local = rng;
     eta_beta.cover(start);
     tau.cover(start);
-    const bool share = dead_end == DeadEnd::share;
-    if (share) closed_.clear();
+    const bool share = dead_end == DeadEnd::share || fence_;
+    if (fence_) closed_.copy_from(*fence_);
+    else if (share) closed_.clear();
     const long long steps = rule.bind(tau, moves, eta_beta, [&](const auto& choose) {
       // Four loops, so that a small map's (heuristic and pheromone complete from the start)
       // carries no code for covering at all.
@@ -228,7 +233,7 @@ class Colony {
         const int d = rule(here, legal[here] & ~closed, rng);
         if (d < 0) {
           if (dead_end != DeadEnd::drop && a->steps > 0) {
-            if (Shared) closed_.insert_bit(a->at);
+            if (Shared && dead_end == DeadEnd::share) closed_.insert_bit(a->at);
             const int back = a->way[--a->steps];  // the dead end stays tabu, so it is not entered again
             a->here = here - static_cast<Cell>(rule.offset[static_cast<std::size_t>(back)]);
             a->diagonal -= back & 1;
@@ -313,7 +318,8 @@ class Colony {
   Path scratch_;  // refine's written-out path
   std::vector<Ant*> active_;  // the ants still walking, in ant order
   acoga::detail::ZeroedBuffer<std::uint16_t> sets_;  // the ants' tabu sets and the closed set
-  VisitedSet closed_;  // DeadEnd::share: the cells closed to every ant this iteration
+  VisitedSet closed_;  // DeadEnd::share: the cells closed to every ant this iteration; and the fence
+  const VisitedSet* fence_ = nullptr;
 };
 
 }  // namespace acoga::ops

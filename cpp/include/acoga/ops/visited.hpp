@@ -51,7 +51,8 @@ class VisitedSet {
   VisitedSet(Cell cells, int width, std::uint16_t* storage)
       : width_(width > 0 ? width : std::max<Cell>(cells, 1)),
         stride_(stride_of(width_)),
-        own_(storage ? 0 : words_needed(cells, width)),
+        count_(words_needed(cells, width)),
+        own_(storage ? 0 : count_),
         words_(storage ? storage : own_.data()) {
     for (int d = 0; d < direction_count; ++d)
       step_[static_cast<std::size_t>(d)] = static_cast<std::ptrdiff_t>(direction_dx[static_cast<std::size_t>(d)]) +
@@ -60,11 +61,12 @@ class VisitedSet {
   // Moves only: a copy of a set kept in shared storage would write into the original's.
   VisitedSet(VisitedSet&& o) noexcept { *this = std::move(o); }
   VisitedSet& operator=(VisitedSet&& o) noexcept {
-    width_ = o.width_, stride_ = o.stride_, step_ = o.step_;
+    width_ = o.width_, stride_ = o.stride_, count_ = o.count_, step_ = o.step_;
     const bool owned = o.words_ == o.own_.data();
     own_ = std::move(o.own_);
     words_ = owned ? own_.data() : o.words_;
     dirty_ = std::move(o.dirty_);
+    unlisted_ = o.unlisted_;
     o.words_ = nullptr;
     return *this;
   }
@@ -96,8 +98,30 @@ class VisitedSet {
     if (old == 0) dirty_.push_back(static_cast<std::uint32_t>(b >> 4));
   }
   void clear() noexcept {
-    for (std::uint32_t i : dirty_) words_[i] = 0;
+    if (unlisted_) {
+      std::memset(words_, 0, count_ * sizeof(std::uint16_t));
+      unlisted_ = false;
+    } else {
+      for (std::uint32_t i : dirty_) words_[i] = 0;
+    }
     dirty_.clear();
+  }
+  // Every bit set, the margin's too (a set that starts full and has cells taken out: a fence).
+  void fill() noexcept {
+    std::memset(words_, 0xff, count_ * sizeof(std::uint16_t));
+    dirty_.clear();
+    unlisted_ = true;
+  }
+  void erase(Cell c) noexcept {
+    const Bit b = bit_of(c);
+    words_[b >> 4] = static_cast<std::uint16_t>(words_[b >> 4] & ~(1u << (b & 15)));
+  }
+  // This set made equal to `o`, a set of the same grid: one copy of the words, whatever either
+  // held. The words set are then not listed, and the next clear() zeroes them all.
+  void copy_from(const VisitedSet& o) noexcept {
+    std::memcpy(words_, o.words_, count_ * sizeof(std::uint16_t));
+    dirty_.clear();
+    unlisted_ = true;
   }
 
   // The directions d whose neighbour of b is in the set.
@@ -138,10 +162,12 @@ class VisitedSet {
 
   Cell width_ = 1;
   std::size_t stride_ = 16;  // bits per row, margins included, a multiple of 16
+  std::size_t count_ = 0;    // words
   std::array<std::ptrdiff_t, 8> step_{};
   acoga::detail::ZeroedBuffer<std::uint16_t> own_;  // empty when the words are kept elsewhere
   std::uint16_t* words_ = nullptr;
   std::vector<std::uint32_t> dirty_;  // the words that hold set bits
+  bool unlisted_ = false;             // set bits not in dirty_ (after fill or copy_from)
 };
 
 }  // namespace acoga::ops
