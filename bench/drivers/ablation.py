@@ -49,39 +49,23 @@ RULE = "only_when_no_obstacle"
 QUERY_MAPS = ("Berlin_0_1024", "Boston_0_1024", "Paris_1_1024",
               "Berlin_0_256", "Boston_0_256", "64room_005", "maze512-32-9", "maze512-8-4", "random512-40-5")
 ONE_ANT = {"ants": 1, "population": 2, "iterations": 1, "generations": 1, "sa_moves": 1, "stall": 0}
-# The settings say their corridor in full, so that they mean what they meant when the committed
-# results were run: "default" is the preset as it was then, without the corridor (the
-# corridor, with its band, became the default later); "corridor, band 2" is today's default.
-OFF = {"corridor": "off"}
-CORRIDOR = {"corridor": "colony", "corridor_band": 0}
-BAND = {"corridor": "colony", "corridor_band": 2}
+OFF = {"corridor": "off"}  # the default preset before the corridor was its own
 RESTART_SEED = 1_000_003
 # name -> parameters over the default preset, or ("restarts", one-ant setting, setting matched)
 SETTINGS: Dict[str, object] = {
-    "default": OFF,
-    "corridor": CORRIDOR,
-    "corridor, band 2": BAND,
-    "one ant": {**ONE_ANT, **OFF},
-    "one ant, corridor": {**ONE_ANT, **CORRIDOR, "corridor_iterations": 1},
-    "one ant, corridor, band 2": {**ONE_ANT, **BAND, "corridor_iterations": 1},
-    "hpa (exact side)": {"corridor": "hpa", "corridor_band": 0},
-    "corridor, alpha=0": {**CORRIDOR, "alpha": 0},
-    "corridor, no taut": {**CORRIDOR, "taut": "off"},
-    "corridor, no relay": {**CORRIDOR, "relay": 0},
-    "corridor, 4 routes": {**CORRIDOR, "corridor_routes": 4},
-    "corridor, band 2, stall 1": {**BAND, "stall": 1},
-    "corridor, band 2, grid score": {**BAND, "corridor_score": "grid"},
-    "restarts of one ant with corridor, steps of corridor, band 2, grid score": ("restarts", "one ant, corridor, band 2",
-                                                                                 "corridor, band 2, grid score"),
+    "default": {},
+    "no corridor": OFF,
+    "abstract score": {"corridor_score": "abstract"},
+    "no band": {"corridor_band": 0},
+    "alpha=0": {"alpha": 0},
+    "no taut": {"taut": "off"},
+    "no relay": {"relay": 0},
+    "one ant": {**ONE_ANT, "corridor_iterations": 1},
+    "one ant, no corridor": {**ONE_ANT, **OFF},
+    "hpa (exact side)": {"corridor": "hpa"},
+    "one ant, hpa (exact side)": {**ONE_ANT, "corridor": "hpa"},
     "restarts of one ant, steps of default": ("restarts", "one ant", "default"),
-    "restarts of one ant with corridor, steps of corridor": ("restarts", "one ant, corridor", "corridor"),
-    "restarts of one ant with corridor, steps of corridor, 4 routes": ("restarts", "one ant, corridor",
-                                                                       "corridor, 4 routes"),
-    "restarts of one ant with corridor, steps of corridor, band 2": ("restarts", "one ant, corridor, band 2",
-                                                                     "corridor, band 2"),
-    "restarts of one ant with corridor, steps of corridor, band 2, stall 1": ("restarts", "one ant, corridor, band 2",
-                                                                              "corridor, band 2, stall 1"),
-    "one ant, hpa (exact side)": {**ONE_ANT, "corridor": "hpa", "corridor_band": 0},
+    "restarts of one ant without corridor, steps of no corridor": ("restarts", "one ant, no corridor", "no corridor"),
 }  # run in this order (the restarts, the dearest, after what they match), every planner a setting
 
 KEEP = ("algorithm", "seed", "status", "length", "cpu_seconds", "seconds", "ant_steps", "found_iteration",
@@ -243,15 +227,11 @@ def tests_1024(planner: str, recs: List[dict]) -> List[str]:
     big = [r for r in recs if r["family"] == "city 1024"]
     by = lambda s: [r for r in big if r["setting"] == s]  # noqa: E731
     out = []
-    for setting, one, rest in (("default", "one ant", "restarts of one ant, steps of default"),
-                               ("corridor", "one ant, corridor",
-                                "restarts of one ant with corridor, steps of corridor"),
-                               ("corridor, 4 routes", "one ant, corridor",
-                                "restarts of one ant with corridor, steps of corridor, 4 routes"),
-                               ("corridor, band 2", "one ant, corridor, band 2",
-                                "restarts of one ant with corridor, steps of corridor, band 2"),
-                               ("corridor, band 2, stall 1", "one ant, corridor, band 2",
-                                "restarts of one ant with corridor, steps of corridor, band 2, stall 1")):
+    # (setting, its one-ant figures, the restarts at its steps): the first pair's "one ant" is the
+    # better of the two one-ant baselines, with the corridor and without.
+    for setting, ones, rest in (("default", ("one ant", "one ant, no corridor"), "restarts of one ant, steps of default"),
+                                ("no corridor", ("one ant, no corridor",),
+                                 "restarts of one ant without corridor, steps of no corridor")):
         if not by(setting) or not by(rest):
             continue
         w = lambda rs: 100 * sum(g <= 1 for g in gaps_pct(rs)) / max(1, len(rs))  # noqa: E731
@@ -261,8 +241,9 @@ def tests_1024(planner: str, recs: List[dict]) -> List[str]:
                 q.setdefault((r["map"], r["line"]), []).append(g)
             return [statistics.median(q[k]) for k in sorted(q)]
         p = wilcoxon_less(medians(by(setting)), medians(by(rest)))
-        out.append(f"| {planner} | {setting} | {w(by(setting)):.0f} % | {w(by(one)):.0f} % | "
-                   f"{w(by(setting)) - w(by(one)):+.0f} | {percentile(gaps_pct(by(setting)), 0.9):.2f} % | "
+        one = max((w(by(o)) for o in ones if by(o)), default=math.nan)
+        out.append(f"| {planner} | {setting} | {w(by(setting)):.0f} % | {one:.0f} % | "
+                   f"{w(by(setting)) - one:+.0f} | {percentile(gaps_pct(by(setting)), 0.9):.2f} % | "
                    f"{percentile(gaps_pct(by(rest)), 0.9):.2f} % | {p:.3f} |")
     return out
 

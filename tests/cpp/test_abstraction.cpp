@@ -237,7 +237,10 @@ TEST(Corridor, PathsAreValidNeverShorterThanAStarAndSeeded) {
           for (std::uint64_t seed : {0u, 1u}) {
             Params p = corridor_params(mode, 3, 2);
             p.corridor_routes = routes;  // 3: the paths of several corridors refined, the shortest kept
-            if (routes == 3) p.corridor_band = 0;  // and no fence (the default's band 2 otherwise)
+            if (routes == 3) {  // and no fence, the routes scored on the abstract graph (the default: band 2, grid)
+              p.corridor_band = 0;
+              p.corridor_score = CorridorScore::abstract;
+            }
             const RunResult r = plan(problem, alg, p, seed);
             ASSERT_TRUE(check_path(g, problem.moves(), s, t, r.path).valid) << to_string(rule) << " " << to_string(alg);
             EXPECT_GE(r.length, optimum - 1e-9);

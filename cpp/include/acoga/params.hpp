@@ -79,7 +79,7 @@ struct Params {
   int corridor_band = 2;  // clusters; 0: no fence
   CorridorHandoff corridor_handoff = CorridorHandoff::best;
   CorridorEta corridor_eta = CorridorEta::through;
-  CorridorScore corridor_score = CorridorScore::abstract;
+  CorridorScore corridor_score = CorridorScore::grid;
 
   bool operator==(const Params& o) const;
 };
