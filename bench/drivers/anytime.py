@@ -19,7 +19,10 @@ from typing import Dict, List
 from .common import MOVINGAI, REPO, RESULTS, bench, planners_in, read_jsonl_gz, scenarios, warn_if_dirty, write_jsonl_gz
 
 OUT = RESULTS / "anytime"
-FAMILIES: Dict[str, List[str]] = {"city_1024": ["Berlin_0_1024", "Boston_0_1024", "Paris_1_1024"]}
+FAMILIES: Dict[str, List[str]] = {"city_1024": ["Berlin_0_1024", "Boston_0_1024", "Paris_1_1024"],
+                                   "city_256": ["Berlin_0_256", "Boston_0_256", "Paris_1_256"],
+                                   "room": ["64room_005"], "maze": ["maze512-32-9", "maze512-8-4"],
+                                   "random": ["random512-40-5"]}
 RULE = "only_when_no_obstacle"
 
 
@@ -47,7 +50,8 @@ def _records(family: str) -> List[dict]:
 
 def summary_table(family: str = "city_1024") -> List[str]:
     """Per planner, medians over the family's runs: the CPU by the end of the first history row
-    with a path and of the row that found the final best, that row, the final gap and CPU."""
+    with a path and of the row that found the final best (row 0: before the first row, whose
+    end is then the CPU given), that row, the final gap and CPU."""
     recs = _records(family)
     astar = statistics.median(r["cpu_seconds"] for r in recs if r["algorithm"] == "astar")
     lines = ["| planner | runs | first path, CPU ms | final best found, CPU ms (max) | found at row | final gap | "
@@ -56,7 +60,8 @@ def summary_table(family: str = "city_1024") -> List[str]:
         rs = [r for r in recs if r["algorithm"] == a and r["status"] == "solved"]
         cpu = [r["history"]["cpu_seconds"] for r in rs]
         first = [c[next(i for i, b in enumerate(r["history"]["best"]) if b is not None)] for r, c in zip(rs, cpu)]
-        found = [c[r["found_iteration"] - 1] for r, c in zip(rs, cpu)]
+        # found_iteration 0: the corridor's path, found before the first row ends (its CPU a bound)
+        found = [c[max(r["found_iteration"], 1) - 1] for r, c in zip(rs, cpu)]
         lines.append(f"| {a} | {len(rs)} | {statistics.median(first) * 1e3:.0f} | {statistics.median(found) * 1e3:.0f} "
                      f"({max(found) * 1e3:.0f}) | {statistics.median(r['found_iteration'] for r in rs):g} | "
                      f"{statistics.median(r['gap'] for r in rs) * 100:.2f} % | "
