@@ -3,7 +3,10 @@
 // (ops/abstract_colony.hpp) or by A* on it (HPA*, abstract_astar.hpp: the exact-side
 // yardstick), refined into a path on the grid inside the clusters it crosses, and improved as
 // every iteration's best is (the pipeline's each and best: taut windows, relay). The colony
-// chooses the corridor; the library's repair refines it.
+// chooses the corridor; the library's repair refines it. With corridor_score = grid the colony
+// scores its routes by their repaired length (scored_on_the_grid), so that it learns from what a
+// route gives once repaired, not from its length on the abstract graph; with corridor_band a
+// colony's grid ants walk only near the corridor's paths (corridor_fence).
 //
 // What each planner is handed (docs/planners.md, "Corridor"): a colony (ACA, ACA-GA) gets the
 // path as the best to beat, which bounds its walks as a relay leg's known path does
@@ -48,9 +51,7 @@ inline std::vector<Path> scored_on_the_grid(const Problem& problem, const Params
     const auto known = seen.find(route);
     if (known != seen.end()) return known->second;
     Path path = query.refine(route, rng);
-    pipeline.each(problem, path, rng);
-    double length = path_length(problem.grid(), path);
-    pipeline.best(problem, path, length, rng, rec);
+    const double length = pipeline.repair(problem, path, rng, rec);
     rec.offer_before_rows(path, length);
     seen.emplace(route, length);
     repaired.emplace_back(length, std::move(path));
@@ -69,9 +70,10 @@ inline std::vector<Path> scored_on_the_grid(const Problem& problem, const Params
   return paths;
 }
 
-// The corridor's paths, refined on the grid and not yet improved (but with corridor_score = grid): one a corridor the abstract
-// colony kept (corridor_routes; HPA*'s one route), its best route's first; none when the phase is
-// off (it then draws nothing) or found no route. Their ant steps are counted in `rec`; the
+// The corridor's paths, refined on the grid and not yet improved (with corridor_score = grid:
+// improved, scored_on_the_grid's): one a corridor the abstract colony kept (corridor_routes;
+// HPA*'s one route), its best route's first; none when the phase is off (it then draws nothing)
+// or found no route. Their ant steps are counted in `rec`; the
 // abstract colony stops early when the run's time_limit is spent.
 inline std::vector<Path> corridor_paths(const Problem& problem, const Params& p, const ops::PheromoneLevels& levels,
                                         Rng& rng, Recorder& rec) {
@@ -157,12 +159,8 @@ CorridorLead lead_with_corridor(const Problem& problem, const Params& p, Rng& rn
                                 Pipeline& pipeline) {
   std::vector<Path> found = corridor_paths(problem, p, tau.levels(), rng, rec);
   if (found.empty()) return {};
-  const std::size_t best = shortest_improved(found, rec, [&](Path& path) {
-    pipeline.each(problem, path, rng);
-    double length = path_length(problem.grid(), path);
-    pipeline.best(problem, path, length, rng, rec);
-    return length;
-  });
+  const std::size_t best =
+      shortest_improved(found, rec, [&](Path& path) { return pipeline.repair(problem, path, rng, rec); });
   const Path& path = found[best];
   if (p.corridor_handoff == CorridorHandoff::pheromone)
     tau.reinforce(problem.moves(), path, path_length(problem.grid(), path), p.global_rate, p.Q);

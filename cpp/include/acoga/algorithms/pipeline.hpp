@@ -62,6 +62,14 @@ class Pipeline {
     return (config_.taut == TautOn::all && tighten_(problem, path, rng)) || cut;
   }
 
+  // A path repaired as an iteration's best is (each, then best); its length after.
+  double repair(const Problem& problem, Path& path, Rng& rng, Recorder& rec) {
+    each(problem, path, rng);
+    double length = path_length(problem.grid(), path);
+    best(problem, path, length, rng, rec);
+    return length;
+  }
+
   // Shortcut alone (the GA's first population).
   bool cut(const Problem& problem, Path& path) { return config_.shortcut && shortcut_(problem, path); }
 

@@ -203,7 +203,9 @@ class Colony {
   // closing ant's own way or cells closed before it; yet it may have been another ant's only
   // link to that way, and that ant then searches what is left to it and is dropped. On the
   // 512 x 512 maps closing took the walks from 62 to 185 times c* down to 4 to 48 times
-  // (bench/README.md, "Large maps"); tests/cpp/test_colony.cpp measures both effects.
+  // (bench/README.md, "Large maps"); tests/cpp/test_colony.cpp measures both effects. With a
+  // fence the closed set is read whatever the policy (it starts from the fence), and written only
+  // under DeadEnd::share.
   // Lazy: the heuristic and pheromone are made ready (cover()) where the ants move.
   // Never inlined (it runs once a construction, so that costs nothing): the benchmarks count
   // the instructions of an ant step as this function's (bench/README.md, "Instructions per ant
