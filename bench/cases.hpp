@@ -34,7 +34,7 @@ inline Cell parse_cell(const Grid& g, const std::string& s, const char* what) {
 }
 
 // The indices of the scenarios the options select, in file order: --scenarios, then --bucket,
-// then at most --per-bucket of each bucket.
+// then, in each bucket, the first --skip-per-bucket passed over and at most --per-bucket of the rest.
 inline std::vector<std::size_t> select_scenarios(const std::vector<io::Scenario>& scen, const Options& o) {
   const auto n = static_cast<long long>(scen.size());
   Range range{0, n, 1};
@@ -54,7 +54,8 @@ inline std::vector<std::size_t> select_scenarios(const std::vector<io::Scenario>
     bool wanted = buckets.empty();
     for (const Range& b : buckets) wanted = wanted || b.contains(s.bucket);
     if (!wanted) continue;
-    if (o.per_bucket > 0 && taken[s.bucket]++ >= o.per_bucket) continue;
+    const long long k = taken[s.bucket]++ - o.skip_per_bucket;
+    if (k < 0 || (o.per_bucket > 0 && k >= o.per_bucket)) continue;
     out.push_back(static_cast<std::size_t>(i));
   }
   if (out.empty()) fail("no scenario of " + o.scen + " matches the selection");

@@ -16,7 +16,7 @@
 namespace acoga::bench {
 
 inline const char* usage_head = R"(usage: acoga-bench --map FILE (--start S --goal G | --scen FILE [--scenarios RANGE] [--bucket LIST]
-                   [--per-bucket K]) [--algorithm LIST] [--runs N] [--seed BASE] [--threads T]
+                   [--per-bucket K] [--skip-per-bucket J]) [--algorithm LIST] [--runs N] [--seed BASE] [--threads T]
                    [--diagonal RULE] [--preset NAME] [--param NAME=VALUE]... [--no-reference] [--format jsonl|csv]
                    [--output FILE] [--history] [--path] [--progress | --no-progress] [--list-params]
 
@@ -32,6 +32,8 @@ Input
                       S-th of them; A: and :B allowed
   --bucket LIST       only these buckets: numbers and ranges (A:B, A:B:S) separated by commas
   --per-bucket K      at most the first K selected scenarios of each bucket
+  --skip-per-bucket J pass over the first J selected scenarios of each bucket (before
+                      --per-bucket): scenarios held out from those a protocol tuned on
 Planners
   --algorithm LIST    comma-separated planners (below), astar, or all (every planner);
                       default aca-ga
@@ -83,6 +85,7 @@ struct Options {
   Action action = Action::run;
   std::string map, scen, format = "jsonl", output, start, goal, scenarios, buckets, preset = "default";
   long long per_bucket = 0;  // 0: all
+  long long skip_per_bucket = 0;
   std::vector<std::string> algorithms{"aca-ga"};
   std::vector<std::pair<std::string, std::string>> params;
   long long runs = 10, threads = 0;
@@ -194,6 +197,7 @@ inline Options parse_options(const std::vector<std::string>& args) {
     else if (a == "--scenarios") o.scenarios = value();
     else if (a == "--bucket") o.buckets = value();
     else if (a == "--per-bucket") o.per_bucket = parse_whole(value(), "--per-bucket");
+    else if (a == "--skip-per-bucket") o.skip_per_bucket = parse_whole(value(), "--skip-per-bucket");
     else if (a == "--start") o.start = value();
     else if (a == "--goal") o.goal = value();
     else if (a == "--algorithm") o.algorithms = split(value(), ',');
@@ -219,8 +223,8 @@ inline Options parse_options(const std::vector<std::string>& args) {
   if (o.map.empty()) fail("--map is required (see --help)");
   if (!o.scen.empty() && (!o.start.empty() || !o.goal.empty())) fail("give either --scen or --start and --goal, not both");
   if (o.scen.empty() && (o.start.empty() || o.goal.empty())) fail("give either --scen or both --start and --goal");
-  if ((!o.scenarios.empty() || !o.buckets.empty() || o.per_bucket) && o.scen.empty())
-    fail("--scenarios, --bucket and --per-bucket need --scen");
+  if ((!o.scenarios.empty() || !o.buckets.empty() || o.per_bucket || o.skip_per_bucket) && o.scen.empty())
+    fail("--scenarios, --bucket, --per-bucket and --skip-per-bucket need --scen");
   if (o.runs < 1 || o.runs > 1000000) fail("--runs must be between 1 and 1000000");
   if (o.threads > 1024) fail("--threads must be at most 1024");
   if (o.format != "jsonl" && o.format != "csv") fail("unknown format '" + o.format + "' (jsonl or csv)");

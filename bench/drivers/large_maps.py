@@ -31,6 +31,13 @@ subset of the protocol that the default's records hold too (`--buckets`, `--per-
 
     python3 bench/run.py large_maps movingai --preset plain --maps ... --buckets 5 --per-bucket 1 --seeds 2
     python3 bench/run.py large_maps beside --preset plain   # per planner, both presets, the same runs
+
+Held out (`--held-out`, results in bench/results/large_maps/held_out/): the protocol on what its
+defaults were not tuned on: seeds 3, 4, 5 and, in each bucket, the PER_BUCKET scenarios after those
+the protocol plans (the ROS maps: their 20 queries, seeds 3 to 5).
+
+    python3 bench/run.py large_maps movingai --held-out && python3 bench/run.py large_maps ros --held-out
+    python3 bench/run.py large_maps summary --held-out
 """
 from __future__ import annotations
 
@@ -60,6 +67,7 @@ PLANNERS: tuple = ()  # every planner (acoga.ALGORITHMS) unless --planners; main
 # The protocol's size (main sets it from --buckets, --per-bucket, --seeds, --queries): each
 # smaller value picks a subset of the full protocol's runs.
 BUCKETS, PER_BUCKET, SEEDS, QUERIES = 20, 2, 3, 20
+FIRST_SEED, SKIP_PER_BUCKET = 0, 0  # --held-out: 3, PER_BUCKET (main sets them)
 
 
 def bench(mapfile: str, selection: List[str], runs: int, planners: Optional[Sequence[str]] = None,
@@ -67,7 +75,7 @@ def bench(mapfile: str, selection: List[str], runs: int, planners: Optional[Sequ
     """The records of acoga-bench's runs of the planners (PLANNERS unless given) and A* on the
     selected queries, one thread, with params (PARAMS unless given) over PRESET."""
     args = ["--map", mapfile, *selection, "--algorithm", ",".join((*(planners or PLANNERS), "astar")),
-            "--runs", str(runs), "--threads", "1", "--diagonal", RULE, "--preset", PRESET]
+            "--runs", str(runs), "--seed", str(FIRST_SEED), "--threads", "1", "--diagonal", RULE, "--preset", PRESET]
     for o in PARAMS if params is None else params:
         args += ["--param", o]
     return run_bench(*args, echo=echo)
@@ -151,7 +159,7 @@ def task_movingai(args) -> None:
             continue
         scen = next(p for p in (Path(str(mapfile) + ".scen"), *mapfile.parent.glob(name + "*.scen")) if p.exists())
         selection = ["--scen", os.path.relpath(scen, REPO), "--bucket", ",".join(map(str, buckets(scen))),
-                     "--per-bucket", str(PER_BUCKET)]
+                     "--per-bucket", str(PER_BUCKET), "--skip-per-bucket", str(SKIP_PER_BUCKET)]
         records = bench(os.path.relpath(mapfile, REPO), selection, SEEDS)
         write(RESULTS / f"{name}.jsonl.gz", records)
         print(f"    {name}: {len(records)} runs")
@@ -384,7 +392,7 @@ def task_beside(_args) -> None:
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
-    global PARAMS, PRESET, RESULTS, PLANNERS, BUCKETS, PER_BUCKET, SEEDS, QUERIES
+    global PARAMS, PRESET, RESULTS, PLANNERS, BUCKETS, PER_BUCKET, SEEDS, QUERIES, FIRST_SEED, SKIP_PER_BUCKET
     import acoga  # noqa: PLC0415  (every planner the core has)
     ap = argparse.ArgumentParser(prog="bench/run.py large_maps", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -401,11 +409,15 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     ap.add_argument("--per-bucket", type=int, default=PER_BUCKET, help="movingai: scenarios a bucket (default 2)")
     ap.add_argument("--seeds", type=int, default=SEEDS, help="seeds a query: 0 .. N-1 (default 3)")
     ap.add_argument("--queries", type=int, default=QUERIES, help="ros: the first N of each map's 20 queries")
+    ap.add_argument("--held-out", action="store_true",
+                    help="seeds 3 to 5 and each bucket's next scenarios; results in .../held_out/")
     args = ap.parse_args(argv)
     PARAMS, PRESET = tuple(args.param), args.preset
     PLANNERS = tuple(args.planners.split(","))
     BUCKETS, PER_BUCKET, SEEDS, QUERIES = args.buckets, args.per_bucket, args.seeds, args.queries
-    folder = ((f"preset={PRESET}",) if PRESET != "default" else ()) + PARAMS
+    folder = ((f"preset={PRESET}",) if PRESET != "default" else ()) + PARAMS + (("held_out",) if args.held_out else ())
+    if args.held_out:
+        FIRST_SEED, SKIP_PER_BUCKET = 3, PER_BUCKET
     if folder:
         RESULTS = RESULTS / ",".join(folder)
     tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": printer(report_table),

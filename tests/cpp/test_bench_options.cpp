@@ -146,6 +146,7 @@ TEST(BenchOptions, BadInputIsOneClearLine) {
       {{"--map", map04, "--scen", "a.scen", "--scenarios", "a:b"}, "--scenarios start 'a'"},
       {{"--map", map04, "--scen", "a.scen", "--bucket", "1,x"}, "--bucket 'x'"},
       {{"--map", map04, "--scen", "a.scen", "--per-bucket", "-1"}, "--per-bucket '-1'"},
+      {{"--map", map04, "--start", "1", "--goal", "100", "--skip-per-bucket", "2"}, "need --scen"},
   };
   for (const auto& [args, expected] : cases) {
     const std::string e = error_of(args);
@@ -181,6 +182,11 @@ TEST(BenchCases, SelectionByRangeBucketAndPerBucket) {
   o.buckets = "1,3:";
   o.per_bucket = 2;
   EXPECT_EQ(select_scenarios(scen, o), (std::vector<std::size_t>{4, 5, 12, 13, 16, 17}));
+  o.skip_per_bucket = 2;  // the scenarios next to those: held out from a protocol tuned on them
+  EXPECT_EQ(select_scenarios(scen, o), (std::vector<std::size_t>{6, 7, 14, 15, 18, 19}));
+  o.skip_per_bucket = 3;
+  EXPECT_EQ(select_scenarios(scen, o), (std::vector<std::size_t>{7, 15, 19}));
+  o.skip_per_bucket = 0;
   o.buckets = "9";
   EXPECT_NE(failure_of([&] { select_scenarios(scen, o); }).find("no scenario of x.scen matches"), std::string::npos);
   o.buckets = "";
