@@ -22,4 +22,5 @@ PYBIND11_MODULE(_core, m) {
       m, "MissingFileError", py::make_tuple(error, py::handle(PyExc_FileNotFoundError)));
   acoga::bindings::register_grid(m);
   acoga::bindings::register_planners(m);
+  acoga::bindings::register_dynamic(m);
 }

@@ -5,4 +5,5 @@
 namespace acoga::bindings {
 void register_grid(pybind11::module_& m);
 void register_planners(pybind11::module_& m);
+void register_dynamic(pybind11::module_& m);
 }

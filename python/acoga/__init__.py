@@ -11,6 +11,7 @@ indexes (``experiments``) and the command line (``cli``); ARCHITECTURE.md draws 
 from ._core import __version__
 from ._internal import lazy_submodules
 from .animation import Animation, animate, write_animation
+from .dynamic import DStarLite
 from .errors import ArgumentTypeError, Error, FileFormatError, MissingFileError
 from .experiments import indexes
 from .experiments.experiment import Case, load_cases, run_experiment
@@ -56,6 +57,7 @@ __all__ = [
     "MissingFileError",
     "ArgumentTypeError",
     "Grid",
+    "DStarLite",
     "DIAGONAL_RULES",
     "DEFAULT_DIAGONAL_RULE",
     "shortest_path",

@@ -84,3 +84,19 @@ TEST(DiagonalRule, NamesRoundTripAndUnknownNamesAreListed) {
   }
   EXPECT_EQ(default_diagonal_rule, DiagonalRule::only_when_no_obstacle);
 }
+
+TEST(MoveTable, RefreshAroundAChangedCellEqualsABuildFromScratch) {
+  std::mt19937_64 rng(7);
+  for (DiagonalRule rule : all_diagonal_rules) {
+    Grid g = test::random_grid(9, 7, 0.3, rng);
+    MoveTable m(g, rule);
+    std::uniform_int_distribution<Cell> cell(0, g.size() - 1);
+    for (int k = 0; k < 200; ++k) {
+      const Cell c = cell(rng);
+      g.set_blocked(c, !g.blocked(c));
+      m.refresh_around(g, g.x_of(c), g.y_of(c));
+      const MoveTable fresh(g, rule);
+      for (Cell v = 0; v < g.size(); ++v) ASSERT_EQ(m.mask(v), fresh.mask(v)) << "rule " << to_string(rule) << ", cell " << v;
+    }
+  }
+}

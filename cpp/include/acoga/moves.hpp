@@ -22,21 +22,17 @@ class MoveTable {
     mask_.assign(static_cast<std::size_t>(grid.size()), 0);
     for (int d = 0; d < direction_count; ++d) offset_[d] = direction_dx[d] + direction_dy[d] * width_;
     for (int y = 0; y < grid.height(); ++y)
-      for (int x = 0; x < grid.width(); ++x) {
-        const Cell c = grid.index(x, y);
-        if (grid.blocked(c)) continue;
-        std::uint8_t m = 0;
-        for (int d = 0; d < direction_count; ++d) {
-          const int dx = direction_dx[d], dy = direction_dy[d];
-          if (grid.blocked_at(x + dx, y + dy)) continue;
-          if (is_diagonal(d)) {
-            const int beside = int(grid.blocked_at(x + dx, y)) + int(grid.blocked_at(x, y + dy));
-            if (!diagonal_allowed(rule, beside)) continue;
-          }
-          m = static_cast<std::uint8_t>(m | (1u << d));
-        }
-        mask_[static_cast<std::size_t>(c)] = m;
-      }
+      for (int x = 0; x < grid.width(); ++x) mask_[static_cast<std::size_t>(grid.index(x, y))] = mask_at(grid, x, y);
+  }
+
+  // After cell (x, y) of `grid` changed: the masks it enters, its own and its 8 neighbours' (a
+  // diagonal between two of its neighbours passes beside it). A table the grid's cache shares
+  // (move_table) is never refreshed: the grid's change drops it.
+  void refresh_around(const Grid& grid, int x, int y) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (grid.contains(x + dx, y + dy))
+          mask_[static_cast<std::size_t>(grid.index(x + dx, y + dy))] = mask_at(grid, x + dx, y + dy);
   }
 
   DiagonalRule rule() const noexcept { return rule_; }
@@ -60,6 +56,21 @@ class MoveTable {
   static int popcount(std::uint8_t m) noexcept { return direction_count_in(m); }
 
  private:
+  std::uint8_t mask_at(const Grid& grid, int x, int y) const {
+    if (grid.blocked(grid.index(x, y))) return 0;
+    std::uint8_t m = 0;
+    for (int d = 0; d < direction_count; ++d) {
+      const int dx = direction_dx[d], dy = direction_dy[d];
+      if (grid.blocked_at(x + dx, y + dy)) continue;
+      if (is_diagonal(d)) {
+        const int beside = int(grid.blocked_at(x + dx, y)) + int(grid.blocked_at(x, y + dy));
+        if (!diagonal_allowed(rule_, beside)) continue;
+      }
+      m = static_cast<std::uint8_t>(m | (1u << d));
+    }
+    return m;
+  }
+
   DiagonalRule rule_;
   int width_;
   std::array<Cell, 8> offset_{};

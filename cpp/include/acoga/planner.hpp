@@ -43,18 +43,6 @@ struct PlanOptions {
   std::function<void(const RunResult&)> on_run_done;
 };
 
-namespace detail {
-
-// Wall and thread CPU time from its making.
-struct Stopwatch {
-  std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
-  double cpu0 = thread_cpu_seconds();
-  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); }
-  double cpu_seconds() const { return thread_cpu_seconds() - cpu0; }
-};
-
-}  // namespace detail
-
 // The reference of a query: A*'s answer and the wall and CPU time it took.
 struct Reference {
   ShortestPath optimum;

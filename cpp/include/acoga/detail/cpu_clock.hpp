@@ -1,6 +1,7 @@
 // The CPU time of the calling thread: unlike wall time, unaffected by other work on the machine.
 #pragma once
 
+#include <chrono>
 #include <ctime>
 #include <limits>
 
@@ -13,5 +14,13 @@ inline double thread_cpu_seconds() noexcept {
 #endif
   return std::numeric_limits<double>::quiet_NaN();
 }
+
+// Wall and thread CPU time from its making.
+struct Stopwatch {
+  std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
+  double cpu0 = thread_cpu_seconds();
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); }
+  double cpu_seconds() const { return thread_cpu_seconds() - cpu0; }
+};
 
 }  // namespace acoga::detail
