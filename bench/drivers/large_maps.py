@@ -15,6 +15,7 @@ bench/docs_numbers.py writes into the docs; `figure` draws the gap against c* pe
     python3 bench/run.py large_maps ros-queries
     python3 bench/run.py large_maps ros
     python3 bench/run.py large_maps summary     # per planner, the maps of 256 x 256 and more
+    python3 bench/run.py large_maps targets     # issue 24's quality targets, 1,024² and 256² and more
     python3 bench/run.py large_maps report      # per map and planner
     python3 bench/run.py large_maps buckets     # per planner: buckets meeting the targets
     python3 bench/run.py large_maps figure      # bench/results/large_maps/gap_vs_cstar.png
@@ -314,6 +315,28 @@ def summary_table(runs: Dict[str, List[dict]]) -> List[str]:
     return out + ["", f"Maps: {', '.join(big)}."]
 
 
+def targets_table(runs: Dict[str, List[dict]]) -> List[str]:
+    """Issue 24's quality targets per planner, on the 1,024² maps and on every map of 256² and
+    more: median gap (target 0.5 %), shares within 1 % (90 %) and 3 % (98 %), the 90th
+    percentile, and the queries whose median over their seeds is above 5 % (none)."""
+    big = big_maps(runs)
+    out = ["| maps | planner | runs | median gap | within 1 % | within 3 % | 90th pct gap | queries over 5 % (largest median) |",
+           "|---|---|---|---|---|---|---|---|"]
+    for label, names in (("1,024²", [m for m in big if cells_of(big[m]) >= 1024 * 1024]), ("256² and more", list(big))):
+        for planner in planners_of(big):
+            rs = [r for m in names for r in big[m] if r["algorithm"] == planner and reachable(r)]
+            gaps = sorted(gap_pct(r) for r in rs)
+            queries: Dict[tuple, List[float]] = {}
+            for r in rs:
+                queries.setdefault((r["map"], r["start"], r["goal"]), []).append(gap_pct(r))
+            medians = [statistics.median(v) for v in queries.values()]
+            out.append(f"| {label} | {planner} | {len(rs)} | {statistics.median(gaps):.2f} % | "
+                       f"{100 * sum(g <= 1 for g in gaps) / len(gaps):.1f} % | {100 * sum(g <= 3 for g in gaps) / len(gaps):.1f} % | "
+                       f"{gaps[min(len(gaps) - 1, int(0.9 * len(gaps)))]:.2f} % | "
+                       f"{sum(m > 5 for m in medians)} of {len(medians)} ({max(medians):.2f} %) |")
+    return out
+
+
 def run_key(r: dict) -> tuple:
     return r["map"], r["start"], r["goal"], r["seed"]
 
@@ -397,7 +420,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     ap = argparse.ArgumentParser(prog="bench/run.py large_maps", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "summary", "figure", "ablation", "probe",
-                                       "probe-relay", "buckets", "beside"))
+                                       "probe-relay", "buckets", "beside", "targets"))
     ap.add_argument("--maps", default="", help="movingai: only these maps (comma-separated names)")
     ap.add_argument("--last", type=int, default=0, metavar="N", help="ablation: only its last N settings")
     ap.add_argument("--planners", default=",".join(acoga.ALGORITHMS), help="only these planners (comma-separated)")
@@ -423,6 +446,6 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": printer(report_table),
              "figure": task_figure, "ablation": task_ablation, "summary": printer(summary_table), "probe": task_probe,
              "probe-relay": lambda args: task_probe(args, PROBE_RELAY), "buckets": printer(buckets_table),
-             "beside": task_beside}
+             "beside": task_beside, "targets": printer(targets_table)}
     tasks[args.task](args)
     return 0
