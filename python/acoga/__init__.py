@@ -12,6 +12,7 @@ from ._core import __version__
 from ._internal import lazy_submodules
 from .animation import Animation, animate, write_animation
 from .dynamic import DStarLite
+from .navigation import Change, Navigation, navigate
 from .errors import ArgumentTypeError, Error, FileFormatError, MissingFileError
 from .experiments import indexes
 from .experiments.experiment import Case, load_cases, run_experiment
@@ -58,6 +59,9 @@ __all__ = [
     "ArgumentTypeError",
     "Grid",
     "DStarLite",
+    "navigate",
+    "Navigation",
+    "Change",
     "DIAGONAL_RULES",
     "DEFAULT_DIAGONAL_RULE",
     "shortest_path",

@@ -323,6 +323,43 @@ def _command(sub: "argparse._SubParsersAction[_Parser]", run: Callable[[argparse
     return p
 
 
+def _cmd_navigate(args: argparse.Namespace) -> int:
+    from ..navigation import PRIORS, navigate, read_changes
+
+    loaded = cli_maps.load(args)
+    q = cli_maps.query(args, loaded)
+    if args.prior in PRIORS:
+        prior: object = args.prior
+    else:
+        prior = cli_maps.prepare(args, cli_maps.read(argparse.Namespace(**{**vars(args), "map": args.prior})))
+    changes = read_changes(args.changes) if args.changes else ()
+    n = navigate(loaded, q.start, q.goal, sensor_radius=args.sensor_radius, algorithm=args.algorithm,
+                 diagonal=args.diagonal, prior=prior, changes=changes, max_steps=args.max_steps)  # type: ignore[arg-type]
+    record = {"map": str(args.map), **n.to_dict()}
+    if args.json:
+        print(cli_maps.dumps(record))
+        return 0 if n.reached else 1
+    g = loaded.grid
+    metres = cli_maps.in_metres(args, loaded)
+    unit = (lambda v: f"{v * loaded.info.resolution:.2f} m ({v:.2f} cells)") if metres else (lambda v: f"{v:.2f}")
+    cpu = record["replan_cpu_median"], record["replan_cpu_max"]
+    lines = [f"map {args.map}: {g.width} x {g.height}, {g.obstacle_count} obstacles",
+             f"{n.algorithm}, diagonal rule {n.diagonal}, sensor radius {n.sensor_radius:g} cells, prior {n.prior}, "
+             f"{q.start} -> {q.goal}",
+             {"reached": f"reached the goal in {n.steps} steps",
+              "unreachable": f"stopped after {n.steps} steps: the goal is unreachable on what the robot knows",
+              "max_steps": f"stopped at --max-steps after {n.steps} steps"}[n.status],
+             f"travelled {unit(n.travelled)}; omniscient c* "
+             + (unit(n.omniscient) + f" (ratio {n.travelled / n.omniscient:.3f})" if math.isfinite(n.omniscient)
+                and n.omniscient > 0 else "none" if not math.isfinite(n.omniscient) else "0"),
+             f"replans {n.replans}; plan CPU {1e3 * n.plan_cpu_seconds:.2f} ms in all"
+             + (f", a replan {1e3 * cpu[0]:.3f} ms median, {1e3 * cpu[1]:.3f} ms at most" if n.replans else "")]
+    lines.append(("trail (m) " + cli_maps.world_text(loaded, n.trail)) if metres else
+                 "trail " + " ".join(f"{x},{y}" for x, y in n.trail_xy))
+    print("\n".join(lines))
+    return 0 if n.reached else 1
+
+
 def _parser() -> argparse.ArgumentParser:
     p = _Parser(
         prog="acoga",
@@ -392,6 +429,34 @@ def _parser() -> argparse.ArgumentParser:
                      help="output directory (made if missing; a failed experiment leaves it as it was)")
     _add_planner_options(exp)
     cli_maps.add_map_arguments(exp, output_format=False)
+
+    nav = _command(
+        sub, _cmd_navigate, "navigate",
+        help="drive a robot to a goal on a map it learns as it goes, replanning when its path is blocked",
+        description="A robot holds a belief map (cells it has not sensed are free, or as --prior says), moves "
+                    "one cell a step along its plan, senses every cell within --sensor-radius cells of it (a "
+                    "disc, no occlusion), and replans only when what it sensed blocks the rest of its path. "
+                    "--changes FILE changes the true map at given steps (doors that close, pallets that appear). "
+                    "Prints whether it arrived, the length it drove beside c* on the true final map, its replans "
+                    "and their CPU, and its trail; --json prints the same as one object.",
+    )
+    _add_case_arguments(nav)
+    nav.add_argument("--sensor-radius", type=float, required=True, metavar="R",
+                     help="the robot senses every cell whose centre is within R cells of its own (at least 1.5)")
+    nav.add_argument("--prior", default="unknown", metavar="unknown|map|FILE",
+                     help="what the robot believes before it senses: unknown (every cell free; default), map (the "
+                          "true map at the start), or a map file of the same size, loaded as MAP is")
+    nav.add_argument("--changes", metavar="FILE",
+                     help="changes of the true map: CSV with the header step,x,y,change (change: block or free; "
+                          "step 0 before the robot first senses, step k after its k-th move)")
+    nav.add_argument("--algorithm", default="dstar-lite", choices=("dstar-lite", "astar"),
+                     help="the replanner: dstar-lite (D* Lite, repairing its last search; default) or astar (A* "
+                          "from scratch at each replan)")
+    nav.add_argument("--diagonal", default=DEFAULT_DIAGONAL_RULE, choices=DIAGONAL_RULES,
+                     help=f"when a diagonal move may pass an obstacle corner (default {DEFAULT_DIAGONAL_RULE})")
+    nav.add_argument("--max-steps", type=int, metavar="N", help="stop after N moves (default 4 x the map's cells)")
+    nav.add_argument("--json", action="store_true", help="print one JSON object")
+    cli_maps.add_map_arguments(nav, output_format=False)
 
     rep = _command(
         sub, _cmd_reproduce, "reproduce",

@@ -1,0 +1,139 @@
+"""acoga.navigate and `acoga navigate`: a robot that learns its map as it drives. With the map
+known it drives c*; on an unknown map it arrives by legal moves, never shorter than c*; a door
+that closes ahead makes it replan; bad input is a clear error, from Python and the command line."""
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import acoga
+from acoga.navigation import Change, navigate, read_changes
+
+from conftest import HANG_SECONDS
+
+REPLANNERS = ("dstar-lite", "astar")
+
+
+def random_grid(rng, w, h, density):
+    cells = (rng.random((h, w)) < density).astype(np.uint8)
+    cells[-1, 0] = cells[0, -1] = 0  # (0, 0) and (w - 1, h - 1) free
+    return acoga.Grid.from_array(cells)
+
+
+def legal_moves(grid, trail, diagonal):
+    return all(acoga.check_path(grid, a, b, [a, b], diagonal) == (True, "") for a, b in zip(trail, trail[1:]))
+
+
+@pytest.mark.parametrize("algorithm", REPLANNERS)
+def test_a_known_map_is_driven_at_c_star_without_a_replan(algorithm):
+    rng = np.random.default_rng(3)
+    for _ in range(10):
+        g = random_grid(rng, 30, 20, 0.25)
+        start, goal = g.serial(0, 0), g.serial(29, 19)
+        c_star, _ = acoga.shortest_path(g, start, goal)
+        n = navigate(g, start, goal, sensor_radius=3, algorithm=algorithm, prior="map")
+        if math.isinf(c_star):
+            assert n.status == "unreachable" and n.steps == 0
+            continue
+        assert n.reached and n.replans == 0
+        assert n.travelled == pytest.approx(c_star, abs=1e-9) and n.omniscient == pytest.approx(c_star)
+        assert n.trail[0] == start and n.trail[-1] == goal and legal_moves(g, n.trail, n.diagonal)
+
+
+@pytest.mark.parametrize("algorithm", REPLANNERS)
+@pytest.mark.parametrize("diagonal", acoga.DIAGONAL_RULES)
+def test_an_unknown_map_is_learnt_and_driven_by_legal_moves(algorithm, diagonal):
+    rng = np.random.default_rng(11)
+    reached = 0
+    for _ in range(8):
+        g = random_grid(rng, 25, 25, 0.3)
+        start, goal = g.serial(0, 0), g.serial(24, 24)
+        n = navigate(g, start, goal, sensor_radius=2.5, algorithm=algorithm, diagonal=diagonal)
+        c_star, _ = acoga.shortest_path(g, start, goal, diagonal)
+        assert n.status == ("unreachable" if math.isinf(c_star) else "reached")
+        assert legal_moves(g, n.trail, diagonal)
+        if n.reached:
+            reached += 1
+            assert n.travelled >= c_star - 1e-9 and n.replans >= 1
+            assert len(n.replan_cpu_seconds) == n.replans
+    assert reached >= 2
+
+
+@pytest.mark.parametrize("algorithm", REPLANNERS)
+def test_a_door_that_closes_ahead_sends_the_robot_round_the_other_way(algorithm):
+    # The top row runs straight from start to goal; a longer way goes down and back up. A door
+    # in the top row shuts when the robot has made 3 moves towards it.
+    rows = ["...........",
+            ".#########.",
+            ".#########.",
+            ".#########.",
+            "...........",
+            "###########"]
+    g = acoga.Grid.from_array([[1 if c == "#" else 0 for c in r] for r in rows])
+    start, goal, door = g.serial(0, 5), g.serial(10, 5), (5, 5)
+    open_run = navigate(g, start, goal, sensor_radius=2, algorithm=algorithm, prior="map")
+    assert g.serial(*door) in open_run.trail and open_run.travelled == 10
+    n = navigate(g, start, goal, sensor_radius=2, algorithm=algorithm, prior="map",
+                 changes=[Change(3, blocked=(door,))])
+    assert n.reached and n.replans == 1 and g.serial(*door) not in n.trail
+    shut = acoga.Grid.from_array(np.where(np.arange(11)[None, :] == 5, 1, 0) * (np.arange(6)[:, None] == 0)
+                                 | g.to_array())
+    assert n.omniscient == pytest.approx(acoga.shortest_path(shut, start, goal)[0])
+    assert n.travelled == pytest.approx(n.omniscient + 6)  # three cells towards the door and back
+    assert legal_moves(shut, n.trail, n.diagonal)
+
+
+def test_a_walled_off_goal_is_unreachable_and_the_record_loads_into_pandas():
+    g = acoga.Grid.from_array([[0, 0, 1, 0], [0, 0, 1, 0], [0, 0, 1, 0]])
+    n = navigate(g, (0, 0), (3, 0), sensor_radius=1.5)
+    assert n.status == "unreachable" and not n.reached and math.isinf(n.omniscient)
+    frame = pd.DataFrame([n.to_dict(), navigate(g, (0, 0), (1, 2), sensor_radius=1.5).to_dict()])
+    assert list(frame["status"]) == ["unreachable", "reached"] and frame["omniscient"].isna().tolist() == [True, False]
+
+
+def test_bad_input_is_a_clear_error(tmp_path):
+    g = acoga.Grid.from_array(np.zeros((4, 4), np.uint8))
+    with pytest.raises(acoga.Error, match="at least 1.5"):
+        navigate(g, 1, 16, sensor_radius=1)
+    with pytest.raises(acoga.Error, match="navigate drives"):
+        navigate(g, 1, 16, sensor_radius=2, algorithm="aca")
+    with pytest.raises(acoga.Error, match="where the robot is"):
+        navigate(g, 1, 16, sensor_radius=2, changes=[Change(0, blocked=(1,))])
+    with pytest.raises(acoga.Error, match="same size"):
+        navigate(g, 1, 16, sensor_radius=2, prior=acoga.Grid.from_array(np.zeros((3, 4), np.uint8)))
+    bad = tmp_path / "changes.csv"
+    bad.write_text("step,x,y,change\n3,1,1,block\n4,1,x,free\n")
+    with pytest.raises(acoga.FileFormatError, match=r"changes.csv:3: step, x and y must be whole numbers"):
+        read_changes(bad)
+    bad.write_text("step,x,y,change\n3,1,1,open\n")
+    with pytest.raises(acoga.FileFormatError, match=r"changes.csv:2: change must be block or free"):
+        read_changes(bad)
+    bad.write_text("x,y\n")
+    with pytest.raises(acoga.FileFormatError, match=r"changes.csv:1: .*header"):
+        read_changes(bad)
+
+
+def run_cli(*args):
+    return subprocess.run([sys.executable, "-m", "acoga", "navigate", *map(str, args)], capture_output=True,
+                          text=True, timeout=HANG_SECONDS)
+
+
+def test_the_command_line_drives_and_prints_one_json_object(tmp_path):
+    m = tmp_path / "m.txt"
+    m.write_text("\n".join(" ".join(r) for r in ["0000000", "0111110", "0000000"]) + "\n")
+    changes = tmp_path / "c.csv"
+    changes.write_text("step,x,y,change\n0,3,0,block\n")
+    r = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "2", "--changes", changes, "--json")
+    assert r.returncode == 0, r.stderr
+    rec = json.loads(r.stdout)
+    assert rec["reached"] and rec["status"] == "reached" and rec["map"] == str(m)
+    assert rec["trail_xy"][0] == [0, 1] and rec["trail_xy"][-1] == [6, 1] and [3, 0] not in rec["trail_xy"]
+    text = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "2", "--algorithm", "astar")
+    assert text.returncode == 0 and "reached the goal" in text.stdout and "omniscient c*" in text.stdout
+    bad = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "1")
+    assert bad.returncode == 2 and "at least 1.5" in bad.stderr and "Traceback" not in bad.stderr
