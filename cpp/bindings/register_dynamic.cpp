@@ -1,5 +1,6 @@
-// Planning on a map that changes: D* Lite (dstar_lite.hpp). Cells cross as serials; every
-// verb releases the GIL, and one object's verbs are serialised (it is one robot's state).
+// Planning on a map that changes: the planning session (session.hpp) and D* Lite
+// (dstar_lite.hpp). Cells cross as serials; every verb releases the GIL, and one object's verbs
+// are serialised (it is one robot's state).
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -8,7 +9,9 @@
 #include <vector>
 
 #include "acoga/dstar_lite.hpp"
+#include "acoga/memory.hpp"
 #include "acoga/planner.hpp"
+#include "acoga/session.hpp"
 #include "register.hpp"
 
 namespace acoga::bindings {
@@ -16,6 +19,13 @@ namespace acoga::bindings {
 namespace py = pybind11;
 
 namespace {
+
+struct SessionBox {
+  Session session;
+  std::mutex busy;
+  SessionBox(const Grid& g, Algorithm a, DiagonalRule rule, Params p, std::uint64_t seed, Reuse reuse, bool reference)
+      : session(g, a, rule, std::move(p), seed, reuse, reference) {}
+};
 
 struct DStarLiteBox {
   DStarLite search;
@@ -39,6 +49,54 @@ PlanOutput output(RunResult r) {
 }  // namespace
 
 void register_dynamic(py::module_& m) {
+  py::list reuses;
+  for (Reuse r : all_reuses) reuses.append(std::string(to_string(r)));
+  m.attr("REUSES") = py::tuple(reuses);
+  m.def("stream_seed", &stream_seed, py::arg("seed"), py::arg("k"),
+        "The seed of plan k of a session seeded `seed` (k = 0: the seed itself).");
+
+  py::class_<SessionBox>(m, "Session")
+      .def(py::init([](const Grid& g, const std::string& algorithm, const std::string& diagonal, std::uint64_t seed,
+                       const std::string& reuse, const std::string& preset_name, const py::dict& overrides,
+                       bool reference) {
+             const Algorithm a = parse_algorithm(algorithm);
+             const DiagonalRule rule = parse_diagonal_rule(diagonal);
+             const Reuse r = parse_reuse(reuse);
+             Params p = params_from(preset_name, overrides);
+             require_memory(g, p, 1);
+             return std::make_unique<SessionBox>(g, a, rule, std::move(p), seed, r, reference);
+           }),
+           py::arg("grid"), py::arg("algorithm"), py::arg("diagonal"), py::arg("seed"), py::arg("reuse"),
+           py::arg("preset"), py::arg("params"), py::arg("reference"))
+      .def("plan", [](SessionBox& b, long long start, long long goal) {
+        const Grid& g = b.session.grid();
+        const Cell s = g.cell_of_serial(start, "start"), t = g.cell_of_serial(goal, "goal");
+        py::gil_scoped_release release;
+        const std::lock_guard<std::mutex> lock(b.busy);
+        return b.session.plan(s, t);
+      }, py::arg("start"), py::arg("goal"))
+      .def("replan", [](SessionBox& b, long long start) {
+        const Cell s = b.session.grid().cell_of_serial(start, "start");
+        py::gil_scoped_release release;
+        const std::lock_guard<std::mutex> lock(b.busy);
+        return b.session.replan(s);
+      }, py::arg("start"))
+      .def("update", [](SessionBox& b, const std::vector<long long>& blocked, const std::vector<long long>& freed) {
+        const Grid& g = b.session.grid();
+        const std::vector<Cell> on = cells_of(g, blocked, "blocked cell"), off = cells_of(g, freed, "freed cell");
+        py::gil_scoped_release release;
+        const std::lock_guard<std::mutex> lock(b.busy);
+        b.session.update(on, off);
+      }, py::arg("blocked"), py::arg("freed"))
+      .def_property_readonly("grid", [](SessionBox& b) {
+        const std::lock_guard<std::mutex> lock(b.busy);
+        return Grid(b.session.grid());
+      })
+      .def_property_readonly("replans", [](SessionBox& b) {
+        const std::lock_guard<std::mutex> lock(b.busy);
+        return b.session.replans();
+      });
+
   py::class_<DStarLiteBox>(m, "DStarLite")
       .def(py::init([](const Grid& g, const std::string& diagonal) {
              return std::make_unique<DStarLiteBox>(g, parse_diagonal_rule(diagonal));

@@ -27,8 +27,6 @@ namespace acoga::bindings {
 
 namespace py = pybind11;
 
-namespace {
-
 Params params_from(const std::string& preset_name, const py::dict& overrides) {
   Params p = preset(preset_name);
   for (const auto& [key, value] : overrides) {
@@ -47,6 +45,8 @@ Params params_from(const std::string& preset_name, const py::dict& overrides) {
   validate(p);
   return p;
 }
+
+namespace {
 
 // int, float or str, as the table types the value.
 py::object to_python(const ParamValue& v) {

@@ -11,7 +11,7 @@ indexes (``experiments``) and the command line (``cli``); ARCHITECTURE.md draws 
 from ._core import __version__
 from ._internal import lazy_submodules
 from .animation import Animation, animate, write_animation
-from .dynamic import DStarLite
+from .dynamic import REUSES, DStarLite, Session, stream_seed
 from .navigation import Change, Navigation, navigate
 from .errors import ArgumentTypeError, Error, FileFormatError, MissingFileError
 from .experiments import indexes
@@ -59,6 +59,9 @@ __all__ = [
     "ArgumentTypeError",
     "Grid",
     "DStarLite",
+    "Session",
+    "REUSES",
+    "stream_seed",
     "navigate",
     "Navigation",
     "Change",

@@ -8,8 +8,8 @@ believed free unless the prior says otherwise. Changes of the true map (:class:`
 ``--changes FILE``) happen at given steps, before the robot senses.
 
 The replanners are D* Lite (``"dstar-lite"``, :class:`acoga.DStarLite`, repairing its last
-search) and A* from scratch at each replan (``"astar"``); both exact, so the robot drives what
-an exact planner on its belief would have it drive.
+search), A* from scratch at each replan (``"astar"``), both exact, and every planner of
+:data:`acoga.ALGORITHMS` in a :class:`acoga.Session` (``reuse`` says what its replans reuse).
 """
 
 from __future__ import annotations
@@ -24,12 +24,14 @@ from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from .dynamic import DStarLite, cells_of
+from .dynamic import DEFAULT_REUSE, DStarLite, Session, cells_of
 from .errors import ArgumentTypeError, Error, FileFormatError
 from .grid import CellLike, Grid, HasGrid, grid_of, serial_of
 from .paths import DEFAULT_DIAGONAL_RULE, shortest_path
+from .planners import ALGORITHMS
+from .planning import ParamValue
 
-#: The replanners navigate drives, by the names ``algorithm`` takes.
+#: The exact replanners navigate drives beside the planners of :data:`acoga.ALGORITHMS`.
 REPLANNERS = ("dstar-lite", "astar")
 PRIORS = ("unknown", "map")
 #: The sensor must see the 8 cells around the robot, the next of which it moves to.
@@ -53,7 +55,7 @@ class Change:
 class Navigation:
     """What one drive did; :meth:`to_dict` is its record (``pandas.DataFrame([n.to_dict()])``)."""
 
-    #: The replanner, ``"dstar-lite"`` or ``"astar"``.
+    #: Which replanner drove, ``"dstar-lite"``, ``"astar"`` or a planner of :data:`acoga.ALGORITHMS`.
     algorithm: str
     #: The diagonal rule of the robot's moves.
     diagonal: str
@@ -87,6 +89,12 @@ class Navigation:
     resolution: Optional[float] = None
     #: The trail as world points in metres, on such a map (None otherwise).
     trail_world: Optional[List[Tuple[float, float]]] = None
+    #: A planner's ant steps over every plan (0 for the exact replanners).
+    ant_steps: int = 0
+    #: A planner's session's reuse (None for the exact replanners).
+    reuse: Optional[str] = None
+    #: A planner's session's seed (None for the exact replanners).
+    seed: Optional[int] = None
 
     @property
     def reached(self) -> bool:
@@ -105,6 +113,7 @@ class Navigation:
             "steps": self.steps, "replans": self.replans, "plan_cpu_seconds": self.plan_cpu_seconds,
             "replan_cpu_median": statistics.median(cpu) if cpu else None,
             "replan_cpu_max": max(cpu) if cpu else None,
+            "ant_steps": self.ant_steps, "reuse": self.reuse, "seed": self.seed,
             "trail": list(self.trail), "trail_xy": [list(p) for p in self.trail_xy],
         }
         if self.resolution is not None:
@@ -122,7 +131,7 @@ class _AStarFromScratch:
         self._diagonal = diagonal
         self._goal = 0
 
-    def plan(self, start: int, goal: int) -> Tuple[List[int], float]:
+    def plan(self, start: int, goal: int) -> Tuple[List[int], float, int]:
         self._goal = goal
         return self.replan(start)
 
@@ -133,29 +142,31 @@ class _AStarFromScratch:
         for x, y in freed:
             self._cells[h - 1 - y, x] = 0
 
-    def replan(self, start: int) -> Tuple[List[int], float]:
+    def replan(self, start: int) -> Tuple[List[int], float, int]:
         grid = Grid.from_array(self._cells)
         if not grid.is_free(self._goal):
-            return [], 0.0
+            return [], 0.0, 0
         t0 = time.thread_time()
         _, path = shortest_path(grid, start, self._goal, self._diagonal)
-        return path, time.thread_time() - t0
+        return path, time.thread_time() - t0, 0
 
 
-class _DStarLite:
-    def __init__(self, belief: np.ndarray, diagonal: str) -> None:
-        self._search = DStarLite(Grid.from_array(belief), diagonal)
+class _Verbs:
+    """The replanner verbs over an object that has them (DStarLite, Session), its Results read."""
 
-    def plan(self, start: int, goal: int) -> Tuple[List[int], float]:
-        r = self._search.plan(start, goal)
-        return r.path, r.cpu_seconds
+    def __init__(self, replanner: Any) -> None:
+        self._replanner = replanner
+
+    def plan(self, start: int, goal: int) -> Tuple[List[int], float, int]:
+        r = self._replanner.plan(start, goal)
+        return r.path, r.cpu_seconds, r.ant_steps
 
     def update(self, blocked: Sequence[Tuple[int, int]], freed: Sequence[Tuple[int, int]]) -> None:
-        self._search.update(blocked=list(blocked), freed=list(freed))
+        self._replanner.update(blocked=list(blocked), freed=list(freed))
 
-    def replan(self, start: int) -> Tuple[List[int], float]:
-        r = self._search.replan(start)
-        return r.path, r.cpu_seconds
+    def replan(self, start: int) -> Tuple[List[int], float, int]:
+        r = self._replanner.replan(start)
+        return r.path, r.cpu_seconds, r.ant_steps
 
 
 def read_changes(path: Union[str, FilePath]) -> List[Change]:
@@ -225,6 +236,10 @@ def navigate(
     prior: Union[str, Grid, HasGrid] = "unknown",
     changes: Iterable[Change] = (),
     max_steps: Optional[int] = None,
+    seed: int = 0,
+    reuse: str = DEFAULT_REUSE,
+    preset: str = "default",
+    **params: ParamValue,
 ) -> Navigation:
     """Drive a robot from ``start`` to ``goal`` on ``grid`` (the true map at step 0) knowing
     only what its sensor has seen and what the prior says.
@@ -239,7 +254,8 @@ def navigate(
         The robot senses every cell whose centre is within this many cells of its own (a disc,
         no occlusion); at least 1.5, so that it sees the cell it moves to.
     algorithm : str, optional
-        ``"dstar-lite"`` (default) or ``"astar"`` (A* from scratch at each replan).
+        ``"dstar-lite"`` (default), ``"astar"`` (A* from scratch at each replan), or a planner
+        of :data:`acoga.ALGORITHMS`, planning in a :class:`acoga.Session` on the belief.
     diagonal : str, optional
         The diagonal rule of the robot's moves.
     prior : str, Grid or LoadedMap, optional
@@ -250,6 +266,8 @@ def navigate(
         its k-th move, before it senses).
     max_steps : int, optional
         Stop after this many moves (default 4 x the map's cells).
+    seed, reuse, preset, **params
+        A planner's session's (:class:`acoga.Session`); the exact replanners take none of them.
 
     Returns
     -------
@@ -258,9 +276,11 @@ def navigate(
         and their CPU, and the trail.
     """
     truth_grid = grid_of(grid)
-    if algorithm not in REPLANNERS:
-        raise Error(f"navigate drives {', '.join(REPLANNERS)}; got {algorithm!r} (the registry's planners "
-                    "join it through a planning session)")
+    if algorithm not in REPLANNERS + ALGORITHMS:
+        raise Error(f"unknown replanner {algorithm!r}: navigate drives {', '.join(REPLANNERS + ALGORITHMS)}")
+    exact = algorithm in REPLANNERS
+    if exact and params:
+        raise Error(f"{algorithm} is exact and takes no parameters, got {', '.join(params)}")
     radius = float(sensor_radius)
     if not math.isfinite(radius) or radius < MIN_SENSOR_RADIUS:
         raise Error(f"sensor_radius must be at least {MIN_SENSOR_RADIUS} cells (the robot must see the cell it "
@@ -336,11 +356,18 @@ def navigate(
     apply(0, start_xy)
     sense(start_xy)
     belief[h - 1 - start_xy[1], start_xy[0]] = 0
-    planner = (_DStarLite if algorithm == "dstar-lite" else _AStarFromScratch)(belief, diagonal)
+    if algorithm == "astar":
+        planner: Any = _AStarFromScratch(belief, diagonal)
+    elif algorithm == "dstar-lite":
+        planner = _Verbs(DStarLite(Grid.from_array(belief), diagonal))
+    else:  # no reference A* in the planner's time or the robot's: c* is the omniscient field's
+        planner = _Verbs(Session(Grid.from_array(belief), algorithm, diagonal, seed=seed, reuse=reuse,
+                                 preset=preset, reference=False, **params))
     path: List[int] = []
     cpu = 0.0
+    steps_taken = 0
     if not belief[h - 1 - goal_xy[1], goal_xy[0]]:  # a goal the prior says is blocked: unreachable at once
-        path, cpu = planner.plan(s, t)
+        path, cpu, steps_taken = planner.plan(s, t)
     total_cpu, replan_cpu = cpu, []
     trail = [s]
     pos, at, steps, travelled, replans = start_xy, 0, 0, 0.0, 0
@@ -365,7 +392,8 @@ def navigate(
             continue
         planner.update(blocked, freed)
         if _blocks_path(belief, [xy(c) for c in path[at:]], diagonal):
-            path, cpu = planner.replan(serial(*pos))
+            path, cpu, more = planner.replan(serial(*pos))
+            steps_taken += more
             at = 0
             replans += 1
             total_cpu += cpu
@@ -375,7 +403,8 @@ def navigate(
     omniscient = shortest_path(final, s, t, diagonal)[0] if reachable_now else math.inf
     info = getattr(grid, "info", None)
     nav = Navigation(algorithm, diagonal, radius, prior_name, s, t, status, travelled, omniscient, steps, replans,
-                     total_cpu, replan_cpu, trail, [xy(c) for c in trail])
+                     total_cpu, replan_cpu, trail, [xy(c) for c in trail], ant_steps=steps_taken,
+                     reuse=None if exact else reuse, seed=None if exact else int(seed))
     if info is not None:
         nav.resolution = float(info.resolution)
         nav.trail_world = [(float(p[0]), float(p[1])) for p in info.path_to_world(trail)]

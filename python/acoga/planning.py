@@ -627,7 +627,7 @@ def query_endpoints(
     return s, t, tuple(x for x in (s_snap, t_snap) if x is not None)
 
 
-def _check_seed(seed: Any) -> int:
+def check_seed(seed: Any) -> int:
     if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
         raise ArgumentTypeError(f"a seed must be an integer, got {type(seed).__name__}")
     s = int(seed)
@@ -753,7 +753,7 @@ def plan(
     else:
         limit = float(snapshot_max_bytes)
     core = _core.plan(
-        g._core, start, goal, algorithm, _check_seed(seed), as_name(diagonal, "diagonal"),
+        g._core, start, goal, algorithm, check_seed(seed), as_name(diagonal, "diagonal"),
         check_preset(preset), params, bool(keep_pheromone), every, limit, bool(reference),
     )
     return Result(core, algorithm, start, goal, snapped)
@@ -832,7 +832,7 @@ def plan_many(
             raise Error(f"seeds={n}: a count of runs from 0 to {MAX_PLAN_MANY_RUNS}")
         seed_list = list(range(n))
     elif isinstance(seeds, Iterable):
-        seed_list = [_check_seed(s) for s in seeds]
+        seed_list = [check_seed(s) for s in seeds]
         if len(seed_list) > MAX_PLAN_MANY_RUNS:
             raise Error(f"{len(seed_list)} seeds: plan_many runs at most {MAX_PLAN_MANY_RUNS} at once")
     else:

@@ -88,6 +88,28 @@ def test_a_door_that_closes_ahead_sends_the_robot_round_the_other_way(algorithm)
     assert legal_moves(shut, n.trail, n.diagonal)
 
 
+@pytest.mark.parametrize("algorithm", acoga.ALGORITHMS)
+@pytest.mark.parametrize("reuse", acoga.REUSES)
+def test_every_planner_drives_an_unknown_map_by_legal_moves(algorithm, reuse):
+    rng = np.random.default_rng(21)
+    reached = 0
+    for k in range(3):
+        g = random_grid(rng, 20, 20, 0.25)
+        start, goal = g.serial(0, 0), g.serial(19, 19)
+        n = navigate(g, start, goal, sensor_radius=3, algorithm=algorithm, reuse=reuse, seed=k,
+                     ants=6, population=6, iterations=6, generations=2, stall=3)
+        c_star, _ = acoga.shortest_path(g, start, goal)
+        assert legal_moves(g, n.trail, n.diagonal)
+        assert (n.reuse, n.seed) == (reuse, k)
+        if math.isinf(c_star):
+            assert n.status == "unreachable"
+            continue
+        if n.reached:
+            reached += 1
+            assert n.travelled >= c_star - 1e-9 and n.ant_steps > 0
+    assert reached >= 1
+
+
 def test_a_walled_off_goal_is_unreachable_and_the_record_loads_into_pandas():
     g = acoga.Grid.from_array([[0, 0, 1, 0], [0, 0, 1, 0], [0, 0, 1, 0]])
     n = navigate(g, (0, 0), (3, 0), sensor_radius=1.5)
@@ -100,8 +122,10 @@ def test_bad_input_is_a_clear_error(tmp_path):
     g = acoga.Grid.from_array(np.zeros((4, 4), np.uint8))
     with pytest.raises(acoga.Error, match="at least 1.5"):
         navigate(g, 1, 16, sensor_radius=1)
-    with pytest.raises(acoga.Error, match="navigate drives"):
-        navigate(g, 1, 16, sensor_radius=2, algorithm="aca")
+    with pytest.raises(acoga.Error, match="unknown replanner"):
+        navigate(g, 1, 16, sensor_radius=2, algorithm="dijkstra")
+    with pytest.raises(acoga.Error, match="exact and takes no parameters"):
+        navigate(g, 1, 16, sensor_radius=2, algorithm="astar", ants=3)
     with pytest.raises(acoga.Error, match="where the robot is"):
         navigate(g, 1, 16, sensor_radius=2, changes=[Change(0, blocked=(1,))])
     with pytest.raises(acoga.Error, match="same size"):
@@ -135,5 +159,11 @@ def test_the_command_line_drives_and_prints_one_json_object(tmp_path):
     assert rec["trail_xy"][0] == [0, 1] and rec["trail_xy"][-1] == [6, 1] and [3, 0] not in rec["trail_xy"]
     text = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "2", "--algorithm", "astar")
     assert text.returncode == 0 and "reached the goal" in text.stdout and "omniscient c*" in text.stdout
+    aca = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "2", "--algorithm", "aca", "--reuse",
+                  "none", "--seed", "3", "--param", "ants=5", "--json")
+    assert aca.returncode == 0, aca.stderr
+    assert json.loads(aca.stdout)["reuse"] == "none" and json.loads(aca.stdout)["seed"] == 3
+    exact = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "2", "--param", "ants=5")
+    assert exact.returncode == 2 and "is exact" in exact.stderr
     bad = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "1")
     assert bad.returncode == 2 and "at least 1.5" in bad.stderr and "Traceback" not in bad.stderr

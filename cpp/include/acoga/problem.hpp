@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "acoga/grid.hpp"
 #include "acoga/moves.hpp"
@@ -23,6 +24,7 @@ class Problem {
   // of a path as queries of their own (ops/relay.hpp) does not rebuild it for each.
   Problem(const Problem& base, Cell start, Cell goal) : Problem(base) {
     start_ = start, goal_ = goal;
+    warm_ = nullptr;  // a warm start is a path of the whole query, not of a leg
     grid_->require_free(start, "start");
     grid_->require_free(goal, "goal");
   }
@@ -33,10 +35,17 @@ class Problem {
   DiagonalRule rule() const noexcept { return moves_->rule(); }
   const MoveTable& moves() const noexcept { return *moves_; }
 
+  // Paths from start to goal that a planning session (session.hpp) hands the planner in place
+  // of the corridor's (algorithms/corridor.hpp, corridor_paths): the planner takes them as it
+  // takes those. They must outlive the problem; none unless set.
+  const std::vector<std::vector<Cell>>* warm_paths() const noexcept { return warm_; }
+  void set_warm_paths(const std::vector<std::vector<Cell>>* paths) noexcept { warm_ = paths; }
+
  private:
   const Grid* grid_;
   Cell start_, goal_;
   std::shared_ptr<const MoveTable> moves_;
+  const std::vector<std::vector<Cell>>* warm_ = nullptr;
 };
 
 }  // namespace acoga

@@ -67,6 +67,17 @@ class Rng {
   std::uint64_t s_[4];
 };
 
+// The seed of stream k of a run seeded `seed`: stream 0 is the seed itself, each other a
+// SplitMix64 mix of the two, so that streams of nearby seeds and indices do not overlap. A
+// planning session's replan k draws from stream k (session.hpp).
+inline std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t k) noexcept {
+  if (k == 0) return seed;
+  std::uint64_t z = seed + k * 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
 // Uniform numbers in [0, 1) of 32 random bits, two from each draw of the engine: half its cost,
 // for the ants' rule, whose choices need no finer steps. below() draws from the engine itself.
 class PairedUniform {

@@ -10,11 +10,12 @@ import shutil
 import sys
 import textwrap
 from pathlib import Path
-from typing import Any, Callable, Dict, Iterator, List, Optional, Sequence
+from typing import Any, Callable, Dict, Iterator, List, Optional, Sequence, Union
 
 from .._core import __version__
 from .._internal import unknown_name
 from ..animation import DEFAULT_DPI, DEFAULT_FPS, DEFAULT_MAX_BYTES, DEFAULT_MAX_FRAMES
+from ..dynamic import DEFAULT_REUSE, REUSES
 from ..errors import Error
 from ..grid import Grid
 from ..paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES, check_path, shortest_path
@@ -324,17 +325,21 @@ def _command(sub: "argparse._SubParsersAction[_Parser]", run: Callable[[argparse
 
 
 def _cmd_navigate(args: argparse.Namespace) -> int:
-    from ..navigation import PRIORS, navigate, read_changes
+    from ..navigation import PRIORS, REPLANNERS, navigate, read_changes
 
     loaded = cli_maps.load(args)
     q = cli_maps.query(args, loaded)
-    if args.prior in PRIORS:
-        prior: object = args.prior
-    else:
+    prior: Union[str, cli_maps.LoadedMap] = args.prior
+    if args.prior not in PRIORS:
         prior = cli_maps.prepare(args, cli_maps.read(argparse.Namespace(**{**vars(args), "map": args.prior})))
     changes = read_changes(args.changes) if args.changes else ()
+    planner = {} if args.algorithm in REPLANNERS else dict(
+        seed=args.seed, reuse=args.reuse, preset=args.preset, **parse_param_options(args.param))
+    if args.algorithm in REPLANNERS and (args.param or args.preset != "default"):
+        raise Error(f"{args.algorithm} is exact: --preset and --param are for the planners")
     n = navigate(loaded, q.start, q.goal, sensor_radius=args.sensor_radius, algorithm=args.algorithm,
-                 diagonal=args.diagonal, prior=prior, changes=changes, max_steps=args.max_steps)  # type: ignore[arg-type]
+                 diagonal=args.diagonal, prior=prior, changes=changes, max_steps=args.max_steps,
+                 **planner)
     record = {"map": str(args.map), **n.to_dict()}
     if args.json:
         print(cli_maps.dumps(record))
@@ -353,6 +358,7 @@ def _cmd_navigate(args: argparse.Namespace) -> int:
              + (unit(n.omniscient) + f" (ratio {n.travelled / n.omniscient:.3f})" if math.isfinite(n.omniscient)
                 and n.omniscient > 0 else "none" if not math.isfinite(n.omniscient) else "0"),
              f"replans {n.replans}; plan CPU {1e3 * n.plan_cpu_seconds:.2f} ms in all"
+             + (f", {n.ant_steps} ant steps" if n.reuse is not None else "")
              + (f", a replan {1e3 * cpu[0]:.3f} ms median, {1e3 * cpu[1]:.3f} ms at most" if n.replans else "")]
     lines.append(("trail (m) " + cli_maps.world_text(loaded, n.trail)) if metres else
                  "trail " + " ".join(f"{x},{y}" for x, y in n.trail_xy))
@@ -449,11 +455,13 @@ def _parser() -> argparse.ArgumentParser:
     nav.add_argument("--changes", metavar="FILE",
                      help="changes of the true map: CSV with the header step,x,y,change (change: block or free; "
                           "step 0 before the robot first senses, step k after its k-th move)")
-    nav.add_argument("--algorithm", default="dstar-lite", choices=("dstar-lite", "astar"),
-                     help="the replanner: dstar-lite (D* Lite, repairing its last search; default) or astar (A* "
-                          "from scratch at each replan)")
-    nav.add_argument("--diagonal", default=DEFAULT_DIAGONAL_RULE, choices=DIAGONAL_RULES,
-                     help=f"when a diagonal move may pass an obstacle corner (default {DEFAULT_DIAGONAL_RULE})")
+    nav.add_argument("--algorithm", default="dstar-lite", metavar="NAME",
+                     help="the replanner: dstar-lite (D* Lite, repairing its last search; default), astar (A* from "
+                          f"scratch at each replan), or a planner ({', '.join(ALGORITHMS)}) in a planning session")
+    nav.add_argument("--reuse", default=DEFAULT_REUSE, choices=REUSES,
+                     help=f"a planner's replans: none (cold) or path (the last path carried over; default "
+                          f"{DEFAULT_REUSE})")
+    _add_planner_options(nav)
     nav.add_argument("--max-steps", type=int, metavar="N", help="stop after N moves (default 4 x the map's cells)")
     nav.add_argument("--json", action="store_true", help="print one JSON object")
     cli_maps.add_map_arguments(nav, output_format=False)

@@ -75,8 +75,11 @@ inline std::vector<Path> scored_on_the_grid(const Problem& problem, const Params
 // HPA*'s one route), its best route's first; none when the phase is off (it then draws nothing)
 // or found no route. Their ant steps are counted in `rec`; the
 // abstract colony stops early when the run's time_limit is spent.
+// A session's warm start (Problem::warm_paths) takes the corridor's place: its paths are handed
+// over as the corridor's would be, and the corridor's phase does not run.
 inline std::vector<Path> corridor_paths(const Problem& problem, const Params& p, const ops::PheromoneLevels& levels,
                                         Rng& rng, Recorder& rec) {
+  if (problem.warm_paths() && !problem.warm_paths()->empty()) return *problem.warm_paths();
   if (p.corridor == Corridor::off) return {};
   const AbstractQuery query(problem, abstraction(problem.grid(), problem.rule(), p.cluster));
   std::vector<AbstractRoute> routes;
@@ -100,6 +103,7 @@ inline std::vector<Path> corridor_paths(const Problem& problem, const Params& p,
 // The same for a planner without a field of its own (GA, GA-ACA's GA phase, SA): the abstract
 // colony's levels are those a field would have.
 inline std::vector<Path> corridor_paths(const Problem& problem, const Params& p, Rng& rng, Recorder& rec) {
+  if (problem.warm_paths() && !problem.warm_paths()->empty()) return *problem.warm_paths();
   if (p.corridor == Corridor::off) return {};
   return corridor_paths(problem, p, ops::resolve_levels(problem, ops::LevelsConfig::of(p)), rng, rec);
 }
@@ -165,7 +169,9 @@ CorridorLead lead_with_corridor(const Problem& problem, const Params& p, Rng& rn
   if (p.corridor_handoff == CorridorHandoff::pheromone)
     tau.reinforce(problem.moves(), path, path_length(problem.grid(), path), p.global_rate, p.Q);
   CorridorLead lead{path.size() - 1, std::nullopt};
-  if (p.corridor_band > 0)
+  // A warm start seeds the search and leaves it free: no fence around a path from before the map changed.
+  const bool warm = problem.warm_paths() && !problem.warm_paths()->empty();
+  if (p.corridor_band > 0 && !warm)
     lead.fence = corridor_fence(problem, *abstraction(problem.grid(), problem.rule(), p.cluster), found, p.corridor_band);
   return lead;
 }

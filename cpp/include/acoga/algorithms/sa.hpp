@@ -79,7 +79,8 @@ struct SimulatedAnnealing {
     result.ants = p.sa_moves;
     long long steps = 0;
     std::vector<Path> first = corridor_paths(problem, p, rng, rec);  // draws nothing when off
-    if (p.corridor == Corridor::off)
+    const bool led = p.corridor != Corridor::off || !first.empty();  // by the corridor or a warm start
+    if (!led)
       first = p.ga_init == GaInit::colony
                   ? ops::ColonyPopulation{}(problem, ops::ColonyWalkConfig::of(p), 1, rng, steps)
                   : ops::initial_population(problem, 1, rng);
@@ -87,7 +88,7 @@ struct SimulatedAnnealing {
     if (first.empty()) return;
     Pipeline<> pipeline(p);
     std::size_t pick = 0;
-    if (p.corridor != Corridor::off)  // the shortest of the corridor's paths improved, each offered
+    if (led)  // the shortest of the corridor's paths improved, each offered
       pick = shortest_improved(first, rec, [&](Path& path) {
         pipeline.each(problem, path, rng);
         return path_length(grid, path);

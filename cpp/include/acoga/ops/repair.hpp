@@ -61,7 +61,9 @@ struct Insertion {
 
 // Makes every consecutive pair of a cell sequence one legal move apart by insertion, then
 // deletes loops. The sequence must start and end on free cells. Nothing when an insertion fails.
-inline std::optional<Path> reconnect(const Problem& problem, const Path& cells, const Insertion& insert, Rng& rng) {
+// `steps`, when given, counts the insertion walks' steps.
+inline std::optional<Path> reconnect(const Problem& problem, const Path& cells, const Insertion& insert, Rng& rng,
+                                     long long* steps = nullptr) {
   Path seq = deletion(problem.grid(), cells);
   if (seq.empty()) return std::nullopt;
   Path out;
@@ -71,6 +73,7 @@ inline std::optional<Path> reconnect(const Problem& problem, const Path& cells, 
     if (problem.moves().direction_between(out.back(), seq[i]) < 0) {
       auto bridge = insert(problem, out.back(), seq[i], rng);
       if (!bridge) return std::nullopt;
+      if (steps) *steps += static_cast<long long>(bridge->size()) + 1;
       out.insert(out.end(), bridge->begin(), bridge->end());
     }
     out.push_back(seq[i]);

@@ -1,0 +1,165 @@
+// A planning session: one planner of the registry on its own copy of a map that changes, asked
+// again and again for the same goal from where the robot now is. plan(start, goal) is a plan as
+// plan_with gives it; update(blocked, freed) changes cells without planning; replan(start) plans
+// from a new start to the same goal on the map as it now is, warm as `reuse` says:
+//
+//   none  a cold plan;
+//   path  the last plan's path carried over (cut behind the robot, its cells blocked now dropped,
+//         the gaps rejoined by the GA's insertion walks, ops/repair.hpp) is handed to the planner
+//         in place of the corridor's paths (Problem::warm_paths): a colony's path to beat, one
+//         individual of the GA's first population, SA's first solution; the corridor's phase
+//         does not run, and no band fences the colony in.
+//
+// Plan k of a session (the plan 0, replan k k) draws from stream_seed(seed, k) (rng.hpp), the
+// carrying-over from stream 1 of that seed: a session is a function of its seed and its calls,
+// and with reuse = none replan k is plan_with on the same map with seed stream_seed(seed, k),
+// record for record. A replan's seconds, cpu_seconds and ant_steps include the carrying-over.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "acoga/detail/cpu_clock.hpp"
+#include "acoga/detail/names.hpp"
+#include "acoga/map_change.hpp"
+#include "acoga/ops/repair.hpp"
+#include "acoga/planner.hpp"
+
+namespace acoga {
+
+enum class Reuse : std::uint8_t { none, path };
+
+inline constexpr std::array<Reuse, 2> all_reuses = {Reuse::none, Reuse::path};
+
+inline constexpr std::string_view to_string(Reuse r) noexcept {
+  switch (r) {
+    case Reuse::none: return "none";
+    case Reuse::path: return "path";
+  }
+  return "?";
+}
+
+inline Reuse parse_reuse(std::string_view name) { return detail::parse_name<Reuse>(name, all_reuses, "reuse"); }
+
+class Session {
+ public:
+  Session(Grid grid, Algorithm algorithm, DiagonalRule rule, Params params, std::uint64_t seed, Reuse reuse,
+          bool reference = true)
+      : grid_(std::move(grid)), algorithm_(algorithm), rule_(rule), params_(std::move(params)), seed_(seed),
+        reuse_(reuse), reference_(reference) {
+    validate(params_);
+  }
+
+  const Grid& grid() const noexcept { return grid_; }
+  Algorithm algorithm() const noexcept { return algorithm_; }
+  DiagonalRule rule() const noexcept { return rule_; }
+  const Params& params() const noexcept { return params_; }
+  Reuse reuse() const noexcept { return reuse_; }
+  std::uint64_t seed() const noexcept { return seed_; }
+  bool planned() const noexcept { return goal_ >= 0; }
+  Cell goal() const noexcept { return goal_; }
+  int replans() const noexcept { return k_; }  // since the last plan
+
+  // A new query: what was learnt of the last one is dropped; stream 0.
+  PlanOutput plan(Cell start, Cell goal) {
+    grid_.require_free(start, "start");
+    grid_.require_free(goal, "goal");
+    goal_ = goal;
+    k_ = 0;
+    last_.clear();
+    return keep(run(start, std::nullopt));
+  }
+
+  void update(const std::vector<Cell>& blocked, const std::vector<Cell>& freed) {
+    check_change(grid_, blocked, freed);
+    for (Cell c : blocked) grid_.set_blocked(c, true);
+    for (Cell c : freed) grid_.set_blocked(c, false);
+  }
+
+  PlanOutput replan(Cell start) {
+    if (!planned()) throw InvalidArgument("replan before plan: give the goal with plan(start, goal) first");
+    grid_.require_free(start, "start");
+    ++k_;
+    return keep(run(start, reuse_ == Reuse::path ? std::optional<Path>(last_) : std::nullopt));
+  }
+
+ private:
+  // Plan k_ from `start`, handed `previous` carried over when there is one.
+  PlanOutput run(Cell start, std::optional<Path> previous) {
+    const detail::Stopwatch clock;
+    const std::uint64_t seed = stream_seed(seed_, static_cast<std::uint64_t>(k_));
+    if (grid_.blocked(goal_)) return blocked_goal(seed, clock);
+    Problem problem(grid_, start, goal_, rule_);
+    std::vector<Path> warm;
+    long long steps = 0;
+    if (previous && !previous->empty() && grid_.free(goal_)) {
+      Rng rng(stream_seed(seed, 1));
+      if (auto path = carried(problem, *previous, rng, steps)) warm.push_back(std::move(*path));
+    }
+    problem.set_warm_paths(warm.empty() ? nullptr : &warm);
+    PlanOptions options;
+    options.reference = reference_;
+    PlanOutput out = detail::run_timed(clock, problem, algorithm_, params_, seed, options, nullptr);
+    out.result.ant_steps += steps;
+    return out;
+  }
+
+  // The last path as a path of the new query: from the robot's cell on (or from it to the
+  // path's nearest cell), its blocked cells dropped and each gap bridged by an insertion walk.
+  // None when a walk fails.
+  static std::optional<Path> carried(const Problem& problem, const Path& last, Rng& rng, long long& steps) {
+    const Grid& grid = problem.grid();
+    const Cell start = problem.start();
+    auto at = std::find(last.begin(), last.end(), start);
+    Path cells;
+    if (at == last.end()) {
+      at = std::min_element(last.begin(), last.end(), [&](Cell a, Cell b) {
+        return octile_distance(grid, start, a, problem.rule()) < octile_distance(grid, start, b, problem.rule());
+      });
+      cells.push_back(start);
+    }
+    cells.insert(cells.end(), at, last.end());
+    if (cells.back() != problem.goal()) return std::nullopt;
+    std::optional<Path> path = ops::reconnect(problem, cells, ops::Insertion{}, rng, &steps);
+    if (!path || !check_path(grid, problem.moves(), start, problem.goal(), *path)) return std::nullopt;
+    return path;
+  }
+
+  // An update blocked the goal: unreachable, with nothing run (plan refuses such a goal).
+  PlanOutput blocked_goal(std::uint64_t seed, const detail::Stopwatch& clock) const {
+    PlanOutput out;
+    RunResult& r = out.result;
+    r.status = Status::unreachable;
+    r.seed = seed;
+    r.rule = rule_;
+    r.params = params_;
+    r.optimal_length = reference_ ? std::numeric_limits<double>::infinity() : std::numeric_limits<double>::quiet_NaN();
+    r.seconds = clock.seconds();
+    r.cpu_seconds = clock.cpu_seconds();
+    return out;
+  }
+
+  PlanOutput keep(PlanOutput out) {
+    if (!out.result.path.empty()) last_ = out.result.path;
+    return out;
+  }
+
+  Grid grid_;
+  Algorithm algorithm_;
+  DiagonalRule rule_;
+  Params params_;
+  std::uint64_t seed_;
+  Reuse reuse_;
+  bool reference_;
+  Cell goal_ = -1;
+  int k_ = 0;
+  Path last_;  // the best path of the last plan that found one
+};
+
+}  // namespace acoga
