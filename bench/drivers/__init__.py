@@ -16,4 +16,5 @@ PROTOCOLS = {
     "fuzz_loaders_report": "the runs of bench/fuzz_loaders.sh, from their logs",
     "corridor": "ACA with the corridor phase (colony, HPA*) on the 1,024² city maps, against A*",
     "ablation": "what does the work on large maps: every planner, one mechanism off at a time, restarts beside",
+    "dynamic": "a robot on maps that change: every planner's session (reuse none, path, keep, local), D* Lite, A*",
 }

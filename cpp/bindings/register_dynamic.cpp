@@ -23,8 +23,9 @@ namespace {
 struct SessionBox {
   Session session;
   std::mutex busy;
-  SessionBox(const Grid& g, Algorithm a, DiagonalRule rule, Params p, std::uint64_t seed, Reuse reuse, bool reference)
-      : session(g, a, rule, std::move(p), seed, reuse, reference) {}
+  SessionBox(const Grid& g, Algorithm a, DiagonalRule rule, Params p, std::uint64_t seed, Reuse reuse, bool reference,
+             double reset_radius)
+      : session(g, a, rule, std::move(p), seed, reuse, reference, reset_radius) {}
 };
 
 struct DStarLiteBox {
@@ -52,22 +53,23 @@ void register_dynamic(py::module_& m) {
   py::list reuses;
   for (Reuse r : all_reuses) reuses.append(std::string(to_string(r)));
   m.attr("REUSES") = py::tuple(reuses);
+  m.attr("DEFAULT_RESET_RADIUS") = default_reset_radius;
   m.def("stream_seed", &stream_seed, py::arg("seed"), py::arg("k"),
         "The seed of plan k of a session seeded `seed` (k = 0: the seed itself).");
 
   py::class_<SessionBox>(m, "Session")
       .def(py::init([](const Grid& g, const std::string& algorithm, const std::string& diagonal, std::uint64_t seed,
                        const std::string& reuse, const std::string& preset_name, const py::dict& overrides,
-                       bool reference) {
+                       bool reference, double reset_radius) {
              const Algorithm a = parse_algorithm(algorithm);
              const DiagonalRule rule = parse_diagonal_rule(diagonal);
              const Reuse r = parse_reuse(reuse);
              Params p = params_from(preset_name, overrides);
              require_memory(g, p, 1);
-             return std::make_unique<SessionBox>(g, a, rule, std::move(p), seed, r, reference);
+             return std::make_unique<SessionBox>(g, a, rule, std::move(p), seed, r, reference, reset_radius);
            }),
            py::arg("grid"), py::arg("algorithm"), py::arg("diagonal"), py::arg("seed"), py::arg("reuse"),
-           py::arg("preset"), py::arg("params"), py::arg("reference"))
+           py::arg("preset"), py::arg("params"), py::arg("reference"), py::arg("reset_radius"))
       .def("plan", [](SessionBox& b, long long start, long long goal) {
         const Grid& g = b.session.grid();
         const Cell s = g.cell_of_serial(start, "start"), t = g.cell_of_serial(goal, "goal");

@@ -27,6 +27,8 @@ DSTAR_LITE = "dstar-lite"
 REUSES = tuple(_core.REUSES)
 #: The reuse a session has unless told: the last path, carried over.
 DEFAULT_REUSE = "path"
+#: ``reuse="local"``'s radius unless told, in cells.
+DEFAULT_RESET_RADIUS = float(_core.DEFAULT_RESET_RADIUS)
 
 
 def stream_seed(seed: int, k: int) -> int:
@@ -65,8 +67,15 @@ class Session:
         plan; ``"path"`` (default), the last plan's path carried over (cut behind the robot, its
         cells blocked since dropped and the gaps rejoined by the GA's insertion walks) and handed
         to the planner in place of the corridor's paths (a colony's path to beat, an individual
-        of the GA's first population, SA's first solution); the corridor's phase then does not
-        run. The default is provisional: the benchmark that chooses it is not built yet.
+        of the GA's first population, SA's first solution), the corridor's phase then not run;
+        ``"keep"``, also what the planner learnt: a colony's pheromone field where it moved from
+        its first level, the GA's final population and SA's current solution, the paths carried
+        over as the best one is; ``"local"``, keep less what lies within ``reset_radius`` cells
+        of a cell changed since the last plan (the field there back to its first level, the
+        paths through there dropped). The default is provisional: the benchmark that chooses it
+        is not built yet.
+    reset_radius : float, optional
+        ``"local"``'s radius in cells (default 8).
     preset : str, optional
         The parameters' preset, as :func:`acoga.plan` takes it.
     reference : bool, optional
@@ -87,7 +96,8 @@ class Session:
 
     def __init__(self, grid: Union[Grid, HasGrid], algorithm: str = DEFAULT_ALGORITHM,
                  diagonal: str = DEFAULT_DIAGONAL_RULE, *, seed: int = 0, reuse: str = DEFAULT_REUSE,
-                 preset: str = "default", reference: bool = True, **params: ParamValue) -> None:
+                 preset: str = "default", reference: bool = True, reset_radius: float = DEFAULT_RESET_RADIUS,
+                 **params: ParamValue) -> None:
         g = grid_of(grid)
         self.algorithm = check_algorithm(algorithm)
         self.reuse = as_name(reuse, "reuse")
@@ -97,7 +107,7 @@ class Session:
         self.diagonal = as_name(diagonal, "diagonal")
         check_param_names(params)
         self._core = _core.Session(g._core, self.algorithm, self.diagonal, self.seed, self.reuse,
-                                   check_preset(preset), params, bool(reference))
+                                   check_preset(preset), params, bool(reference), float(reset_radius))
         self._goal: Optional[int] = None
         self._sized = g  # the map as given: only its size is read, to count (x, y) cells
 

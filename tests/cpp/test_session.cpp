@@ -66,8 +66,9 @@ TEST(Session, WithoutReuseAReplanIsAColdPlanOfItsStreamsSeed) {
   }
 }
 
-TEST(Session, WithThePathCarriedOverEveryPlannersReplansAreValidAndNoShorterThanAStar) {
+TEST(Session, WhateverItReusesEveryPlannersReplansAreValidAndNoShorterThanAStar) {
   int replans = 0, solved = 0;
+  for (Reuse reuse : {Reuse::path, Reuse::keep, Reuse::local})
   for (const AlgorithmSpec& a : registry()) {
     for (DiagonalRule rule : all_diagonal_rules) {
       std::mt19937_64 rng(100 + static_cast<unsigned>(a.id) * 7 + static_cast<unsigned>(rule));
@@ -75,7 +76,7 @@ TEST(Session, WithThePathCarriedOverEveryPlannersReplansAreValidAndNoShorterThan
         Grid truth = test::random_grid(20, 16, 0.2, rng);
         const Cell goal = free_cell(truth, rng);
         Cell at = free_cell(truth, rng);
-        Session s(truth, a.id, rule, small(), static_cast<std::uint64_t>(m), Reuse::path, false);
+        Session s(truth, a.id, rule, small(), static_cast<std::uint64_t>(m), reuse, false);
         PlanOutput r = s.plan(at, goal);
         for (int k = 0; k < 4; ++k) {
           // The robot moves a few cells along its path, then cells ahead of it are blocked.
@@ -150,7 +151,10 @@ TEST(Session, ABlockedGoalIsUnreachableAndBadCallsAreClearErrors) {
   EXPECT_NE(message([&] { s.replan(1); }).find("is an obstacle"), std::string::npos);
   EXPECT_EQ(s.replan(0).result.status, Status::solved);
   EXPECT_EQ(parse_reuse("path"), Reuse::path);
-  EXPECT_NE(message([] { parse_reuse("all"); }).find("expected one of: none, path"), std::string::npos);
+  EXPECT_NE(message([] { parse_reuse("all"); }).find("expected one of: none, path, keep, local"), std::string::npos);
+  EXPECT_NE(message([&] { Session(g, Algorithm::aca, DiagonalRule::always, small(), 0, Reuse::local, true, -1); })
+                .find("reset_radius"),
+            std::string::npos);
 }
 
 TEST(Session, ACarriedPathIsThePlannersToBeat) {
@@ -197,4 +201,48 @@ TEST(Session, WarmPathsTakeTheCorridorsPlaceSoItsPhaseNeitherDrawsNorFences) {
     EXPECT_EQ(x.ant_steps, y.ant_steps) << a.name;
     EXPECT_LE(x.length, some.length + 1e-9) << a.name;
   }
+}
+
+TEST(Session, KeepHandsTheFieldAndThePopulationOverAndLocalIsKeepWhereNothingChanged) {
+  std::mt19937_64 rng(52);
+  for (const AlgorithmSpec& a : registry()) {
+    int differ = 0, runs = 0;
+    for (int m = 0; m < 6; ++m) {
+      const Grid g = test::random_grid(36, 28, 0.2, rng);
+      const Cell start = free_cell(g, rng), goal = free_cell(g, rng);
+      auto second = [&](Reuse reuse) {
+        Session s(g, a.id, DiagonalRule::only_when_no_obstacle, small(), static_cast<std::uint64_t>(m), reuse, false);
+        const PlanOutput first = s.plan(start, goal);
+        const Cell here = first.result.path.size() > 3 ? first.result.path[3] : start;
+        return s.replan(here).result;
+      };
+      const RunResult path = second(Reuse::path), keep = second(Reuse::keep), local = second(Reuse::local);
+      if (path.status != Status::solved) continue;
+      ++runs;
+      EXPECT_EQ(keep.path, local.path) << a.name;  // no update: nothing near a change to reset
+      EXPECT_EQ(keep.history, local.history) << a.name;
+      differ += !(keep.history == path.history) || keep.ant_steps != path.ant_steps;
+    }
+    // What the planner learnt changes the replans (the field the colonies walk on, the GA's
+    // first population): in most of the runs. SA's current solution is mostly its best path by
+    // the run's end, which `path` hands over already: nothing to require of it.
+    if (a.pheromone || a.population)
+      EXPECT_GE(differ, runs / 2) << a.name << ": keep and path replanned alike in " << runs - differ << " of " << runs;
+  }
+}
+
+TEST(PheromoneField, WhatASessionKeepsLoadsBackAsItWas) {
+  std::mt19937_64 rng(8);
+  const Grid g = test::random_grid(30, 30, 0.1, rng);
+  const Problem problem(g, 0, g.size() - 1);
+  const ops::PheromoneLevels levels = ops::resolve_levels(problem, ops::LevelsConfig::of(Params{}));
+  ops::CompactPheromoneField tau(g.size(), levels);
+  std::uniform_int_distribution<Cell> cell(0, g.size() - 1);
+  for (int k = 0; k < 300; ++k) tau.set(cell(rng), k % 8, levels.tau0 * (1 + 0.01 * (k % 17)));
+  const SparseField kept = tau.touched();
+  EXPECT_LE(kept.cells.size(), 300u);
+  EXPECT_GT(kept.cells.size(), 200u);
+  ops::CompactPheromoneField back(g.size(), levels);
+  back.load(kept);
+  EXPECT_TRUE((back.values() == tau.values()).all());
 }

@@ -39,6 +39,7 @@ struct PlanOptions {
   // NaN, and an unreachable goal is told by the grid's connectivity labels (connectivity.hpp).
   bool reference = true;
   SnapshotOptions snapshots;    // the run's snapshots into result.snapshots (none by default)
+  bool keep_memory = false;     // what the planner learnt into result.memory (a session's keep)
   // plan_many calls it after each run (one call at a time, from any of its threads).
   std::function<void(const RunResult&)> on_run_done;
 };
@@ -77,6 +78,7 @@ inline PlanOutput run_timed(const Stopwatch& clock, const Problem& problem, Algo
   r.rule = problem.rule();
   r.params = params;
   r.snapshots.options = options.snapshots;
+  r.memory.wanted = options.keep_memory;
   bool reachable = true;
   Reference own;  // the reference this call ran inside the clock's span, if any: taken out of it
   if (options.reference) {

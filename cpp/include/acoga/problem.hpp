@@ -9,6 +9,7 @@
 
 #include "acoga/grid.hpp"
 #include "acoga/moves.hpp"
+#include "acoga/planner_memory.hpp"
 
 namespace acoga {
 
@@ -24,7 +25,8 @@ class Problem {
   // of a path as queries of their own (ops/relay.hpp) does not rebuild it for each.
   Problem(const Problem& base, Cell start, Cell goal) : Problem(base) {
     start_ = start, goal_ = goal;
-    warm_ = nullptr;  // a warm start is a path of the whole query, not of a leg
+    warm_ = nullptr;  // a warm start is the whole query's, not a leg's
+    field_ = nullptr;
     grid_->require_free(start, "start");
     grid_->require_free(goal, "goal");
   }
@@ -40,12 +42,16 @@ class Problem {
   // takes those. They must outlive the problem; none unless set.
   const std::vector<std::vector<Cell>>* warm_paths() const noexcept { return warm_; }
   void set_warm_paths(const std::vector<std::vector<Cell>>* paths) noexcept { warm_ = paths; }
+  // A field a session kept (planner_memory.hpp): a colony starts from it instead of tau0 alone.
+  const SparseField* warm_field() const noexcept { return field_; }
+  void set_warm_field(const SparseField* field) noexcept { field_ = field; }
 
  private:
   const Grid* grid_;
   Cell start_, goal_;
   std::shared_ptr<const MoveTable> moves_;
   const std::vector<std::vector<Cell>>* warm_ = nullptr;
+  const SparseField* field_ = nullptr;
 };
 
 }  // namespace acoga

@@ -10,6 +10,7 @@
 #include "acoga/diagonal_rule.hpp"
 #include "acoga/params.hpp"
 #include "acoga/path.hpp"
+#include "acoga/planner_memory.hpp"
 
 namespace acoga {
 
@@ -113,6 +114,7 @@ struct RunResult {
   Params params;
   History history;
   Snapshots snapshots;  // none unless PlanOptions::snapshots asks (not part of the record)
+  PlannerMemory memory;  // none unless PlanOptions::keep_memory asks (not part of the record)
 };
 
 }  // namespace acoga

@@ -9,6 +9,12 @@
 //         in place of the corridor's paths (Problem::warm_paths): a colony's path to beat, one
 //         individual of the GA's first population, SA's first solution; the corridor's phase
 //         does not run, and no band fences the colony in.
+//   keep  also what the planner learnt (planner_memory.hpp) as it was: a colony's field where it
+//         moved from tau0 (Problem::warm_field), the GA's final population and SA's current
+//         solution, each carried over as the path is and handed over beside it.
+//   local keep, less what lies near the cells changed since the last plan (within
+//         reset_radius cells): the field there back to tau0, the paths through there dropped;
+//         the pheromone-reset strategies of dynamic ACO (Guntsch and Middendorf 2001).
 //
 // Plan k of a session (the plan 0, replan k k) draws from stream_seed(seed, k) (rng.hpp), the
 // carrying-over from stream 1 of that seed: a session is a function of its seed and its calls,
@@ -21,6 +27,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -33,14 +40,20 @@
 
 namespace acoga {
 
-enum class Reuse : std::uint8_t { none, path };
+enum class Reuse : std::uint8_t { none, path, keep, local };
 
-inline constexpr std::array<Reuse, 2> all_reuses = {Reuse::none, Reuse::path};
+inline constexpr std::array<Reuse, 4> all_reuses = {Reuse::none, Reuse::path, Reuse::keep, Reuse::local};
+
+// reuse = local's radius unless told: a colony's fresh field around a change, about the size of
+// the detour a new obstacle asks for on a street or in a room.
+inline constexpr double default_reset_radius = 8;
 
 inline constexpr std::string_view to_string(Reuse r) noexcept {
   switch (r) {
     case Reuse::none: return "none";
     case Reuse::path: return "path";
+    case Reuse::keep: return "keep";
+    case Reuse::local: return "local";
   }
   return "?";
 }
@@ -50,10 +63,12 @@ inline Reuse parse_reuse(std::string_view name) { return detail::parse_name<Reus
 class Session {
  public:
   Session(Grid grid, Algorithm algorithm, DiagonalRule rule, Params params, std::uint64_t seed, Reuse reuse,
-          bool reference = true)
+          bool reference = true, double reset_radius = default_reset_radius)
       : grid_(std::move(grid)), algorithm_(algorithm), rule_(rule), params_(std::move(params)), seed_(seed),
-        reuse_(reuse), reference_(reference) {
+        reuse_(reuse), reference_(reference), reset_radius_(reset_radius) {
     validate(params_);
+    if (!(reset_radius >= 0 && reset_radius <= 1e6))
+      throw InvalidArgument("reset_radius must be 0 to 1e6 cells, got " + std::to_string(reset_radius));
   }
 
   const Grid& grid() const noexcept { return grid_; }
@@ -65,6 +80,7 @@ class Session {
   bool planned() const noexcept { return goal_ >= 0; }
   Cell goal() const noexcept { return goal_; }
   int replans() const noexcept { return k_; }  // since the last plan
+  double reset_radius() const noexcept { return reset_radius_; }
 
   // A new query: what was learnt of the last one is dropped; stream 0.
   PlanOutput plan(Cell start, Cell goal) {
@@ -73,41 +89,84 @@ class Session {
     goal_ = goal;
     k_ = 0;
     last_.clear();
-    return keep(run(start, std::nullopt));
+    memory_ = {};
+    changed_.clear();
+    return keep(run(start));
   }
 
   void update(const std::vector<Cell>& blocked, const std::vector<Cell>& freed) {
     check_change(grid_, blocked, freed);
-    for (Cell c : blocked) grid_.set_blocked(c, true);
-    for (Cell c : freed) grid_.set_blocked(c, false);
+    for (Cell c : blocked) {
+      if (grid_.free(c)) changed_.push_back(c);
+      grid_.set_blocked(c, true);
+    }
+    for (Cell c : freed) {
+      if (grid_.blocked(c)) changed_.push_back(c);
+      grid_.set_blocked(c, false);
+    }
   }
 
   PlanOutput replan(Cell start) {
     if (!planned()) throw InvalidArgument("replan before plan: give the goal with plan(start, goal) first");
     grid_.require_free(start, "start");
     ++k_;
-    return keep(run(start, reuse_ == Reuse::path ? std::optional<Path>(last_) : std::nullopt));
+    return keep(run(start));
   }
 
  private:
-  // Plan k_ from `start`, handed `previous` carried over when there is one.
-  PlanOutput run(Cell start, std::optional<Path> previous) {
+  // Plan k_ from `start`, handed what `reuse` carries over of the plans before (nothing on plan 0).
+  PlanOutput run(Cell start) {
     const detail::Stopwatch clock;
     const std::uint64_t seed = stream_seed(seed_, static_cast<std::uint64_t>(k_));
     if (grid_.blocked(goal_)) return blocked_goal(seed, clock);
     Problem problem(grid_, start, goal_, rule_);
+    const bool memory = reuse_ == Reuse::keep || reuse_ == Reuse::local;
     std::vector<Path> warm;
+    SparseField field;
     long long steps = 0;
-    if (previous && !previous->empty() && grid_.free(goal_)) {
+    if (k_ > 0 && reuse_ != Reuse::none) {
+      const std::vector<std::uint8_t> near = reuse_ == Reuse::local ? near_changes() : std::vector<std::uint8_t>{};
+      const auto reset = [&](Cell c) { return !near.empty() && near[static_cast<std::size_t>(c)]; };
       Rng rng(stream_seed(seed, 1));
-      if (auto path = carried(problem, *previous, rng, steps)) warm.push_back(std::move(*path));
+      std::vector<const Path*> from{&last_};
+      if (memory)
+        for (const Path& p : memory_.paths)
+          if (std::none_of(p.begin(), p.end(), reset)) from.push_back(&p);
+      for (const Path* p : from) {
+        if (p->empty()) continue;
+        auto path = carried(problem, *p, rng, steps);
+        if (path && std::find(warm.begin(), warm.end(), *path) == warm.end()) warm.push_back(std::move(*path));
+      }
+      if (memory)
+        for (std::size_t i = 0; i < memory_.field.cells.size(); ++i)
+          if (!reset(memory_.field.cells[i]))
+            field.cells.push_back(memory_.field.cells[i]), field.values.push_back(memory_.field.values[i]);
     }
     problem.set_warm_paths(warm.empty() ? nullptr : &warm);
+    problem.set_warm_field(field.empty() ? nullptr : &field);
     PlanOptions options;
     options.reference = reference_;
+    options.keep_memory = memory;
     PlanOutput out = detail::run_timed(clock, problem, algorithm_, params_, seed, options, nullptr);
     out.result.ant_steps += steps;
+    memory_ = std::move(out.result.memory);
+    out.result.memory = {};
+    changed_.clear();
     return out;
+  }
+
+  // Per cell: within reset_radius of a cell changed since the last plan.
+  std::vector<std::uint8_t> near_changes() const {
+    std::vector<std::uint8_t> near(static_cast<std::size_t>(grid_.size()), 0);
+    const int r = static_cast<int>(reset_radius_);
+    for (Cell c : changed_) {
+      const int x = grid_.x_of(c), y = grid_.y_of(c);
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx)
+          if (grid_.contains(x + dx, y + dy) && dx * dx + dy * dy <= reset_radius_ * reset_radius_)
+            near[static_cast<std::size_t>(grid_.index(x + dx, y + dy))] = 1;
+    }
+    return near;
   }
 
   // The last path as a path of the new query: from the robot's cell on (or from it to the
@@ -157,6 +216,9 @@ class Session {
   std::uint64_t seed_;
   Reuse reuse_;
   bool reference_;
+  double reset_radius_;
+  PlannerMemory memory_;     // what the last plan's planner learnt (keep, local)
+  std::vector<Cell> changed_;  // cells an update changed since the last plan
   Cell goal_ = -1;
   int k_ = 0;
   Path last_;  // the best path of the last plan that found one

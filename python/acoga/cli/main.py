@@ -15,7 +15,7 @@ from typing import Any, Callable, Dict, Iterator, List, Optional, Sequence, Unio
 from .._core import __version__
 from .._internal import unknown_name
 from ..animation import DEFAULT_DPI, DEFAULT_FPS, DEFAULT_MAX_BYTES, DEFAULT_MAX_FRAMES
-from ..dynamic import DEFAULT_REUSE, REUSES
+from ..dynamic import DEFAULT_RESET_RADIUS, DEFAULT_REUSE, REUSES
 from ..errors import Error
 from ..grid import Grid
 from ..paths import DEFAULT_DIAGONAL_RULE, DIAGONAL_RULES, check_path, shortest_path
@@ -334,7 +334,8 @@ def _cmd_navigate(args: argparse.Namespace) -> int:
         prior = cli_maps.prepare(args, cli_maps.read(argparse.Namespace(**{**vars(args), "map": args.prior})))
     changes = read_changes(args.changes) if args.changes else ()
     planner = {} if args.algorithm in REPLANNERS else dict(
-        seed=args.seed, reuse=args.reuse, preset=args.preset, **parse_param_options(args.param))
+        seed=args.seed, reuse=args.reuse, preset=args.preset, reset_radius=args.reset_radius,
+        **parse_param_options(args.param))
     if args.algorithm in REPLANNERS and (args.param or args.preset != "default"):
         raise Error(f"{args.algorithm} is exact: --preset and --param are for the planners")
     n = navigate(loaded, q.start, q.goal, sensor_radius=args.sensor_radius, algorithm=args.algorithm,
@@ -459,8 +460,11 @@ def _parser() -> argparse.ArgumentParser:
                      help="the replanner: dstar-lite (D* Lite, repairing its last search; default), astar (A* from "
                           f"scratch at each replan), or a planner ({', '.join(ALGORITHMS)}) in a planning session")
     nav.add_argument("--reuse", default=DEFAULT_REUSE, choices=REUSES,
-                     help=f"a planner's replans: none (cold) or path (the last path carried over; default "
-                          f"{DEFAULT_REUSE})")
+                     help="a planner's replans: none (cold), path (the last path carried over), keep (also the "
+                          "pheromone field, the GA's population, SA's solution) or local (keep, reset within "
+                          f"--reset-radius of the changes); default {DEFAULT_REUSE}")
+    nav.add_argument("--reset-radius", type=float, default=DEFAULT_RESET_RADIUS, metavar="R",
+                     help=f"--reuse local's radius in cells (default {DEFAULT_RESET_RADIUS:g})")
     _add_planner_options(nav)
     nav.add_argument("--max-steps", type=int, metavar="N", help="stop after N moves (default 4 x the map's cells)")
     nav.add_argument("--json", action="store_true", help="print one JSON object")

@@ -24,6 +24,7 @@ struct AntColony {
   void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result,
            ops::PheromoneArray* final_pheromone) const {
     ops::CompactPheromoneField tau(problem.grid().size(), ops::resolve_levels(problem, ops::LevelsConfig::of(p)));
+    if (problem.warm_field()) tau.load(*problem.warm_field());  // a session's kept field
     Recorder rec(result, p);
     const ColonySearch<Improve> search{improve};
     Pipeline<ColonySearch<Improve>> pipeline(p, true, search);
@@ -31,6 +32,7 @@ struct AntColony {
     search.iterate(problem, p, rng, tau, rec, pipeline, lead.moves, lead.fence ? &*lead.fence : nullptr);
     result.ants = p.ants;
     if (final_pheromone) *final_pheromone = tau.values();
+    if (result.memory.wanted) result.memory.field = tau.touched();
   }
 };
 

@@ -111,7 +111,8 @@ struct GeneticAlgorithm {
   // The GA has no pheromone: `final_pheromone` is left as it is (empty).
   void run(const Problem& problem, const Params& p, Rng& rng, RunResult& result, ops::PheromoneArray*) const {
     Recorder rec(result, p);
-    evolve(problem, p, p.iterations, Phase::ga, rng, rec, /*relay=*/true);
+    std::vector<Path> population = evolve(problem, p, p.iterations, Phase::ga, rng, rec, /*relay=*/true);
+    if (result.memory.wanted) result.memory.paths = std::move(population);
     result.ga_generations = static_cast<int>(result.history.size());
     result.ants = p.population;
   }

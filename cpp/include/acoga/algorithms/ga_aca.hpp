@@ -39,6 +39,7 @@ struct GaAca {
     // The GA phase seeds the colony: it does not relay.
     std::vector<Path> population = ga.evolve(problem, p, p.generations, Phase::ga, rng, rec, /*relay=*/false);
     ops::CompactPheromoneField tau(problem.grid().size(), levels);
+    if (problem.warm_field()) tau.load(*problem.warm_field());  // a session's kept field, then the GA's deposit
     lay_pheromone(tau, problem, std::move(population), p.Q, p.ga_seeding);
     result.ga_generations = static_cast<int>(result.history.size());  // fewer than asked when stopped early
     // One search in two phases: the GA's generations without a shorter path count towards the
@@ -48,6 +49,7 @@ struct GaAca {
     colony.iterate(problem, p, rng, tau, rec, pipeline);
     result.ants = p.ants;
     if (final_pheromone) *final_pheromone = tau.values();
+    if (result.memory.wanted) result.memory.field = tau.touched();
   }
 };
 

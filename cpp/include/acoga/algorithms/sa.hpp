@@ -127,6 +127,7 @@ struct SimulatedAnnealing {
       if (rec.snapshot_due()) rec.snapshot_population({current}, valid ? &row_best : nullptr);
     }
     if (rec.snapshot_pending()) rec.snapshot_population({current}, &row_best);
+    if (result.memory.wanted) result.memory.paths = {current};
     result.ga_generations = static_cast<int>(result.history.size());
   }
 };

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -17,6 +18,7 @@
 #include "acoga/moves.hpp"
 #include "acoga/params.hpp"
 #include "acoga/path.hpp"
+#include "acoga/planner_memory.hpp"
 #include "acoga/problem.hpp"
 
 namespace acoga::ops {
@@ -173,6 +175,33 @@ class BasicPheromoneField {
     for (Cell c = 0; c < cells_; ++c)
       for (int d = 0; d < 8; ++d) a(c, d) = std::min(get(c, d), levels_.tau_max);
     return a;
+  }
+
+  // The cells whose values moved from tau0, with their effective values: what a planning
+  // session keeps of the field (planner_memory.hpp). Only filled blocks are read.
+  SparseField touched() const {
+    SparseField out;
+    const Value first = untouched();
+    for (std::size_t b = 0; b < ready_.size(); ++b) {
+      if (!ready_[b]) continue;
+      const Cell end = static_cast<Cell>(std::min<std::size_t>(static_cast<std::size_t>(cells_), (b + 1) << block_shift));
+      for (Cell c = static_cast<Cell>(b << block_shift); c < end; ++c) {
+        bool moved = false;
+        for (int d = 0; d < 8 && !moved; ++d) moved = exact_ ? raw_[index(c, d)] != first : true;
+        if (!moved) continue;
+        std::array<double, 8> v;
+        for (int d = 0; d < 8; ++d) v[static_cast<std::size_t>(d)] = std::min(get(c, d), levels_.tau_max);
+        out.cells.push_back(c);
+        out.values.push_back(v);
+      }
+    }
+    return out;
+  }
+  // Takes a kept field's values (clamped to this field's bounds); the other cells keep tau0.
+  void load(const SparseField& kept) {
+    for (std::size_t i = 0; i < kept.cells.size(); ++i)
+      if (kept.cells[i] < cells_)
+        for (int d = 0; d < 8; ++d) set(kept.cells[i], d, kept.values[i][static_cast<std::size_t>(d)]);
   }
 
   template <class F>

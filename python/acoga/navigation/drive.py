@@ -20,22 +20,28 @@ import statistics
 import time
 from dataclasses import dataclass, field
 from pathlib import Path as FilePath
-from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from .dynamic import DEFAULT_REUSE, DStarLite, Session, cells_of
-from .errors import ArgumentTypeError, Error, FileFormatError
-from .grid import CellLike, Grid, HasGrid, grid_of, serial_of
-from .paths import DEFAULT_DIAGONAL_RULE, shortest_path
-from .planners import ALGORITHMS
-from .planning import ParamValue
+from ..dynamic import DEFAULT_RESET_RADIUS, DEFAULT_REUSE, DStarLite, Session, cells_of
+from ..errors import ArgumentTypeError, Error, FileFormatError
+from ..grid import CellLike, Grid, HasGrid, grid_of, serial_of
+from ..paths import DEFAULT_DIAGONAL_RULE, shortest_path
+from ..planners import ALGORITHMS
+from ..planning import ParamValue
 
 #: The exact replanners navigate drives beside the planners of :data:`acoga.ALGORITHMS`.
 REPLANNERS = ("dstar-lite", "astar")
 PRIORS = ("unknown", "map")
 #: The sensor must see the 8 cells around the robot, the next of which it moves to.
 MIN_SENSOR_RADIUS = 1.5
+
+XY = Tuple[int, int]
+#: Changes made as the robot drives (the scenario families' obstacles that appear ahead of it):
+#: called at each step with the step, the robot's cell, its remaining plan and the true map
+#: (row 0 the top, 1 blocked; not to be changed), it returns the cells to block and to free.
+ChangeSource = Callable[[int, XY, List[XY], np.ndarray], Tuple[Sequence[XY], Sequence[XY]]]
 
 
 @dataclass(frozen=True)
@@ -234,11 +240,12 @@ def navigate(
     algorithm: str = "dstar-lite",
     diagonal: str = DEFAULT_DIAGONAL_RULE,
     prior: Union[str, Grid, HasGrid] = "unknown",
-    changes: Iterable[Change] = (),
+    changes: Union[Iterable[Change], ChangeSource] = (),
     max_steps: Optional[int] = None,
     seed: int = 0,
     reuse: str = DEFAULT_REUSE,
     preset: str = "default",
+    reset_radius: float = DEFAULT_RESET_RADIUS,
     **params: ParamValue,
 ) -> Navigation:
     """Drive a robot from ``start`` to ``goal`` on ``grid`` (the true map at step 0) knowing
@@ -261,12 +268,14 @@ def navigate(
     prior : str, Grid or LoadedMap, optional
         What the robot believes before it senses: ``"unknown"`` (every cell free), ``"map"``
         (the true map at step 0), or a map of the same size.
-    changes : iterable of Change, optional
+    changes : iterable of Change or callable, optional
         Changes of the true map, each at its step (0: before the robot first senses; k: after
-        its k-th move, before it senses).
+        its k-th move, before it senses); or a function that makes them as the robot drives,
+        ``changes(step, robot_xy, plan_xy, truth) -> (blocked, freed)`` (the scenario families'
+        appearing obstacles; ``truth`` the true map, row 0 the top, not to be changed).
     max_steps : int, optional
         Stop after this many moves (default 4 x the map's cells).
-    seed, reuse, preset, **params
+    seed, reuse, preset, reset_radius, **params
         A planner's session's (:class:`acoga.Session`); the exact replanners take none of them.
 
     Returns
@@ -303,7 +312,8 @@ def navigate(
         belief = pg.to_array().copy()
         prior_name = "file"
     schedule: Dict[int, Tuple[List[Tuple[int, int]], List[Tuple[int, int]]]] = {}
-    for ch in changes:
+    source: Optional[ChangeSource] = changes if callable(changes) else None
+    for ch in () if source else changes:  # type: ignore[union-attr]
         if not isinstance(ch, Change):
             raise ArgumentTypeError(f"changes must be Change objects, got {type(ch).__name__}")
         step = int(ch.step)
@@ -325,8 +335,14 @@ def navigate(
     def serial(x: int, y: int) -> int:
         return y * w + x + 1
 
-    def apply(step: int, pos: Tuple[int, int]) -> None:
+    def apply(step: int, pos: Tuple[int, int], plan: Sequence[int]) -> None:
         blocked, freed = schedule.get(step, ([], []))
+        if source:
+            made = source(step, pos, [xy(c) for c in plan], truth)
+            blocked, freed = list(made[0]), list(made[1])
+            for x, y in blocked + freed:
+                if not (0 <= x < w and 0 <= y < h):
+                    raise Error(f"the changes made at step {step} hold cell ({x}, {y}), off the {w} x {h} map")
         for x, y in blocked:
             if (x, y) == pos:
                 raise Error(f"the change at step {step} blocks cell ({x}, {y}), where the robot is")
@@ -353,7 +369,7 @@ def navigate(
     for what, (x, y) in (("start", start_xy), ("goal", goal_xy)):
         if truth[h - 1 - y, x]:
             raise Error(f"{what} ({x}, {y}) is an obstacle on the true map")
-    apply(0, start_xy)
+    apply(0, start_xy, [])
     sense(start_xy)
     belief[h - 1 - start_xy[1], start_xy[0]] = 0
     if algorithm == "astar":
@@ -362,7 +378,7 @@ def navigate(
         planner = _Verbs(DStarLite(Grid.from_array(belief), diagonal))
     else:  # no reference A* in the planner's time or the robot's: c* is the omniscient field's
         planner = _Verbs(Session(Grid.from_array(belief), algorithm, diagonal, seed=seed, reuse=reuse,
-                                 preset=preset, reference=False, **params))
+                                 preset=preset, reference=False, reset_radius=reset_radius, **params))
     path: List[int] = []
     cpu = 0.0
     steps_taken = 0
@@ -386,7 +402,7 @@ def navigate(
         if pos == goal_xy:
             status = "reached"
             break
-        apply(steps, pos)
+        apply(steps, pos, path[at:])
         blocked, freed = sense(pos)
         if not blocked and not freed:
             continue

@@ -1,0 +1,195 @@
+#!/usr/bin/env python3
+"""Maps that change: a robot driving by `acoga.navigate` on the scenario families
+(acoga.navigation.families: unknown terrain, obstacles appearing ahead, a stale prior), every
+planner with reuse none and path, the colony planners also keep and local, beside D* Lite and
+A* from scratch at each replan. Default preset, rule only_when_no_obstacle, sensor radius
+SENSOR cells, one thread a drive; results in bench/results/dynamic/NAME.jsonl.gz (one drive a
+line, the trail left out).
+
+Maps: the six Moving AI maps of 256 x 256 and more below; queries: each map's scenario file, the
+bucket at half its largest, its first --scenarios scenarios (default 10); each family draws its
+changes from the scenario's index as seed. The committed records are a reduced protocol (the
+full one is days of CPU on 2 cores: unknown terrain on a 512 x 512 map is thousands of replans):
+
+    python3 bench/run.py dynamic run --maps Berlin_0_256,Boston_0_256,Paris_1_256 --scenarios 10
+    python3 bench/run.py dynamic run --maps 64room_005,maze512-32-9,random512-40-5 --scenarios 3 \
+        --families appearing_obstacles,stale_prior
+
+    python3 bench/run.py dynamic run [--maps NAME,...] [--scenarios N] [--families ...] [--jobs 2]
+    python3 bench/run.py dynamic table      # per family and replanner, against D* Lite and A*
+    python3 bench/run.py dynamic figure     # bench/results/dynamic/dynamic.png
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import platform
+import statistics
+import subprocess
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Dict, List, Optional, Sequence, Tuple
+
+from .common import REPO, RESULTS as ALL_RESULTS, read_jsonl_gz as read, scenarios, write_jsonl_gz as write
+
+RESULTS = ALL_RESULTS / "dynamic"
+MAPS = ["Berlin_0_256", "Boston_0_256", "Paris_1_256", "64room_005", "maze512-32-9", "random512-40-5"]
+SENSOR = 8.0
+RULE = "only_when_no_obstacle"
+COLONY_REUSES = ("none", "path", "keep", "local")
+OTHER_REUSES = ("none", "path")
+
+
+def replanners() -> List[Tuple[str, Optional[str]]]:
+    """(algorithm, reuse) of every drive a scenario gets: the exact two, then the planners."""
+    import acoga
+
+    out: List[Tuple[str, Optional[str]]] = [("dstar-lite", None), ("astar", None)]
+    for p in acoga.PLANNERS:
+        out += [(p.name, r) for r in (COLONY_REUSES if p.pheromone else OTHER_REUSES)]
+    return out
+
+
+def queries(name: str, n: int) -> List[Tuple[int, object]]:
+    """The first n scenarios of the bucket at half the file's largest, with their indices."""
+    scen = f"maps/benchmarks/movingai/{name}.map.scen"
+    all_ = scenarios(scen)
+    middle = max(s.bucket for s in all_) // 2
+    picked = [(i, s) for i, s in enumerate(all_) if s.bucket == middle][:n]
+    return picked
+
+
+def drive_map(name: str, n: int, families: Sequence[str]) -> List[dict]:
+    import acoga
+    from acoga.navigation import FAMILIES
+
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO, capture_output=True, text=True).stdout.strip()
+
+    m = acoga.load_map(str(REPO / "maps" / "benchmarks" / "movingai" / f"{name}.map"))
+    out = []
+    for index, sc in queries(name, n):
+        start, goal = sc.serials(m)
+        for family in families:
+            scenario = FAMILIES[family](m.grid, start, goal, seed=index, sensor_radius=SENSOR)
+            for algorithm, reuse in replanners():
+                extra = {} if reuse is None else {"reuse": reuse, "seed": index}
+                t0 = time.perf_counter()
+                n_ = acoga.navigate(scenario.truth, start, goal, sensor_radius=SENSOR, algorithm=algorithm,
+                                    diagonal=RULE, **scenario.navigate_kwargs(), **extra)
+                rec = n_.to_dict()
+                for k in ("trail", "trail_xy", "trail_world"):
+                    rec.pop(k, None)
+                rec.update(map=name, family=family, scenario=index, bucket=sc.bucket, wall_seconds=time.perf_counter() - t0,
+                           replan_cpu=n_.replan_cpu_seconds, version=acoga.__version__, host=platform.node(),
+                           git_commit=commit, date=time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()))
+                out.append(rec)
+                print(f"    {name} {family} #{index} {algorithm}{'/' + reuse if reuse else ''}: {rec['status']}, "
+                      f"travelled {rec['travelled']:.1f}, {rec['replans']} replans, {rec['wall_seconds']:.1f} s", flush=True)
+    return out
+
+
+def task_run(args) -> None:
+    names = args.maps.split(",") if args.maps else MAPS
+    families = args.families.split(",")
+    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+        futures = {name: pool.submit(drive_map, name, args.scenarios, families) for name in names}
+        for name, f in futures.items():
+            write(RESULTS / f"{name}.jsonl.gz", f.result())
+            print(f"  {name}: done", flush=True)
+
+
+def records() -> List[dict]:
+    return [r for p in sorted(RESULTS.glob("*.jsonl.gz")) for r in read(p)]
+
+
+def label(r: dict) -> str:
+    return r["algorithm"] + (f" ({r['reuse']})" if r.get("reuse") else "")
+
+
+def _median(xs: List[float]) -> float:
+    return statistics.median(xs) if xs else math.nan
+
+
+def table_rows(recs: List[dict]) -> List[str]:
+    """Per family and replanner: drives, reached, travelled over D* Lite's on the same scenario
+    (median, 90th percentile), replans, CPU per replan over repeated A*'s (median of the
+    scenarios' median replans), the largest single replan in ms."""
+    key = lambda r: (r["map"], r["family"], r["scenario"])  # noqa: E731
+    dstar = {key(r): r for r in recs if r["algorithm"] == "dstar-lite"}
+    astar = {key(r): r for r in recs if r["algorithm"] == "astar"}
+    out = ["| family | replanner | drives | reached | travelled / D* Lite's, median | 90th pct | replans, median | "
+           "CPU a replan / A*'s, median | largest replan, ms |", "|---|---|---|---|---|---|---|---|---|"]
+    order: List[str] = []
+    for r in recs:
+        if label(r) not in order:
+            order.append(label(r))
+    for family in sorted({r["family"] for r in recs}):
+        for name in order:
+            rs = [r for r in recs if r["family"] == family and label(r) == name]
+            if not rs:
+                continue
+            ratios = sorted(r["travelled"] / dstar[key(r)]["travelled"] for r in rs
+                            if r["reached"] and dstar.get(key(r), {}).get("reached") and dstar[key(r)]["travelled"] > 0)
+            cpu = [r["replan_cpu_median"] / astar[key(r)]["replan_cpu_median"] for r in rs
+                   if r["replan_cpu_median"] and astar.get(key(r), {}).get("replan_cpu_median")]
+            largest = max((r["replan_cpu_max"] or 0) for r in rs) * 1e3
+            p90 = ratios[min(len(ratios) - 1, int(0.9 * len(ratios)))] if ratios else math.nan
+            out.append(f"| {family} | {name} | {len(rs)} | {100 * sum(r['reached'] for r in rs) / len(rs):.0f} % | "
+                       f"{_median(ratios):.3f} | {p90:.3f} | {_median([r['replans'] for r in rs]):.0f} | "
+                       f"{_median(cpu):.2f} | {largest:.1f} |")
+    return out
+
+
+def task_table(_args) -> None:
+    print("\n".join(table_rows(records())))
+
+
+def task_figure(_args) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    recs = records()
+    key = lambda r: (r["map"], r["family"], r["scenario"])  # noqa: E731
+    dstar = {key(r): r for r in recs if r["algorithm"] == "dstar-lite"}
+    astar = {key(r): r for r in recs if r["algorithm"] == "astar"}
+    names = []
+    for r in recs:
+        if label(r) not in names and r["algorithm"] not in ("dstar-lite",):
+            names.append(label(r))
+    fig, axes = plt.subplots(1, 2, figsize=(13, 0.35 * len(names) + 1.8), sharey=True)
+    travelled = [[r["travelled"] / dstar[key(r)]["travelled"] for r in recs if label(r) == n and r["reached"]
+                  and dstar[key(r)]["reached"] and dstar[key(r)]["travelled"] > 0] for n in names]
+    cpu = [[r["replan_cpu_median"] / astar[key(r)]["replan_cpu_median"] for r in recs if label(r) == n
+            and r["replan_cpu_median"] and astar[key(r)]["replan_cpu_median"]] for n in names]
+    for ax, data, title, log in ((axes[0], travelled, "travelled / D* Lite's", False),
+                                 (axes[1], cpu, "CPU a replan / repeated A*'s (median a drive)", True)):
+        ax.boxplot([d if d else [math.nan] for d in data], vert=False, labels=names, showfliers=False)
+        ax.set_title(title)
+        ax.axvline(1, color="grey", lw=0.8)
+        if log:
+            ax.set_xscale("log")
+    fig.suptitle(f"Maps that change: every family, {len({key(r) for r in recs})} scenarios, sensor radius {SENSOR:g}")
+    fig.tight_layout()
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    fig.savefig(RESULTS / "dynamic.png", dpi=110)
+    print(f"wrote {os.path.relpath(RESULTS / 'dynamic.png', REPO)}")
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    from acoga.navigation import FAMILIES
+
+    ap = argparse.ArgumentParser(prog="bench/run.py dynamic", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("task", choices=("run", "table", "figure"))
+    ap.add_argument("--maps", default="", help="only these maps (comma-separated names)")
+    ap.add_argument("--scenarios", type=int, default=10, help="scenarios a map and family (default 10)")
+    ap.add_argument("--families", default=",".join(FAMILIES), help="comma-separated families (default: all)")
+    ap.add_argument("--jobs", type=int, default=2, help="maps driven at once (default 2)")
+    args = ap.parse_args(argv)
+    {"run": task_run, "table": task_table, "figure": task_figure}[args.task](args)
+    return 0
