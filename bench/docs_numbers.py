@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Callable, Dict, Iterator, List, Tuple
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the drivers package beside this file
-from drivers import ablation, anytime, corridor, costs, large_maps, param_study, quality, query_setup  # noqa: E402
+from drivers import ablation, anytime, corridor, costs, dynamic, large_maps, param_study, quality, query_setup  # noqa: E402
 from drivers.common import REPO, RESULTS  # noqa: E402
 
 # A marker is a line of its own (the prose that names one does not start a block).
@@ -45,6 +45,8 @@ GENERATORS: Dict[str, Tuple[str, Callable[..., List[str]]]] = {
     "large_maps_beside": ("large maps: a setting's folder (ARG) beside the default's records of the same runs",
                           lambda setting: large_maps.beside_table(large_maps.runs_by_map(RESULTS / "large_maps" / setting),
                                                                   large_maps.runs_by_map(RESULTS / "large_maps"), setting)),
+    "dynamic": ("maps that change: per family and replanner, against D* Lite and repeated A*",
+                lambda: dynamic.table_rows(dynamic.records())),
     "thesis": ("the thesis's cases: share at c* and median CPU ms, per planner", lambda: quality.thesis_table()),
     "thesis_shares": ("the thesis's cases: share at c* per planner", lambda: quality.thesis_shares_table()),
     "quality": ("quality by bucket, a table a map; ARG: the preset", lambda preset: quality.quality_tables(preset)),

@@ -167,3 +167,26 @@ def test_the_command_line_drives_and_prints_one_json_object(tmp_path):
     assert exact.returncode == 2 and "is exact" in exact.stderr
     bad = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "1")
     assert bad.returncode == 2 and "at least 1.5" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_a_recorded_drive_draws_as_a_gif(tmp_path):
+    from PIL import Image
+
+    from acoga.navigation import write_gif
+
+    rng = np.random.default_rng(5)
+    g = random_grid(rng, 30, 20, 0.2)
+    n = navigate(g, (0, 0), (29, 19), sensor_radius=3, record=True)
+    assert n.log is not None and len(n.log.sensed) >= n.steps - 1 and 0 in n.log.plans
+    assert "log" not in n.to_dict()
+    frames = write_gif(n, tmp_path / "d.gif", max_frames=10)
+    with Image.open(tmp_path / "d.gif") as im:
+        assert im.n_frames == frames and 2 <= frames <= 11
+    with pytest.raises(acoga.Error, match="not recorded"):
+        write_gif(navigate(g, (0, 0), (29, 19), sensor_radius=3), tmp_path / "e.gif")
+    m = tmp_path / "m.txt"
+    m.write_text("\n".join(" ".join(r) for r in ["0000000", "0111110", "0000000"]) + "\n")
+    r = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "2", "--gif", tmp_path / "cli.gif")
+    assert r.returncode == 0 and (tmp_path / "cli.gif").exists() and "frames" in r.stderr
+    bad = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "2", "--gif", tmp_path / "cli.png")
+    assert bad.returncode == 2 and "must end in .gif" in bad.stderr

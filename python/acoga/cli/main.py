@@ -338,9 +338,16 @@ def _cmd_navigate(args: argparse.Namespace) -> int:
         **parse_param_options(args.param))
     if args.algorithm in REPLANNERS and (args.param or args.preset != "default"):
         raise Error(f"{args.algorithm} is exact: --preset and --param are for the planners")
+    if args.gif and not args.gif.lower().endswith(".gif"):
+        raise Error(f"--gif {args.gif}: the file must end in .gif")
     n = navigate(loaded, q.start, q.goal, sensor_radius=args.sensor_radius, algorithm=args.algorithm,
                  diagonal=args.diagonal, prior=prior, changes=changes, max_steps=args.max_steps,
-                 **planner)
+                 record=bool(args.gif), **planner)
+    if args.gif:
+        from ..navigation import write_gif
+
+        frames = write_gif(n, args.gif)
+        print(f"acoga: wrote {args.gif} ({frames} frames)", file=sys.stderr)
     record = {"map": str(args.map), **n.to_dict()}
     if args.json:
         print(cli_maps.dumps(record))
@@ -468,6 +475,9 @@ def _parser() -> argparse.ArgumentParser:
     _add_planner_options(nav)
     nav.add_argument("--max-steps", type=int, metavar="N", help="stop after N moves (default 4 x the map's cells)")
     nav.add_argument("--json", action="store_true", help="print one JSON object")
+    nav.add_argument("--gif", metavar="FILE",
+                     help="also draw the drive into FILE.gif: the belief map growing, the sensed disc, the trail and "
+                          "the current plan (at most 120 frames)")
     cli_maps.add_map_arguments(nav, output_format=False)
 
     rep = _command(

@@ -7,11 +7,14 @@ from .drive import (
     REPLANNERS,
     Change,
     ChangeSource,
+    DriveLog,
     Navigation,
     navigate,
     read_changes,
 )
 from .families import FAMILIES, Scenario, appearing_obstacles, stale_prior, unknown_terrain
+from .picture import write_gif
 
-__all__ = ["MIN_SENSOR_RADIUS", "PRIORS", "REPLANNERS", "Change", "ChangeSource", "Navigation", "navigate",
-           "read_changes", "FAMILIES", "Scenario", "appearing_obstacles", "stale_prior", "unknown_terrain"]
+__all__ = ["MIN_SENSOR_RADIUS", "PRIORS", "REPLANNERS", "Change", "ChangeSource", "DriveLog", "Navigation",
+           "navigate", "read_changes", "FAMILIES", "Scenario", "appearing_obstacles", "stale_prior", "unknown_terrain",
+           "write_gif"]

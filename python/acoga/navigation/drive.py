@@ -58,6 +58,21 @@ class Change:
 
 
 @dataclass
+class DriveLog:
+    """What a drive learnt step by step, for its picture (``navigate(record=True)``,
+    :func:`acoga.navigation.write_gif`); not part of the record."""
+
+    #: The belief after the robot first sensed, row 0 the top, 1 blocked.
+    belief: np.ndarray
+    #: The true map as the drive ended, the same way.
+    truth: np.ndarray
+    #: The cells the robot learnt were blocked and free after each move, move k at index k - 1.
+    sensed: List[Tuple[List[XY], List[XY]]] = field(default_factory=list)
+    #: The plans by the step each was made at (0 the first), as serials from the robot's cell.
+    plans: Dict[int, List[int]] = field(default_factory=dict)
+
+
+@dataclass
 class Navigation:
     """What one drive did; :meth:`to_dict` is its record (``pandas.DataFrame([n.to_dict()])``)."""
 
@@ -101,6 +116,8 @@ class Navigation:
     reuse: Optional[str] = None
     #: A planner's session's seed (None for the exact replanners).
     seed: Optional[int] = None
+    #: The drive step by step, with ``record=True`` (None otherwise; not part of :meth:`to_dict`).
+    log: Optional[DriveLog] = field(default=None, repr=False)
 
     @property
     def reached(self) -> bool:
@@ -246,6 +263,7 @@ def navigate(
     reuse: str = DEFAULT_REUSE,
     preset: str = "default",
     reset_radius: float = DEFAULT_RESET_RADIUS,
+    record: bool = False,
     **params: ParamValue,
 ) -> Navigation:
     """Drive a robot from ``start`` to ``goal`` on ``grid`` (the true map at step 0) knowing
@@ -277,6 +295,9 @@ def navigate(
         Stop after this many moves (default 4 x the map's cells).
     seed, reuse, preset, reset_radius, **params
         A planner's session's (:class:`acoga.Session`); the exact replanners take none of them.
+    record : bool, optional
+        Keep the drive step by step in :attr:`Navigation.log`, for
+        :func:`acoga.navigation.write_gif`.
 
     Returns
     -------
@@ -385,6 +406,7 @@ def navigate(
     if not belief[h - 1 - goal_xy[1], goal_xy[0]]:  # a goal the prior says is blocked: unreachable at once
         path, cpu, steps_taken = planner.plan(s, t)
     total_cpu, replan_cpu = cpu, []
+    log = DriveLog(belief.copy(), truth, plans={0: list(path)}) if record else None
     trail = [s]
     pos, at, steps, travelled, replans = start_xy, 0, 0, 0.0, 0
     status = "reached" if s == t else ""
@@ -404,11 +426,15 @@ def navigate(
             break
         apply(steps, pos, path[at:])
         blocked, freed = sense(pos)
+        if log:
+            log.sensed.append((blocked, freed))
         if not blocked and not freed:
             continue
         planner.update(blocked, freed)
         if _blocks_path(belief, [xy(c) for c in path[at:]], diagonal):
             path, cpu, more = planner.replan(serial(*pos))
+            if log:
+                log.plans[steps] = list(path)
             steps_taken += more
             at = 0
             replans += 1
@@ -420,7 +446,7 @@ def navigate(
     info = getattr(grid, "info", None)
     nav = Navigation(algorithm, diagonal, radius, prior_name, s, t, status, travelled, omniscient, steps, replans,
                      total_cpu, replan_cpu, trail, [xy(c) for c in trail], ant_steps=steps_taken,
-                     reuse=None if exact else reuse, seed=None if exact else int(seed))
+                     reuse=None if exact else reuse, seed=None if exact else int(seed), log=log)
     if info is not None:
         nav.resolution = float(info.resolution)
         nav.trail_world = [(float(p[0]), float(p[1])) for p in info.path_to_world(trail)]

@@ -39,7 +39,7 @@ STALE_SIDES = (2, 6)
 @dataclass(frozen=True)
 class Scenario:
     """One scenario of a family: the true map at step 0, what the robot believes, the changes
-    (none, or a :data:`~acoga.navigation.ChangeSource`), the query and the seed."""
+    (none, or a function making them as the robot drives), the query and the seed."""
 
     family: str
     truth: Grid
