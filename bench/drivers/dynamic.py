@@ -139,7 +139,7 @@ def table_rows(recs: List[dict]) -> List[str]:
             p90 = ratios[min(len(ratios) - 1, int(0.9 * len(ratios)))] if ratios else math.nan
             out.append(f"| {family} | {name} | {len(rs)} | {100 * sum(r['reached'] for r in rs) / len(rs):.0f} % | "
                        f"{_median(ratios):.3f} | {p90:.3f} | {_median([r['replans'] for r in rs]):.0f} | "
-                       f"{_median(cpu):.2f} | {largest:.1f} |")
+                       f"{_median(cpu):.3g} | {largest:.1f} |")
     return out
 
 

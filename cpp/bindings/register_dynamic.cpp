@@ -6,6 +6,7 @@
 
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "acoga/dstar_lite.hpp"
@@ -20,18 +21,13 @@ namespace py = pybind11;
 
 namespace {
 
-struct SessionBox {
-  Session session;
+// One robot's planner and the lock that serialises its verbs.
+template <class T>
+struct Box {
+  T object;
   std::mutex busy;
-  SessionBox(const Grid& g, Algorithm a, DiagonalRule rule, Params p, std::uint64_t seed, Reuse reuse, bool reference,
-             double reset_radius)
-      : session(g, a, rule, std::move(p), seed, reuse, reference, reset_radius) {}
-};
-
-struct DStarLiteBox {
-  DStarLite search;
-  std::mutex busy;
-  DStarLiteBox(const Grid& g, DiagonalRule rule) : search(g, rule) {}
+  template <class... A>
+  explicit Box(A&&... a) : object(std::forward<A>(a)...) {}
 };
 
 std::vector<Cell> cells_of(const Grid& g, const std::vector<long long>& serials, const char* what) {
@@ -41,10 +37,40 @@ std::vector<Cell> cells_of(const Grid& g, const std::vector<long long>& serials,
   return out;
 }
 
+PlanOutput output(PlanOutput o) { return o; }
 PlanOutput output(RunResult r) {
   PlanOutput o;
   o.result = std::move(r);
   return o;
+}
+
+// The verbs both share: plan, replan, update and the map as it now is.
+template <class T>
+void def_verbs(py::class_<Box<T>>& c) {
+  c.def("plan", [](Box<T>& b, long long start, long long goal) {
+       const Grid& g = b.object.grid();
+       const Cell s = g.cell_of_serial(start, "start"), t = g.cell_of_serial(goal, "goal");
+       py::gil_scoped_release release;
+       const std::lock_guard<std::mutex> lock(b.busy);
+       return output(b.object.plan(s, t));
+     }, py::arg("start"), py::arg("goal"))
+      .def("replan", [](Box<T>& b, long long start) {
+        const Cell s = b.object.grid().cell_of_serial(start, "start");
+        py::gil_scoped_release release;
+        const std::lock_guard<std::mutex> lock(b.busy);
+        return output(b.object.replan(s));
+      }, py::arg("start"))
+      .def("update", [](Box<T>& b, const std::vector<long long>& blocked, const std::vector<long long>& freed) {
+        const Grid& g = b.object.grid();
+        const std::vector<Cell> on = cells_of(g, blocked, "blocked cell"), off = cells_of(g, freed, "freed cell");
+        py::gil_scoped_release release;
+        const std::lock_guard<std::mutex> lock(b.busy);
+        b.object.update(on, off);
+      }, py::arg("blocked"), py::arg("freed"))
+      .def_property_readonly("grid", [](Box<T>& b) {
+        const std::lock_guard<std::mutex> lock(b.busy);
+        return Grid(b.object.grid());
+      });
 }
 
 }  // namespace
@@ -57,86 +83,38 @@ void register_dynamic(py::module_& m) {
   m.def("stream_seed", &stream_seed, py::arg("seed"), py::arg("k"),
         "The seed of plan k of a session seeded `seed` (k = 0: the seed itself).");
 
-  py::class_<SessionBox>(m, "Session")
-      .def(py::init([](const Grid& g, const std::string& algorithm, const std::string& diagonal, std::uint64_t seed,
-                       const std::string& reuse, const std::string& preset_name, const py::dict& overrides,
-                       bool reference, double reset_radius) {
-             const Algorithm a = parse_algorithm(algorithm);
-             const DiagonalRule rule = parse_diagonal_rule(diagonal);
-             const Reuse r = parse_reuse(reuse);
-             Params p = params_from(preset_name, overrides);
-             require_memory(g, p, 1);
-             return std::make_unique<SessionBox>(g, a, rule, std::move(p), seed, r, reference, reset_radius);
-           }),
-           py::arg("grid"), py::arg("algorithm"), py::arg("diagonal"), py::arg("seed"), py::arg("reuse"),
-           py::arg("preset"), py::arg("params"), py::arg("reference"), py::arg("reset_radius"))
-      .def("plan", [](SessionBox& b, long long start, long long goal) {
-        const Grid& g = b.session.grid();
-        const Cell s = g.cell_of_serial(start, "start"), t = g.cell_of_serial(goal, "goal");
-        py::gil_scoped_release release;
-        const std::lock_guard<std::mutex> lock(b.busy);
-        return b.session.plan(s, t);
-      }, py::arg("start"), py::arg("goal"))
-      .def("replan", [](SessionBox& b, long long start) {
-        const Cell s = b.session.grid().cell_of_serial(start, "start");
-        py::gil_scoped_release release;
-        const std::lock_guard<std::mutex> lock(b.busy);
-        return b.session.replan(s);
-      }, py::arg("start"))
-      .def("update", [](SessionBox& b, const std::vector<long long>& blocked, const std::vector<long long>& freed) {
-        const Grid& g = b.session.grid();
-        const std::vector<Cell> on = cells_of(g, blocked, "blocked cell"), off = cells_of(g, freed, "freed cell");
-        py::gil_scoped_release release;
-        const std::lock_guard<std::mutex> lock(b.busy);
-        b.session.update(on, off);
-      }, py::arg("blocked"), py::arg("freed"))
-      .def_property_readonly("grid", [](SessionBox& b) {
-        const std::lock_guard<std::mutex> lock(b.busy);
-        return Grid(b.session.grid());
-      })
-      .def_property_readonly("replans", [](SessionBox& b) {
-        const std::lock_guard<std::mutex> lock(b.busy);
-        return b.session.replans();
-      });
+  py::class_<Box<Session>> session(m, "Session");
+  session.def(py::init([](const Grid& g, const std::string& algorithm, const std::string& diagonal, std::uint64_t seed,
+                          const std::string& reuse, const std::string& preset_name, const py::dict& overrides,
+                          bool reference, double reset_radius) {
+                Params p = params_from(preset_name, overrides);
+                require_memory(g, p, 1);
+                return std::make_unique<Box<Session>>(g, parse_algorithm(algorithm), parse_diagonal_rule(diagonal),
+                                                      std::move(p), seed, parse_reuse(reuse), reference, reset_radius);
+              }),
+              py::arg("grid"), py::arg("algorithm"), py::arg("diagonal"), py::arg("seed"), py::arg("reuse"),
+              py::arg("preset"), py::arg("params"), py::arg("reference"), py::arg("reset_radius"));
+  def_verbs(session);
+  session.def_property_readonly("replans", [](Box<Session>& b) {
+    const std::lock_guard<std::mutex> lock(b.busy);
+    return b.object.replans();
+  });
 
-  py::class_<DStarLiteBox>(m, "DStarLite")
-      .def(py::init([](const Grid& g, const std::string& diagonal) {
-             return std::make_unique<DStarLiteBox>(g, parse_diagonal_rule(diagonal));
-           }),
-           py::arg("grid"), py::arg("diagonal"))
-      .def("plan", [](DStarLiteBox& b, long long start, long long goal) {
-        const Grid& g = b.search.grid();
-        const Cell s = g.cell_of_serial(start, "start"), t = g.cell_of_serial(goal, "goal");
-        py::gil_scoped_release release;
+  py::class_<Box<DStarLite>> dstar(m, "DStarLite");
+  dstar.def(py::init([](const Grid& g, const std::string& diagonal) {
+              return std::make_unique<Box<DStarLite>>(g, parse_diagonal_rule(diagonal));
+            }),
+            py::arg("grid"), py::arg("diagonal"));
+  def_verbs(dstar);
+  dstar.def_property_readonly("expansions", [](Box<DStarLite>& b) {
+         const std::lock_guard<std::mutex> lock(b.busy);
+         return b.object.expansions();
+       })
+      .def_property_readonly("diagonal", [](const Box<DStarLite>& b) { return std::string(to_string(b.object.rule())); })
+      .def_property_readonly("goal", [](Box<DStarLite>& b) -> py::object {
         const std::lock_guard<std::mutex> lock(b.busy);
-        return output(b.search.plan(s, t));
-      }, py::arg("start"), py::arg("goal"))
-      .def("replan", [](DStarLiteBox& b, long long start) {
-        const Cell s = b.search.grid().cell_of_serial(start, "start");
-        py::gil_scoped_release release;
-        const std::lock_guard<std::mutex> lock(b.busy);
-        return output(b.search.replan(s));
-      }, py::arg("start"))
-      .def("update", [](DStarLiteBox& b, const std::vector<long long>& blocked, const std::vector<long long>& freed) {
-        const Grid& g = b.search.grid();
-        const std::vector<Cell> on = cells_of(g, blocked, "blocked cell"), off = cells_of(g, freed, "freed cell");
-        py::gil_scoped_release release;
-        const std::lock_guard<std::mutex> lock(b.busy);
-        b.search.update(on, off);
-      }, py::arg("blocked"), py::arg("freed"))
-      .def_property_readonly("expansions", [](DStarLiteBox& b) {
-        const std::lock_guard<std::mutex> lock(b.busy);
-        return b.search.expansions();
-      })
-      .def_property_readonly("grid", [](DStarLiteBox& b) {
-        const std::lock_guard<std::mutex> lock(b.busy);
-        return Grid(b.search.grid());
-      })
-      .def_property_readonly("diagonal", [](const DStarLiteBox& b) { return std::string(to_string(b.search.rule())); })
-      .def_property_readonly("goal", [](DStarLiteBox& b) -> py::object {
-        const std::lock_guard<std::mutex> lock(b.busy);
-        if (!b.search.planned()) return py::none();
-        return py::int_(Grid::serial_of(b.search.goal()));
+        if (!b.object.planned()) return py::none();
+        return py::int_(Grid::serial_of(b.object.goal()));
       });
 }
 

@@ -48,7 +48,49 @@ def cells_of(grid: Grid, cells: Any, what: str) -> List[int]:
     return [serial_of(grid, c, f"{what}[{i}]") for i, c in enumerate(cells)]
 
 
-class Session:
+class _OnAChangingMap:
+    """What a Session and DStarLite share: a compiled object with plan, update and replan on
+    its own copy of a map, cells read as serials or (x, y) pairs of the map as given."""
+
+    __slots__ = ("_core", "_goal", "_sized")
+    _name = ""  # the algorithm results carry
+
+    def __init__(self, core: Any, grid: Grid) -> None:
+        self._core = core
+        self._goal: Optional[int] = None
+        self._sized = grid  # the map as given: only its size is read, to count (x, y) cells
+
+    @property
+    def grid(self) -> Grid:
+        """A copy of the map as it now is (after every :meth:`update`)."""
+        return Grid(self._core.grid)
+
+    @property
+    def goal(self) -> Optional[int]:
+        """The serial of the goal of the last :meth:`plan`, None before one."""
+        return self._goal
+
+    def _plan(self, start: CellLike, goal: CellLike) -> Result:
+        s, t = serial_of(self._sized, start, "start"), serial_of(self._sized, goal, "goal")
+        core = self._core.plan(s, t)
+        self._goal = t
+        return Result(core, self._algorithm(), s, t)
+
+    def update(self, blocked: Iterable[CellLike] = (), freed: Iterable[CellLike] = ()) -> None:
+        """Block and free cells of the map, without planning. A cell in both lists, or off the
+        map, is an error and changes nothing."""
+        self._core.update(cells_of(self._sized, blocked, "blocked"), cells_of(self._sized, freed, "freed"))
+
+    def _replan(self, start: CellLike) -> Result:
+        s = serial_of(self._sized, start, "start")
+        core = self._core.replan(s)
+        return Result(core, self._algorithm(), s, self._goal if self._goal is not None else 0)
+
+    def _algorithm(self) -> str:
+        return self._name
+
+
+class Session(_OnAChangingMap):
     """A planner of the registry on its own copy of a map that changes, asked again and again
     for one goal from where the robot now is.
 
@@ -85,9 +127,6 @@ class Session:
     """
 
     __slots__ = {
-        "_core": "the compiled session",
-        "_goal": "the goal's serial",
-        "_sized": "the map as given",
         "algorithm": "The planner, one of :data:`acoga.ALGORITHMS`.",
         "reuse": "What a replan reuses, one of :data:`REUSES`.",
         "seed": "The session's seed; plan k draws from ``stream_seed(seed, k)``.",
@@ -106,20 +145,11 @@ class Session:
         self.seed = check_seed(seed)
         self.diagonal = as_name(diagonal, "diagonal")
         check_param_names(params)
-        self._core = _core.Session(g._core, self.algorithm, self.diagonal, self.seed, self.reuse,
-                                   check_preset(preset), params, bool(reference), float(reset_radius))
-        self._goal: Optional[int] = None
-        self._sized = g  # the map as given: only its size is read, to count (x, y) cells
+        super().__init__(_core.Session(g._core, self.algorithm, self.diagonal, self.seed, self.reuse,
+                                       check_preset(preset), params, bool(reference), float(reset_radius)), g)
 
-    @property
-    def grid(self) -> Grid:
-        """A copy of the map as it now is (after every :meth:`update`)."""
-        return Grid(self._core.grid)
-
-    @property
-    def goal(self) -> Optional[int]:
-        """The serial of the goal of the last :meth:`plan`, None before one."""
-        return self._goal
+    def _algorithm(self) -> str:
+        return self.algorithm
 
     @property
     def replans(self) -> int:
@@ -129,31 +159,21 @@ class Session:
     def plan(self, start: CellLike, goal: CellLike) -> Result:
         """A new query, planned as :func:`acoga.plan` plans it with the session's seed (what
         was carried from an earlier query is dropped)."""
-        s, t = serial_of(self._sized, start, "start"), serial_of(self._sized, goal, "goal")
-        core = self._core.plan(s, t)
-        self._goal = t
-        return Result(core, self.algorithm, s, t)
-
-    def update(self, blocked: Iterable[CellLike] = (), freed: Iterable[CellLike] = ()) -> None:
-        """Block and free cells of the map, without planning. A cell in both lists, or off the
-        map, is an error and changes nothing."""
-        self._core.update(cells_of(self._sized, blocked, "blocked"), cells_of(self._sized, freed, "freed"))
+        return self._plan(start, goal)
 
     def replan(self, start: CellLike) -> Result:
         """The path from a new ``start`` to the goal of the last :meth:`plan` on the map as it
         now is, warm as ``reuse`` says. Its ``seconds``, ``cpu_seconds`` and ``ant_steps``
         include carrying the last path over; status ``"unreachable"`` when an update blocked
         the goal or cut it off."""
-        s = serial_of(self._sized, start, "start")
-        core = self._core.replan(s)
-        return Result(core, self.algorithm, s, self._goal if self._goal is not None else 0)
+        return self._replan(start)
 
     def __repr__(self) -> str:
         return (f"Session({self.algorithm}, {self._sized.width} x {self._sized.height}, reuse={self.reuse!r}, "
                 f"seed={self.seed}, goal={self._goal})")
 
 
-class DStarLite:
+class DStarLite(_OnAChangingMap):
     """D* Lite on its own copy of a map: exact paths (as A*'s from scratch) on a map that
     changes, each replan repairing only what the changes reach.
 
@@ -175,28 +195,17 @@ class DStarLite:
     4.0
     """
 
-    __slots__ = ("_core", "_goal", "_sized")
+    __slots__ = ()
+    _name = DSTAR_LITE
 
     def __init__(self, grid: Union[Grid, HasGrid], diagonal: str = DEFAULT_DIAGONAL_RULE) -> None:
         g = grid_of(grid)
-        self._core = _core.DStarLite(g._core, as_name(diagonal, "diagonal"))
-        self._goal: Optional[int] = None
-        self._sized = g  # the map as given: only its size is read, to count (x, y) cells
-
-    @property
-    def grid(self) -> Grid:
-        """A copy of the map as it now is (after every :meth:`update`)."""
-        return Grid(self._core.grid)
+        super().__init__(_core.DStarLite(g._core, as_name(diagonal, "diagonal")), g)
 
     @property
     def diagonal(self) -> str:
         """The diagonal rule."""
         return self._core.diagonal
-
-    @property
-    def goal(self) -> Optional[int]:
-        """The serial of the goal of the last :meth:`plan`, None before one."""
-        return self._goal
 
     @property
     def expansions(self) -> int:
@@ -206,22 +215,12 @@ class DStarLite:
     def plan(self, start: CellLike, goal: CellLike) -> Result:
         """A search from scratch from ``start`` to ``goal`` (serials or ``(x, y)``, y = 0 the
         bottom row), on the map as it now is. Status ``"unreachable"`` when no path exists."""
-        s, t = serial_of(self._sized, start, "start"), serial_of(self._sized, goal, "goal")
-        core = self._core.plan(s, t)
-        self._goal = t
-        return Result(core, DSTAR_LITE, s, t)
-
-    def update(self, blocked: Iterable[CellLike] = (), freed: Iterable[CellLike] = ()) -> None:
-        """Block and free cells of the map, without planning; the next :meth:`replan` repairs
-        what they reach. A cell in both lists, or off the map, is an error and changes nothing."""
-        self._core.update(cells_of(self._sized, blocked, "blocked"), cells_of(self._sized, freed, "freed"))
+        return self._plan(start, goal)
 
     def replan(self, start: CellLike) -> Result:
         """The path from a new ``start`` to the goal of the last :meth:`plan`, on the map as it
         now is, by repairing the last search."""
-        s = serial_of(self._sized, start, "start")
-        core = self._core.replan(s)
-        return Result(core, DSTAR_LITE, s, self._goal if self._goal is not None else 0)
+        return self._replan(start)
 
     def __repr__(self) -> str:
         return f"DStarLite({self._sized.width} x {self._sized.height}, diagonal={self.diagonal!r}, goal={self._goal})"

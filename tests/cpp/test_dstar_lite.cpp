@@ -109,22 +109,14 @@ TEST(DStarLite, AReplanAfterAChangeNearTheRobotExpandsFewerVerticesThanAFreshSea
 TEST(DStarLite, BadCallsAreClearErrors) {
   const Grid g = test::drawn({"....", ".#..", "...."});
   DStarLite d(g, DiagonalRule::always);
-  auto message = [](auto&& f) {
-    try {
-      f();
-    } catch (const InvalidArgument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(message([&] { d.replan(0); }).find("replan before plan"), std::string::npos);
-  EXPECT_NE(message([&] { d.plan(0, g.index(1, 1)); }).find("is an obstacle"), std::string::npos);
-  EXPECT_NE(message([&] { d.update({3}, {3}); }).find("both blocked and freed"), std::string::npos);
-  EXPECT_NE(message([&] { d.update({99}, {}); }).find("off the map"), std::string::npos);
+  EXPECT_NE(test::refusal_of([&] { d.replan(0); }).find("replan before plan"), std::string::npos);
+  EXPECT_NE(test::refusal_of([&] { d.plan(0, g.index(1, 1)); }).find("is an obstacle"), std::string::npos);
+  EXPECT_NE(test::refusal_of([&] { d.update({3}, {3}); }).find("both blocked and freed"), std::string::npos);
+  EXPECT_NE(test::refusal_of([&] { d.update({99}, {}); }).find("off the map"), std::string::npos);
   EXPECT_EQ(d.grid(), g);  // a refused update changes nothing
   ASSERT_EQ(d.plan(0, 11).status, Status::solved);
   d.update({0}, {});
-  EXPECT_NE(message([&] { d.replan(0); }).find("is an obstacle"), std::string::npos);
+  EXPECT_NE(test::refusal_of([&] { d.replan(0); }).find("is an obstacle"), std::string::npos);
   d.update({}, {0, g.index(1, 1)});
   EXPECT_EQ(d.replan(0).length, shortest_path(d.grid(), 0, 11, DiagonalRule::always).length);
 }

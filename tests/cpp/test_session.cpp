@@ -134,25 +134,17 @@ TEST(Session, OneSeedGivesOneSession) {
 TEST(Session, ABlockedGoalIsUnreachableAndBadCallsAreClearErrors) {
   const Grid g = test::drawn({"......", "......", "......"});
   Session s(g, Algorithm::aca, DiagonalRule::always, small(), 0, Reuse::path);
-  auto message = [](auto&& f) {
-    try {
-      f();
-    } catch (const InvalidArgument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(message([&] { s.replan(0); }).find("replan before plan"), std::string::npos);
+  EXPECT_NE(test::refusal_of([&] { s.replan(0); }).find("replan before plan"), std::string::npos);
   ASSERT_EQ(s.plan(0, 17).result.status, Status::solved);
-  EXPECT_NE(message([&] { s.update({3}, {3}); }).find("both blocked and freed"), std::string::npos);
+  EXPECT_NE(test::refusal_of([&] { s.update({3}, {3}); }).find("both blocked and freed"), std::string::npos);
   s.update({17}, {});
   EXPECT_EQ(s.replan(1).result.status, Status::unreachable);
   s.update({1}, {17});
-  EXPECT_NE(message([&] { s.replan(1); }).find("is an obstacle"), std::string::npos);
+  EXPECT_NE(test::refusal_of([&] { s.replan(1); }).find("is an obstacle"), std::string::npos);
   EXPECT_EQ(s.replan(0).result.status, Status::solved);
   EXPECT_EQ(parse_reuse("path"), Reuse::path);
-  EXPECT_NE(message([] { parse_reuse("all"); }).find("expected one of: none, path, keep, local"), std::string::npos);
-  EXPECT_NE(message([&] { Session(g, Algorithm::aca, DiagonalRule::always, small(), 0, Reuse::local, true, -1); })
+  EXPECT_NE(test::refusal_of([] { parse_reuse("all"); }).find("expected one of: none, path, keep, local"), std::string::npos);
+  EXPECT_NE(test::refusal_of([&] { Session(g, Algorithm::aca, DiagonalRule::always, small(), 0, Reuse::local, true, -1); })
                 .find("reset_radius"),
             std::string::npos);
 }

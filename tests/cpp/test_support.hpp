@@ -95,6 +95,17 @@ inline std::string scen_error(const std::string& text, const std::string& source
   return "";
 }
 
+// The message of the InvalidArgument that f() throws, or "" when it throws none.
+template <class F>
+std::string refusal_of(F&& f) {
+  try {
+    f();
+  } catch (const InvalidArgument& e) {
+    return e.what();
+  }
+  return "";
+}
+
 // A path written in the thesis's serials (1-based), as cell indices.
 inline std::vector<Cell> serials(std::initializer_list<int> s) {
   std::vector<Cell> p;
