@@ -168,7 +168,8 @@ def task_figure(_args) -> None:
             and r["replan_cpu_median"] and astar[key(r)]["replan_cpu_median"]] for n in names]
     for ax, data, title, log in ((axes[0], travelled, "travelled / D* Lite's", False),
                                  (axes[1], cpu, "CPU a replan / repeated A*'s (median a drive)", True)):
-        ax.boxplot([d if d else [math.nan] for d in data], vert=False, labels=names, showfliers=False)
+        ax.boxplot([d if d else [math.nan] for d in data], vert=False, showfliers=False)
+        ax.set_yticks(range(1, len(names) + 1), names)
         ax.set_title(title)
         ax.axvline(1, color="grey", lw=0.8)
         if log:

@@ -114,8 +114,8 @@ class Session(_OnAChangingMap):
         its first level, the GA's final population and SA's current solution, the paths carried
         over as the best one is; ``"local"``, keep less what lies within ``reset_radius`` cells
         of a cell changed since the last plan (the field there back to its first level, the
-        paths through there dropped). The default is provisional: the benchmark that chooses it
-        is not built yet.
+        paths through there dropped). The default is ``"path"`` because, in the benchmark of
+        docs/dynamic.md, keep and local drove as far and cost more per replan.
     reset_radius : float, optional
         ``"local"``'s radius in cells (default 8).
     preset : str, optional
