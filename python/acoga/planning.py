@@ -391,6 +391,24 @@ class Result:
         return self._core.ant_steps
 
     @property
+    def walks(self) -> int:
+        """The colony's construction walks on the grid over the run, one an ant and iteration (relay
+        legs' and the corridor's abstract walks apart; 0 for the GA and SA)."""
+        return self._core.walks
+
+    @property
+    def walk_steps(self) -> int:
+        """Their steps (moves, backtracks and drops): walk_steps / walks is the mean construction
+        walk."""
+        return self._core.walk_steps
+
+    @property
+    def walks_cut(self) -> int:
+        """How many of those walks the walk_limit stopped before they arrived or ran into a dead
+        end."""
+        return self._core.walks_cut
+
+    @property
     def seconds(self) -> float:
         """Wall time of the run in seconds, the planner's alone (its setup included, the reference's
         not)."""

@@ -198,9 +198,29 @@ TEST(Colony, WalkLimitDropsTheAntsStillWalking) {
   Outcome r = construct(colony, problem, DeadEnd::backtrack, 2);
   EXPECT_TRUE(r.construction.arrived.empty());
   EXPECT_EQ(r.steps, 5);
+  EXPECT_EQ(r.construction.walks, 20);
+  EXPECT_EQ(r.construction.cut, 20);
   colony.limit_walks(0);
   r = construct(colony, problem, DeadEnd::backtrack, 2);
   EXPECT_EQ(r.construction.arrived.size(), 20u);
+  EXPECT_EQ(r.construction.walks, 20);
+  EXPECT_EQ(r.construction.cut, 0);
+}
+
+// Only the walk limit's stop counts as a cut: an ant dropped by the constructor's max_steps, or
+// in a dead end, is not one; and the walks of a construction are its ants.
+TEST(Colony, OnlyTheWalkLimitCutsWalks) {
+  const Grid g(12, 12);
+  const Problem problem(g, 0, g.size() - 1, DiagonalRule::always);
+  ops::Colony capped(problem, 7, 4);
+  Outcome r = construct(capped, problem, DeadEnd::backtrack, 3);
+  EXPECT_TRUE(r.construction.arrived.empty());
+  EXPECT_EQ(r.construction.walks, 7);
+  EXPECT_EQ(r.construction.cut, 0);
+  ops::Colony colony(problem, 7);
+  colony.limit_walks(14);  // 11 moves at the least: some arrive, the wanderers are cut
+  r = construct(colony, problem, DeadEnd::backtrack, 3);
+  EXPECT_EQ(r.construction.cut + static_cast<long long>(r.construction.arrived.size()), 7);
 }
 
 // A fence (the corridor's band) closes its cells to every ant under every dead-end policy, from
@@ -218,7 +238,9 @@ TEST(Colony, NoAntEntersAFencedCellUnderAnyDeadEndPolicy) {
     colony.fence(&fence);
     for (std::uint64_t seed : {1u, 2u}) {  // the second construction starts from the fence again
       const Outcome r = construct(colony, problem, policy, seed);
-      if (policy != DeadEnd::drop) EXPECT_EQ(r.construction.arrived.size(), 8u) << static_cast<int>(policy);
+      if (policy != DeadEnd::drop) {
+        EXPECT_EQ(r.construction.arrived.size(), 8u) << static_cast<int>(policy);
+      }
       EXPECT_FALSE(r.construction.arrived.empty()) << static_cast<int>(policy);
       for (int k : r.construction.arrived)
         for (Cell c : colony.ant(k).path) EXPECT_LT(g.y_of(c), 2) << static_cast<int>(policy);

@@ -65,6 +65,33 @@ TEST(Planner, HistoryHasOneRowPerIterationAndMarksPhases) {
   for (std::size_t i = 1; i < hybrid.history.size(); ++i) EXPECT_LE(hybrid.history.best[i], hybrid.history.best[i - 1]);
 }
 
+// The construction walks are the colony rows' ants, whatever else walked (the relay's legs); a
+// planner without a colony walks none. A walk limit below c*'s moves cuts them all.
+TEST(Planner, WalksAreTheColonyRowsAnts) {
+  const Grid g = io::read_map(test::repo_path("maps/map04.map"));
+  const Problem problem(g, 0, 99, DiagonalRule::only_when_no_obstacle);
+  Params p = quick();
+  p.relay = 2;
+  for (Algorithm a : all_algorithms()) {
+    const RunResult r = plan(problem, a, p, 4);
+    long long colony_rows = 0;
+    for (std::size_t i = 0; i < r.history.size(); ++i)
+      colony_rows += r.history.phase[i] == static_cast<std::uint8_t>(Phase::aca);
+    EXPECT_EQ(r.walks, colony_rows * p.ants) << to_string(a);
+    EXPECT_LE(r.walk_steps, r.ant_steps) << to_string(a);
+    EXPECT_LE(r.walks_cut, r.walks) << to_string(a);
+    EXPECT_EQ(r.walk_steps > 0, r.walks > 0) << to_string(a);
+  }
+  p.relay = 0;
+  p.walk_limit = 0.3;  // bounds the walks once a path is known: at 0.3 times its moves none arrives
+  const RunResult aca = plan(problem, Algorithm::aca, p, 4);
+  ASSERT_EQ(aca.status, Status::solved);
+  const long long after_first = aca.walks - p.ants;
+  EXPECT_EQ(aca.walks_cut, after_first);
+  p.walk_limit = 0;
+  EXPECT_EQ(plan(problem, Algorithm::aca, p, 4).walks_cut, 0);
+}
+
 TEST(Planner, SameSeedSameRunOnAnyThreadCount) {
   const Grid g = io::read_map(test::repo_path("maps/map03.map"));
   const Problem problem(g, 0, 99, DiagonalRule::always);

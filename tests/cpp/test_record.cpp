@@ -51,10 +51,10 @@ TEST(Record, FieldsInTheirOrderWithTheirTypes) {
     types += s.kind == ParamSpec::Kind::choice ? 's' : s.kind == ParamSpec::Kind::integer ? 'i' : 'd';
   }
   for (const char* name : {"status", "length", "optimal_length", "found_iteration", "iterations", "ga_generations",
-                           "ants", "ant_steps", "seconds", "cpu_seconds", "reference_seconds",
+                           "ants", "ant_steps", "walks", "walk_steps", "walks_cut", "seconds", "cpu_seconds", "reference_seconds",
                            "reference_cpu_seconds", "stopped_by"})
     expected.push_back(name);
-  types += "sddiiiiidddds";
+  types += "sddiiiiiiiidddds";
   std::vector<std::string> names;
   std::string got_types;
   for (const Field& f : fields_of(RunResult{})) names.push_back(f.name), got_types += f.type;
@@ -88,6 +88,9 @@ TEST(Record, ValuesAreTheRunsOwn) {
   EXPECT_EQ(field(fs, "ga_generations").number, 0);
   EXPECT_EQ(field(fs, "ants").number, 6);
   EXPECT_EQ(field(fs, "ant_steps").number, double(r.ant_steps));
+  EXPECT_EQ(field(fs, "walks").number, double(r.walks));
+  EXPECT_EQ(field(fs, "walk_steps").number, double(r.walk_steps));
+  EXPECT_EQ(field(fs, "walks_cut").number, double(r.walks_cut));
   EXPECT_EQ(field(fs, "seconds").number, r.seconds);
 }
 

@@ -218,8 +218,9 @@ TEST(Session, KeepHandsTheFieldAndThePopulationOverAndLocalIsKeepWhereNothingCha
     // What the planner learnt changes the replans (the field the colonies walk on, the GA's
     // first population): in most of the runs. SA's current solution is mostly its best path by
     // the run's end, which `path` hands over already: nothing to require of it.
-    if (a.pheromone || a.population)
+    if (a.pheromone || a.population) {
       EXPECT_GE(differ, runs / 2) << a.name << ": keep and path replanned alike in " << runs - differ << " of " << runs;
+    }
   }
 }
 

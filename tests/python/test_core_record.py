@@ -24,7 +24,8 @@ def test_record_fields_in_order(grid):
     assert list(run(grid).record()) == (
         ["seed", "diagonal"] + [f"param_{n}" for n in names]
         + ["status", "length", "optimal_length", "found_iteration", "iterations", "ga_generations", "ants",
-           "ant_steps", "seconds", "cpu_seconds", "reference_seconds", "reference_cpu_seconds", "stopped_by"])
+           "ant_steps", "walks", "walk_steps", "walks_cut", "seconds", "cpu_seconds", "reference_seconds",
+           "reference_cpu_seconds", "stopped_by"])
 
 
 def test_record_values_are_the_results(grid):
@@ -36,7 +37,7 @@ def test_record_values_are_the_results(grid):
     assert rec["param_pheromone"] == "mmas"
     assert rec["length"] == r.length and rec["optimal_length"] == r.optimal_length
     assert rec["iterations"] == len(r.history()["best"]) == QUICK["iterations"] + QUICK["generations"]
-    for k in ("found_iteration", "ga_generations", "ants", "ant_steps", "seconds"):
+    for k in ("found_iteration", "ga_generations", "ants", "ant_steps", "walks", "walk_steps", "walks_cut", "seconds"):
         assert rec[k] == getattr(r, k), k
 
 

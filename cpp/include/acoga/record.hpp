@@ -38,7 +38,7 @@ struct RecordField {
 // The scalar fields in record order; every parameter, as param_<name>, comes between
 // record_fields[record_params_at - 1] and record_fields[record_params_at].
 inline constexpr std::size_t record_params_at = 2;
-inline constexpr std::array<RecordField, 15> record_fields{{
+inline constexpr std::array<RecordField, 18> record_fields{{
     {"seed", "The seed the run is a function of.", [](const RunResult& r) -> FieldValue { return r.seed; }},
     {"diagonal", "The diagonal rule the run planned under.",
      [](const RunResult& r) -> FieldValue { return to_string(r.rule); }},
@@ -63,6 +63,14 @@ inline constexpr std::array<RecordField, 15> record_fields{{
      [](const RunResult& r) -> FieldValue { return static_cast<long long>(r.ants); }},
     {"ant_steps", "The ants' moves, backtracks and drops over the run (0 for the GA).",
      [](const RunResult& r) -> FieldValue { return r.ant_steps; }},
+    {"walks",
+     "The colony's construction walks on the grid over the run, one an ant and iteration (relay legs' and the "
+     "corridor's abstract walks apart; 0 for the GA and SA).",
+     [](const RunResult& r) -> FieldValue { return r.walks; }},
+    {"walk_steps", "Their steps (moves, backtracks and drops): walk_steps / walks is the mean construction walk.",
+     [](const RunResult& r) -> FieldValue { return r.walk_steps; }},
+    {"walks_cut", "How many of those walks the walk_limit stopped before they arrived or ran into a dead end.",
+     [](const RunResult& r) -> FieldValue { return r.walks_cut; }},
     {"seconds", "Wall time of the run in seconds, the planner's alone (its setup included, the reference's not).",
      [](const RunResult& r) -> FieldValue { return r.seconds; }, true},
     {"cpu_seconds", "CPU time of the thread that ran it, in seconds, likewise (NaN where not measured).",

@@ -104,6 +104,9 @@ struct RunResult {
   int ga_generations = 0;   // GA phase length inside the history (GA-ACA; GA: all of it)
   int ants = 0;             // ants (or individuals) per iteration, for arrival rates
   long long ant_steps = 0;  // steps the ants took over the run (moves, backtracks, drops); 0 for the GA
+  long long walks = 0;       // the run's grid colony's construction walks (relay legs and the corridor apart)
+  long long walk_steps = 0;  // their steps, as ant_steps counts them
+  long long walks_cut = 0;   // of them, those the walk_limit stopped
   double seconds = 0;       // wall time of the run, its setup included, the reference not
   double cpu_seconds = 0;   // CPU time of the thread that ran it, likewise (NaN where not available)
   double reference_seconds = 0;      // wall time of the reference A* (0 without one)

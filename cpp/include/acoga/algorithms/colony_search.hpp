@@ -56,6 +56,7 @@ struct ColonySearch {
             ops::Construction c = colony.construct(
                 rule, tau, eta_beta, p.dead_end, rng, [&](const ops::StepMoves& step) { u.after_step(tau, step); });
             rec.count_steps(c.steps);
+            rec.count_walks(c.walks, c.steps, c.cut);
             if (pipeline.improves_each())
               c = colony.refine(c, [&](Path& path) { return pipeline.each(problem, path, rng); });
             double best_length = c.best_length;

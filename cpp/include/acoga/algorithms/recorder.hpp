@@ -87,6 +87,12 @@ class Recorder {
   }
 
   void count_steps(long long steps) noexcept { r_.ant_steps += steps; }
+  // A grid colony's construction (the run's own, not a relay leg's or the corridor's).
+  void count_walks(long long walks, long long steps, long long cut) noexcept {
+    r_.walks += walks;
+    r_.walk_steps += steps;
+    r_.walks_cut += cut;
+  }
 
   // Whether the row just ended is one of every N to snapshot. The caller takes it with
   // snapshot_colony or snapshot_population, which read the run's state and change none of it.

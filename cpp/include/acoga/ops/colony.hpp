@@ -48,6 +48,8 @@ struct Construction {
   double best_length = std::numeric_limits<double>::infinity();
   double mean_length = std::numeric_limits<double>::quiet_NaN();
   long long steps = 0;       // ant steps taken: moves, backtracks and drops
+  long long walks = 0;       // walks started (every ant but where start is the goal)
+  long long cut = 0;         // of them, those still walking when limit_walks's bound stopped them
 };
 
 // One move made, direction d from cell c, kept as 8 c + d: its index in the pheromone field.
@@ -149,6 +151,8 @@ class Colony {
     }
     // The engine is copied in and out so that its state can stay in registers.
     Rng local = rng;
+    walks_ = static_cast<long long>(active_.size());
+    cut_ = 0;
     eta_beta.cover(start);
     tau.cover(start);
     const bool share = dead_end == DeadEnd::share || fence_;
@@ -219,6 +223,7 @@ class Colony {
     // All ants step together, so the limit is on the synchronous steps: nothing per ant step.
     for (long long t = 0; !active_.empty(); ++t) {
       if (t == max_steps_ || t == walk_limit_) {
+        if (t == walk_limit_) cut_ = static_cast<long long>(active_.size());
         for (Ant* a : active_) a->active = false;
         break;
       }
@@ -295,6 +300,8 @@ class Colony {
   Construction summarize(long long steps) const {
     Construction c;
     c.steps = steps;
+    c.walks = walks_;
+    c.cut = cut_;
     c.arrived.reserve(ants_.size());
     double total = 0;
     for (int k = 0; k < size(); ++k) {
@@ -311,6 +318,7 @@ class Colony {
   const Problem* problem_;
   long long max_steps_;  // -1: no limit
   long long walk_limit_ = -1;
+  long long walks_ = 0, cut_ = 0;  // the last construction's, for summarize
   bool prefetch_;
   // From this size (128 x 128) what a step reads (pheromone 32 bytes a cell, heuristic 8, legal
   // moves 1) passes half a megabyte and no longer stays in a core's L2 cache (1 MB here).
