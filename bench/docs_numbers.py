@@ -41,6 +41,8 @@ GENERATORS: Dict[str, Tuple[str, Callable[..., List[str]]]] = {
     "large_maps_report": ("large maps, per map and planner [ARG: a setting's folder]", _large_maps(large_maps.report_table)),
     "large_maps_targets": ("large maps: issue 24's quality targets per planner [ARG: a setting's folder]",
                            _large_maps(large_maps.targets_table)),
+    "large_maps_walks": ("large maps: the colonies' construction walks over c* and the share cut [ARG: a setting's folder]",
+                         _large_maps(large_maps.walks_table)),
     "large_maps_buckets": ("large maps, buckets meeting the targets per planner", _large_maps(large_maps.buckets_table)),
     "large_maps_beside": ("large maps: a setting's folder (ARG) beside the default's records of the same runs",
                           lambda setting: large_maps.beside_table(large_maps.runs_by_map(RESULTS / "large_maps" / setting),

@@ -31,7 +31,7 @@ import subprocess
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 from .common import REPO, RESULTS as ALL_RESULTS, read_jsonl_gz as read, scenarios, write_jsonl_gz as write
 
@@ -62,7 +62,9 @@ def queries(name: str, n: int) -> List[Tuple[int, object]]:
     return picked
 
 
-def drive_map(name: str, n: int, families: Sequence[str]) -> List[dict]:
+def drive_scenario(name: str, index: int, family: str) -> List[dict]:
+    """Every replanner's drive of one scenario: the map's scenario `index` under `family`. A
+    planner's session runs the reference A* at each plan for its gap on the belief (timed apart)."""
     import acoga
     from acoga.navigation import FAMILIES
 
@@ -70,34 +72,38 @@ def drive_map(name: str, n: int, families: Sequence[str]) -> List[dict]:
 
     m = acoga.load_map(str(REPO / "maps" / "benchmarks" / "movingai" / f"{name}.map"))
     out = []
-    for index, sc in queries(name, n):
-        start, goal = sc.serials(m)
-        for family in families:
-            scenario = FAMILIES[family](m.grid, start, goal, seed=index, sensor_radius=SENSOR)
-            for algorithm, reuse in replanners():
-                extra = {} if reuse is None else {"reuse": reuse, "seed": index}
-                t0 = time.perf_counter()
-                n_ = acoga.navigate(scenario.truth, start, goal, sensor_radius=SENSOR, algorithm=algorithm,
-                                    diagonal=RULE, **scenario.navigate_kwargs(), **extra)
-                rec = n_.to_dict()
-                for k in ("trail", "trail_xy", "trail_world"):
-                    rec.pop(k, None)
-                rec.update(map=name, family=family, scenario=index, bucket=sc.bucket, wall_seconds=time.perf_counter() - t0,
-                           replan_cpu=n_.replan_cpu_seconds, version=acoga.__version__, host=platform.node(),
-                           git_commit=commit, date=time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()))
-                out.append(rec)
-                print(f"    {name} {family} #{index} {algorithm}{'/' + reuse if reuse else ''}: {rec['status']}, "
-                      f"travelled {rec['travelled']:.1f}, {rec['replans']} replans, {rec['wall_seconds']:.1f} s", flush=True)
+    sc = scenarios(f"maps/benchmarks/movingai/{name}.map.scen")[index]
+    start, goal = sc.serials(m)
+    scenario = FAMILIES[family](m.grid, start, goal, seed=index, sensor_radius=SENSOR)
+    for algorithm, reuse in replanners():
+        extra = {} if reuse is None else {"reuse": reuse, "seed": index, "reference": True}
+        t0 = time.perf_counter()
+        n_ = acoga.navigate(scenario.truth, start, goal, sensor_radius=SENSOR, algorithm=algorithm,
+                            diagonal=RULE, **scenario.navigate_kwargs(), **extra)
+        rec = n_.to_dict()
+        for k in ("trail", "trail_xy", "trail_world"):
+            rec.pop(k, None)
+        rec.update(map=name, family=family, scenario=index, bucket=sc.bucket, wall_seconds=time.perf_counter() - t0,
+                   replan_cpu=n_.replan_cpu_seconds, version=acoga.__version__, host=platform.node(),
+                   git_commit=commit, date=time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()))
+        out.append(rec)
+        print(f"    {name} {family} #{index} {algorithm}{'/' + reuse if reuse else ''}: {rec['status']}, "
+              f"travelled {rec['travelled']:.1f}, {rec['replans']} replans, {rec['wall_seconds']:.1f} s", flush=True)
     return out
 
 
 def task_run(args) -> None:
+    """Each map's drives, a scenario and family a task (the jobs' loads even out), written to the
+    map's file when all of its tasks are done; a map's earlier records of other families kept."""
     names = args.maps.split(",") if args.maps else MAPS
     families = args.families.split(",")
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        futures = {name: pool.submit(drive_map, name, args.scenarios, families) for name in names}
-        for name, f in futures.items():
-            write(RESULTS / f"{name}.jsonl.gz", f.result())
+        futures = {name: [pool.submit(drive_scenario, name, index, family) for index, _ in queries(name, args.scenarios)
+                          for family in families] for name in names}
+        for name, fs in futures.items():
+            path = RESULTS / f"{name}.jsonl.gz"
+            kept = [r for r in read(path) if r["family"] not in families] if path.exists() else []
+            write(path, kept + [r for f in fs for r in f.result()])
             print(f"  {name}: done", flush=True)
 
 
@@ -115,17 +121,26 @@ def _median(xs: List[float]) -> float:
 
 def table_rows(recs: List[dict]) -> List[str]:
     """Per family and replanner: drives, reached, travelled over D* Lite's on the same scenario
-    (median, 90th percentile), replans, CPU per replan over repeated A*'s (median of the
-    scenarios' median replans), the largest single replan in ms."""
+    (median, 90th percentile), replans; each replan's gap to c* on the belief it planned on
+    (median and share within 3 %, over every replan of the rows' drives); CPU per replan over the
+    same planner's with reuse none (the cold plan) and over repeated A*'s (medians of the
+    scenarios' median replans); the largest single replan in ms."""
     key = lambda r: (r["map"], r["family"], r["scenario"])  # noqa: E731
     dstar = {key(r): r for r in recs if r["algorithm"] == "dstar-lite"}
     astar = {key(r): r for r in recs if r["algorithm"] == "astar"}
+    cold = {key(r) + (r["algorithm"],): r for r in recs if r.get("reuse") == "none"}
     out = ["| family | replanner | drives | reached | travelled / D* Lite's, median | 90th pct | replans, median | "
-           "CPU a replan / A*'s, median | largest replan, ms |", "|---|---|---|---|---|---|---|---|---|"]
+           "replan's gap on the belief, median | replans within 3 % | CPU a replan / cold's | CPU a replan / A*'s | "
+           "largest replan, ms |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     order: List[str] = []
     for r in recs:
         if label(r) not in order:
             order.append(label(r))
+
+    def per_replan(rs: List[dict], other: Dict[tuple, dict], k: Callable[[dict], tuple]) -> float:
+        return _median([r["replan_cpu_median"] / other[k(r)]["replan_cpu_median"] for r in rs
+                        if r["replan_cpu_median"] and other.get(k(r), {}).get("replan_cpu_median")])
+
     for family in sorted({r["family"] for r in recs}):
         for name in order:
             rs = [r for r in recs if r["family"] == family and label(r) == name]
@@ -133,13 +148,16 @@ def table_rows(recs: List[dict]) -> List[str]:
                 continue
             ratios = sorted(r["travelled"] / dstar[key(r)]["travelled"] for r in rs
                             if r["reached"] and dstar.get(key(r), {}).get("reached") and dstar[key(r)]["travelled"] > 0)
-            cpu = [r["replan_cpu_median"] / astar[key(r)]["replan_cpu_median"] for r in rs
-                   if r["replan_cpu_median"] and astar.get(key(r), {}).get("replan_cpu_median")]
+            gaps = [g for r in rs for g in r.get("replan_gaps") or ()]
+            exact = rs[0].get("reuse") is None
             largest = max((r["replan_cpu_max"] or 0) for r in rs) * 1e3
             p90 = ratios[min(len(ratios) - 1, int(0.9 * len(ratios)))] if ratios else math.nan
+            gap_cells = ("– | –" if exact or not gaps else
+                         f"{100 * _median(gaps):.2f} % | {100 * sum(g <= 0.03 for g in gaps) / len(gaps):.1f} %")
+            to_cold = "–" if exact else f"{per_replan(rs, cold, lambda r: key(r) + (r['algorithm'],)):.3g}"
             out.append(f"| {family} | {name} | {len(rs)} | {100 * sum(r['reached'] for r in rs) / len(rs):.0f} % | "
-                       f"{_median(ratios):.3f} | {p90:.3f} | {_median([r['replans'] for r in rs]):.0f} | "
-                       f"{_median(cpu):.3g} | {largest:.1f} |")
+                       f"{_median(ratios):.3f} | {p90:.3f} | {_median([r['replans'] for r in rs]):.0f} | {gap_cells} | "
+                       f"{to_cold} | {per_replan(rs, astar, key):.3g} | {largest:.1f} |")
     return out
 
 

@@ -16,6 +16,7 @@ bench/docs_numbers.py writes into the docs; `figure` draws the gap against c* pe
     python3 bench/run.py large_maps ros
     python3 bench/run.py large_maps summary     # per planner, the maps of 256 x 256 and more
     python3 bench/run.py large_maps targets     # issue 24's quality targets, 1,024² and 256² and more
+    python3 bench/run.py large_maps walks       # the colonies' construction walks over c*, and those cut
     python3 bench/run.py large_maps report      # per map and planner
     python3 bench/run.py large_maps buckets     # per planner: buckets meeting the targets
     python3 bench/run.py large_maps figure      # bench/results/large_maps/gap_vs_cstar.png
@@ -337,6 +338,30 @@ def targets_table(runs: Dict[str, List[dict]]) -> List[str]:
     return out
 
 
+def walks_table(runs: Dict[str, List[dict]]) -> List[str]:
+    """Issue 24's walk target per planner with a grid colony, on the 1,024² maps and on every map
+    of 256² and more: the construction walk (the record's walk_steps / walks: the run's own
+    colony, relay legs and the corridor's abstract walks apart) over c*, median and 90th
+    percentile over runs (target: median at most 3); the share of those walks the walk_limit cut,
+    over all of them; and the share of the run's ant steps the construction took (the rest is the
+    relay's legs and the corridor's abstract colony)."""
+    big = big_maps(runs)
+    out = ["| maps | planner | runs | construction walk / c*, median | 90th pct | walks cut by walk_limit | "
+           "ant steps in the construction |", "|---|---|---|---|---|---|---|"]
+    for label, names in (("1,024²", [m for m in big if cells_of(big[m]) >= 1024 * 1024]), ("256² and more", list(big))):
+        for planner in planners_of(big):
+            rs = [r for m in names for r in big[m] if r["algorithm"] == planner and reachable(r)
+                  and r["walks"] and r["optimal_length"]]
+            if not rs:
+                continue  # no grid colony (the GA, SA, A*)
+            walked = sorted(r["walk_steps"] / r["walks"] / r["optimal_length"] for r in rs)
+            cut = sum(r["walks_cut"] for r in rs) / sum(r["walks"] for r in rs)
+            construction = sum(r["walk_steps"] for r in rs) / sum(r["ant_steps"] for r in rs)
+            out.append(f"| {label} | {planner} | {len(rs)} | {statistics.median(walked):.2f} | "
+                       f"{walked[int(0.9 * (len(walked) - 1))]:.2f} | {100 * cut:.1f} % | {100 * construction:.0f} % |")
+    return out
+
+
 def run_key(r: dict) -> tuple:
     return r["map"], r["start"], r["goal"], r["seed"]
 
@@ -420,7 +445,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     ap = argparse.ArgumentParser(prog="bench/run.py large_maps", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("task", choices=("movingai", "ros-queries", "ros", "report", "summary", "figure", "ablation", "probe",
-                                       "probe-relay", "buckets", "beside", "targets"))
+                                       "probe-relay", "buckets", "beside", "targets", "walks"))
     ap.add_argument("--maps", default="", help="movingai: only these maps (comma-separated names)")
     ap.add_argument("--last", type=int, default=0, metavar="N", help="ablation: only its last N settings")
     ap.add_argument("--planners", default=",".join(acoga.ALGORITHMS), help="only these planners (comma-separated)")
@@ -446,6 +471,6 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     tasks = {"movingai": task_movingai, "ros-queries": task_ros_queries, "ros": task_ros, "report": printer(report_table),
              "figure": task_figure, "ablation": task_ablation, "summary": printer(summary_table), "probe": task_probe,
              "probe-relay": lambda args: task_probe(args, PROBE_RELAY), "buckets": printer(buckets_table),
-             "beside": task_beside, "targets": printer(targets_table)}
+             "beside": task_beside, "targets": printer(targets_table), "walks": printer(walks_table)}
     tasks[args.task](args)
     return 0

@@ -67,6 +67,11 @@ void def_verbs(py::class_<Box<T>>& c) {
         const std::lock_guard<std::mutex> lock(b.busy);
         b.object.update(on, off);
       }, py::arg("blocked"), py::arg("freed"))
+      .def("first_illegal_step", [](Box<T>& b, const std::vector<long long>& path) {
+        const std::lock_guard<std::mutex> lock(b.busy);
+        const Grid& g = b.object.grid();
+        return first_illegal_step(g, b.object.rule(), cells_of(g, path, "path cell"));
+      }, py::arg("path"))
       .def_property_readonly("grid", [](Box<T>& b) {
         const std::lock_guard<std::mutex> lock(b.busy);
         return Grid(b.object.grid());

@@ -138,6 +138,14 @@ void register_grid(py::module_& m) {
       py::arg("grid"), py::arg("start"), py::arg("goal"), py::arg("path"), py::arg("diagonal"));
 
   m.def(
+      "first_illegal_step",
+      [](const Grid& g, const Serials& path, const std::string& rule) {
+        return first_illegal_step(g, parse_diagonal_rule(rule), cells_of(g, path));
+      },
+      py::arg("grid"), py::arg("path"), py::arg("diagonal"),
+      "The index i of the first step path[i] -> path[i + 1] the grid makes illegal under the rule, or -1.");
+
+  m.def(
       "path_length",
       [](const Grid& g, const Serials& path) {
         const Path p = cells_of(g, path);

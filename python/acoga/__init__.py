@@ -21,6 +21,7 @@ from .io import LoadedMap, MapInfo, Scenario, coarsen, detect_format, inflate, l
 from .paths import (
     DEFAULT_DIAGONAL_RULE,
     DIAGONAL_RULES,
+    blocked_step,
     check_path,
     erase_loops,
     path_length,
@@ -69,6 +70,7 @@ __all__ = [
     "DEFAULT_DIAGONAL_RULE",
     "shortest_path",
     "check_path",
+    "blocked_step",
     "path_length",
     "erase_loops",
     "ALGORITHMS",

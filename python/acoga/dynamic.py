@@ -81,6 +81,17 @@ class _OnAChangingMap:
         map, is an error and changes nothing."""
         self._core.update(cells_of(self._sized, blocked, "blocked"), cells_of(self._sized, freed, "freed"))
 
+    def blocked_step(self, path: Iterable[CellLike]) -> Optional[int]:
+        """Where the map as it now is stops a path, under this object's rule: the index i of the
+        first step ``path[i] -> path[i + 1]`` that is not a legal move, 0 when the first cell is
+        an obstacle, None when the whole path is open (as :func:`acoga.blocked_step`). After an
+        :meth:`update`, whether the robot's plan still holds, at the cost of the path's length."""
+        a = np.asarray(path)
+        # Serials go straight to the core, which checks them: this runs after every sensed change.
+        serials = a.tolist() if a.ndim == 1 and a.dtype.kind in "iu" else cells_of(self._sized, path, "path")
+        i = self._core.first_illegal_step(serials)
+        return None if i < 0 else int(i)
+
     def _replan(self, start: CellLike) -> Result:
         s = serial_of(self._sized, start, "start")
         core = self._core.replan(s)

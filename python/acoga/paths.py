@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import List, Sequence, Tuple, Union
+from typing import List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -111,6 +111,32 @@ def check_path(
         g._core, serial_of(g, start, "start"), serial_of(g, goal, "goal"), _serials(path),
         as_name(diagonal, "diagonal"),
     )
+
+
+def blocked_step(grid: Union[Grid, HasGrid], path: Sequence[int], diagonal: str = DEFAULT_DIAGONAL_RULE) -> Optional[int]:
+    """Where the map stops a path: the index i of the first step ``path[i] -> path[i + 1]``
+    that is not a legal move under the rule (into an obstacle or off the map, not to a
+    neighbour, a diagonal the rule forbids), 0 when the first cell is an obstacle, None when
+    the whole path is open. It costs the path's length, not the map's (no move table is
+    built): what a robot asks of the rest of its plan after each change it senses. Unlike
+    :func:`check_path` it does not look at the ends or at repeated cells.
+
+    Parameters
+    ----------
+    grid : Grid or LoadedMap
+        The map.
+    path : sequence of int
+        The path as serials.
+    diagonal : str, optional
+        The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
+
+    Returns
+    -------
+    int or None
+    """
+    g = grid_of(grid)
+    i = _core.first_illegal_step(g._core, _serials(path), as_name(diagonal, "diagonal"))
+    return None if i < 0 else int(i)
 
 
 def path_length(grid: Union[Grid, HasGrid], path: Sequence[int]) -> float:

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "acoga/astar.hpp"
 #include "acoga/path.hpp"
@@ -86,6 +87,35 @@ TEST(Path, EraseLoopsMatchesItsDefinitionOnLongRandomWalks) {
     for (Cell& c : p) c = static_cast<Cell>(rng.below(span));
     EXPECT_EQ(erase_loops(p), erase_loops_by_definition(p)) << "round " << round;
   }
+}
+
+// The step check without a move table says what the table says: on random maps under every rule,
+// for random walks over the eight offsets and a jump now and then (legal and illegal steps mixed),
+// the first illegal step is the first the table has no direction for, or a cell off the map.
+TEST(Path, FirstIllegalStepIsTheMoveTablesUnderEveryRule) {
+  std::mt19937_64 rng(41);
+  int found = 0, open = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Grid g = test::random_grid(9, 7, 0.25, rng);
+    for (DiagonalRule rule : all_diagonal_rules) {
+      const MoveTable moves(g, rule);
+      Path p{static_cast<Cell>(rng() % static_cast<std::uint64_t>(g.size()))};
+      const int n = 1 + static_cast<int>(rng() % 12);
+      for (int i = 0; i < n; ++i) {
+        const int d = static_cast<int>(rng() % 8);
+        const int x = g.x_of(p.back()) + direction_dx[d] * (rng() % 10 == 0 ? 2 : 1), y = g.y_of(p.back()) + direction_dy[d];
+        p.push_back(g.contains(x, y) ? g.index(x, y) : Cell{-1});
+        if (p.back() < 0) break;
+      }
+      std::ptrdiff_t expected = g.blocked(p[0]) ? 0 : -1;
+      for (std::size_t i = 1; expected < 0 && i < p.size(); ++i)
+        if (p[i] < 0 || moves.direction_between(p[i - 1], p[i]) < 0) expected = static_cast<std::ptrdiff_t>(i - 1);
+      ASSERT_EQ(first_illegal_step(g, rule, p), expected) << "trial " << trial << ", rule " << to_string(rule);
+      (expected < 0 ? open : found) += 1;
+    }
+  }
+  EXPECT_GT(open, 50);  // both outcomes were tried
+  EXPECT_GT(found, 50);
 }
 
 TEST(Problem, RefusesAStartOnAnObstacle) {

@@ -110,6 +110,31 @@ def test_every_planner_drives_an_unknown_map_by_legal_moves(algorithm, reuse):
     assert reached >= 1
 
 
+@pytest.mark.parametrize("algorithm", ["aca", "ga"])
+def test_the_reference_measures_each_replan_and_changes_nothing_else(algorithm):
+    """reference=True gives each replan's gap to c* on the belief it planned on (never below
+    0: a planner's path is no shorter than A*'s), and the same drive, replan for replan."""
+    rng = np.random.default_rng(5)
+    measured = 0
+    for k in range(3):
+        g = random_grid(rng, 24, 18, 0.2)
+        start, goal = g.serial(0, 0), g.serial(23, 17)
+        kw = dict(sensor_radius=3, algorithm=algorithm, seed=k, ants=6, population=6, iterations=6, generations=2,
+                  stall=3)
+        plain, measured_drive = navigate(g, start, goal, **kw), navigate(g, start, goal, reference=True, **kw)
+        assert plain.trail == measured_drive.trail and plain.replans == measured_drive.replans
+        assert plain.replan_gaps == [] and plain.to_dict()["replan_gap_median"] is None
+        solved = measured_drive.replan_gaps
+        assert len(solved) <= measured_drive.replans and all(gap >= -1e-12 for gap in solved)
+        if measured_drive.replans and measured_drive.reached:
+            assert len(solved) == measured_drive.replans  # every replan of a drive that arrived found a path
+            assert measured_drive.to_dict()["replan_gap_max"] == max(solved)
+            measured += 1
+    assert measured >= 1
+    with pytest.raises(acoga.Error, match="exact"):
+        navigate(g, start, goal, sensor_radius=3, algorithm="astar", reference=True)
+
+
 def test_a_walled_off_goal_is_unreachable_and_the_record_loads_into_pandas():
     g = acoga.Grid.from_array([[0, 0, 1, 0], [0, 0, 1, 0], [0, 0, 1, 0]])
     n = navigate(g, (0, 0), (3, 0), sensor_radius=1.5)

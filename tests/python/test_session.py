@@ -85,3 +85,32 @@ def test_bad_calls_are_clear_errors():
     s.plan(start, goal)
     s.update(blocked=[goal])
     assert s.replan(start).status == "unreachable"
+
+
+@pytest.mark.parametrize("rule", acoga.DIAGONAL_RULES)
+def test_blocked_step_says_where_the_map_as_it_now_is_stops_a_path(rule):
+    """Session.blocked_step and DStarLite.blocked_step read the map after every update, and say
+    what acoga.blocked_step says of it; a path the map stops is one check_path refuses."""
+    for seed in range(6):
+        g, start, goal, blocks = world(seed)
+        for replanner in (acoga.Session(g, "aca", rule, seed=1, **QUICK), acoga.DStarLite(g, rule)):
+            path = replanner.plan(start, goal).path
+            if not path:
+                continue
+            assert replanner.blocked_step(path) is None
+            on_path = [c for c in path[1:-1] if c not in (start, goal)]
+            replanner.update(blocked=on_path[len(on_path) // 2:len(on_path) // 2 + 1])
+            now = replanner.grid
+            i = replanner.blocked_step(path)
+            assert i == acoga.blocked_step(now, path, rule) == path.index(on_path[len(on_path) // 2]) - 1
+            assert not acoga.check_path(now, start, goal, path, rule)[0]
+            assert acoga.check_path(now, start, path[i], path[:i + 1], rule)[0]  # open up to the step
+            assert replanner.blocked_step([(0, 0)]) in (None, 0)  # (x, y) cells too
+
+
+def test_blocked_step_of_a_diagonal_between_obstacles_follows_the_rule():
+    g = acoga.Grid.from_array(np.array([[0, 1], [1, 0]], dtype=np.uint8))  # free (0, 1) and (1, 0)
+    diagonal = [g.serial(0, 1), g.serial(1, 0)]
+    expected = {"always": None, "if_at_most_one_obstacle": 0, "only_when_no_obstacle": 0, "never": 0}
+    assert {rule: acoga.blocked_step(g, diagonal, rule) for rule in acoga.DIAGONAL_RULES} == expected
+    assert acoga.blocked_step(g, [g.serial(0, 1), g.size + 1], "always") == 0  # off the map

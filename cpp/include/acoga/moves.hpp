@@ -16,6 +16,16 @@
 
 namespace acoga {
 
+// Whether a robot on the free cell (x, y) may move in direction d under the rule: the cell it
+// enters is on the map and free, and a diagonal passes the two cells beside it as the rule allows.
+// The one statement of the rule; the move table caches it for every cell.
+inline bool move_allowed(const Grid& grid, DiagonalRule rule, int x, int y, int d) noexcept {
+  const int dx = direction_dx[d], dy = direction_dy[d];
+  if (grid.blocked_at(x + dx, y + dy)) return false;
+  if (!is_diagonal(d)) return true;
+  return diagonal_allowed(rule, int(grid.blocked_at(x + dx, y)) + int(grid.blocked_at(x, y + dy)));
+}
+
 class MoveTable {
  public:
   MoveTable(const Grid& grid, DiagonalRule rule) : rule_(rule), width_(grid.width()) {
@@ -59,15 +69,8 @@ class MoveTable {
   std::uint8_t mask_at(const Grid& grid, int x, int y) const {
     if (grid.blocked(grid.index(x, y))) return 0;
     std::uint8_t m = 0;
-    for (int d = 0; d < direction_count; ++d) {
-      const int dx = direction_dx[d], dy = direction_dy[d];
-      if (grid.blocked_at(x + dx, y + dy)) continue;
-      if (is_diagonal(d)) {
-        const int beside = int(grid.blocked_at(x + dx, y)) + int(grid.blocked_at(x, y + dy));
-        if (!diagonal_allowed(rule_, beside)) continue;
-      }
-      m = static_cast<std::uint8_t>(m | (1u << d));
-    }
+    for (int d = 0; d < direction_count; ++d)
+      if (move_allowed(grid, rule_, x, y, d)) m = static_cast<std::uint8_t>(m | (1u << d));
     return m;
   }
 

@@ -84,6 +84,23 @@ inline PathCheck check_path(const Grid& grid, const MoveTable& moves, Cell start
   return {};
 }
 
+// The index i of the first step path[i] -> path[i + 1] that the grid makes illegal under the
+// rule (a cell blocked or off the map, not a neighbour, a diagonal the rule forbids), or -1 when
+// every step is legal; a path whose first cell is blocked fails at 0. Builds no move table, so it
+// costs the path's length, not the map's: what a robot asks of its plan after each change it senses.
+inline std::ptrdiff_t first_illegal_step(const Grid& grid, DiagonalRule rule, const Path& path) {
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Cell c = path[i];
+    if (!grid.contains(c) || grid.blocked(c)) return static_cast<std::ptrdiff_t>(i == 0 ? 0 : i - 1);
+    if (i == 0) continue;
+    const Cell a = path[i - 1];
+    const int ax = grid.x_of(a), ay = grid.y_of(a);
+    const int d = direction_of(grid.x_of(c) - ax, grid.y_of(c) - ay);
+    if (d < 0 || !move_allowed(grid, rule, ax, ay, d)) return static_cast<std::ptrdiff_t>(i - 1);
+  }
+  return -1;
+}
+
 // Chronological loop erasure: when a cell comes back, the segment between its two visits is cut
 // out (the thesis's deletion of repeated cells). The result visits each cell once.
 //

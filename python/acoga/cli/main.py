@@ -342,7 +342,7 @@ def _cmd_navigate(args: argparse.Namespace) -> int:
         raise Error(f"--gif {args.gif}: the file must end in .gif")
     n = navigate(loaded, q.start, q.goal, sensor_radius=args.sensor_radius, algorithm=args.algorithm,
                  diagonal=args.diagonal, prior=prior, changes=changes, max_steps=args.max_steps,
-                 record=bool(args.gif), **planner)
+                 record=bool(args.gif), reference=args.reference, **planner)
     if args.gif:
         from ..navigation import write_gif
 
@@ -368,6 +368,9 @@ def _cmd_navigate(args: argparse.Namespace) -> int:
              f"replans {n.replans}; plan CPU {1e3 * n.plan_cpu_seconds:.2f} ms in all"
              + (f", {n.ant_steps} ant steps" if n.reuse is not None else "")
              + (f", a replan {1e3 * cpu[0]:.3f} ms median, {1e3 * cpu[1]:.3f} ms at most" if n.replans else "")]
+    if n.replan_gaps:
+        lines.append(f"replans over c* on the belief: {100 * record['replan_gap_median']:.2f} % median, "
+                     f"{100 * record['replan_gap_max']:.2f} % at most")
     lines.append(("trail (m) " + cli_maps.world_text(loaded, n.trail)) if metres else
                  "trail " + " ".join(f"{x},{y}" for x, y in n.trail_xy))
     print("\n".join(lines))
@@ -473,6 +476,9 @@ def _parser() -> argparse.ArgumentParser:
     nav.add_argument("--reset-radius", type=float, default=DEFAULT_RESET_RADIUS, metavar="R",
                      help=f"--reuse local's radius in cells (default {DEFAULT_RESET_RADIUS:g})")
     _add_planner_options(nav)
+    nav.add_argument("--reference", action="store_true",
+                     help="a planner's replans also run A* on the belief, timed apart, for each replan's gap to c* "
+                          "(printed; replan_gaps in --json)")
     nav.add_argument("--max-steps", type=int, metavar="N", help="stop after N moves (default 4 x the map's cells)")
     nav.add_argument("--json", action="store_true", help="print one JSON object")
     nav.add_argument("--gif", metavar="FILE",

@@ -27,7 +27,7 @@ import numpy as np
 from ..dynamic import DEFAULT_RESET_RADIUS, DEFAULT_REUSE, DStarLite, Session, cells_of
 from ..errors import ArgumentTypeError, Error, FileFormatError
 from ..grid import CellLike, Grid, HasGrid, grid_of, serial_of
-from ..paths import DEFAULT_DIAGONAL_RULE, shortest_path
+from ..paths import DEFAULT_DIAGONAL_RULE, blocked_step, shortest_path
 from ..planners import ALGORITHMS
 from ..planning import ParamValue
 
@@ -116,6 +116,9 @@ class Navigation:
     reuse: Optional[str] = None
     #: A planner's session's seed (None for the exact replanners).
     seed: Optional[int] = None
+    #: With ``reference=True``, each replan's gap to c* on the belief map it planned on, in
+    #: order (empty otherwise, and for the exact replanners, whose gap is 0).
+    replan_gaps: List[float] = field(default_factory=list)
     #: The drive step by step, with ``record=True`` (None otherwise; not part of :meth:`to_dict`).
     log: Optional[DriveLog] = field(default=None, repr=False)
 
@@ -136,6 +139,9 @@ class Navigation:
             "steps": self.steps, "replans": self.replans, "plan_cpu_seconds": self.plan_cpu_seconds,
             "replan_cpu_median": statistics.median(cpu) if cpu else None,
             "replan_cpu_max": max(cpu) if cpu else None,
+            "replan_gap_median": statistics.median(self.replan_gaps) if self.replan_gaps else None,
+            "replan_gap_max": max(self.replan_gaps) if self.replan_gaps else None,
+            "replan_gaps": list(self.replan_gaps),
             "ant_steps": self.ant_steps, "reuse": self.reuse, "seed": self.seed,
             "trail": list(self.trail), "trail_xy": [list(p) for p in self.trail_xy],
         }
@@ -153,8 +159,9 @@ class _AStarFromScratch:
         self._cells = belief.copy()  # row 0 the top, as Grid.from_array takes it
         self._diagonal = diagonal
         self._goal = 0
+        self._grid: Optional[Grid] = None  # the belief as a Grid, once asked for since the last update
 
-    def plan(self, start: int, goal: int) -> Tuple[List[int], float, int]:
+    def plan(self, start: int, goal: int) -> Tuple[List[int], float, int, float]:
         self._goal = goal
         return self.replan(start)
 
@@ -164,14 +171,23 @@ class _AStarFromScratch:
             self._cells[h - 1 - y, x] = 1
         for x, y in freed:
             self._cells[h - 1 - y, x] = 0
+        self._grid = None
 
-    def replan(self, start: int) -> Tuple[List[int], float, int]:
-        grid = Grid.from_array(self._cells)
+    def grid(self) -> Grid:
+        if self._grid is None:
+            self._grid = Grid.from_array(self._cells)
+        return self._grid
+
+    def blocked_step(self, path: Sequence[int]) -> Optional[int]:
+        return blocked_step(self.grid(), path, self._diagonal)
+
+    def replan(self, start: int) -> Tuple[List[int], float, int, float]:
+        grid = self.grid()
         if not grid.is_free(self._goal):
-            return [], 0.0, 0
+            return [], 0.0, 0, math.nan
         t0 = time.thread_time()
         _, path = shortest_path(grid, start, self._goal, self._diagonal)
-        return path, time.thread_time() - t0, 0
+        return path, time.thread_time() - t0, 0, math.nan
 
 
 class _Verbs:
@@ -180,16 +196,19 @@ class _Verbs:
     def __init__(self, replanner: Any) -> None:
         self._replanner = replanner
 
-    def plan(self, start: int, goal: int) -> Tuple[List[int], float, int]:
+    def plan(self, start: int, goal: int) -> Tuple[List[int], float, int, float]:
         r = self._replanner.plan(start, goal)
-        return r.path, r.cpu_seconds, r.ant_steps
+        return r.path, r.cpu_seconds, r.ant_steps, r.gap
 
     def update(self, blocked: Sequence[Tuple[int, int]], freed: Sequence[Tuple[int, int]]) -> None:
         self._replanner.update(blocked=list(blocked), freed=list(freed))
 
-    def replan(self, start: int) -> Tuple[List[int], float, int]:
+    def replan(self, start: int) -> Tuple[List[int], float, int, float]:
         r = self._replanner.replan(start)
-        return r.path, r.cpu_seconds, r.ant_steps
+        return r.path, r.cpu_seconds, r.ant_steps, r.gap
+
+    def blocked_step(self, path: Sequence[int]) -> Optional[int]:
+        return self._replanner.blocked_step(path)
 
 
 def read_changes(path: Union[str, FilePath]) -> List[Change]:
@@ -229,25 +248,6 @@ def _disc(radius: float) -> np.ndarray:
     return np.stack([dx[keep], dy[keep]], axis=1)
 
 
-def _blocks_path(belief: np.ndarray, path: Sequence[Tuple[int, int]], diagonal: str) -> bool:
-    """Whether the belief (row 0 the top) makes a move of the path illegal under the rule."""
-    h, w = belief.shape
-
-    def blocked(x: int, y: int) -> bool:
-        return not (0 <= x < w and 0 <= y < h) or bool(belief[h - 1 - y, x])
-
-    for (ax, ay), (bx, by) in zip(path, path[1:]):
-        if blocked(bx, by):
-            return True
-        if ax != bx and ay != by:
-            beside = int(blocked(bx, ay)) + int(blocked(ax, by))
-            allowed = {"always": True, "if_at_most_one_obstacle": beside <= 1,
-                       "only_when_no_obstacle": beside == 0, "never": False}[diagonal]
-            if not allowed:
-                return True
-    return False
-
-
 def navigate(
     grid: Union[Grid, HasGrid],
     start: CellLike,
@@ -264,6 +264,7 @@ def navigate(
     preset: str = "default",
     reset_radius: float = DEFAULT_RESET_RADIUS,
     record: bool = False,
+    reference: bool = False,
     **params: ParamValue,
 ) -> Navigation:
     """Drive a robot from ``start`` to ``goal`` on ``grid`` (the true map at step 0) knowing
@@ -298,6 +299,10 @@ def navigate(
     record : bool, optional
         Keep the drive step by step in :attr:`Navigation.log`, for
         :func:`acoga.navigation.write_gif`.
+    reference : bool, optional
+        A planner's session also runs A* at each plan, for the gap of each replan to c* on the
+        belief map it planned on (:attr:`Navigation.replan_gaps`). A*'s time is its own, in
+        neither the replans' CPU nor the robot's; off by default, as a robot would drive.
 
     Returns
     -------
@@ -311,6 +316,8 @@ def navigate(
     exact = algorithm in REPLANNERS
     if exact and params:
         raise Error(f"{algorithm} is exact and takes no parameters, got {', '.join(params)}")
+    if exact and reference:
+        raise Error(f"{algorithm} is exact: reference measures the planners' replans against it")
     radius = float(sensor_radius)
     if not math.isfinite(radius) or radius < MIN_SENSOR_RADIUS:
         raise Error(f"sensor_radius must be at least {MIN_SENSOR_RADIUS} cells (the robot must see the cell it "
@@ -397,15 +404,15 @@ def navigate(
         planner: Any = _AStarFromScratch(belief, diagonal)
     elif algorithm == "dstar-lite":
         planner = _Verbs(DStarLite(Grid.from_array(belief), diagonal))
-    else:  # no reference A* in the planner's time or the robot's: c* is the omniscient field's
+    else:  # the reference A*, when asked for, is timed apart: in neither the plan's CPU nor the robot's
         planner = _Verbs(Session(Grid.from_array(belief), algorithm, diagonal, seed=seed, reuse=reuse,
-                                 preset=preset, reference=False, reset_radius=reset_radius, **params))
+                                 preset=preset, reference=bool(reference), reset_radius=reset_radius, **params))
     path: List[int] = []
     cpu = 0.0
     steps_taken = 0
     if not belief[h - 1 - goal_xy[1], goal_xy[0]]:  # a goal the prior says is blocked: unreachable at once
-        path, cpu, steps_taken = planner.plan(s, t)
-    total_cpu, replan_cpu = cpu, []
+        path, cpu, steps_taken, _ = planner.plan(s, t)
+    total_cpu, replan_cpu, replan_gaps = cpu, [], []
     log = DriveLog(belief.copy(), truth, plans={0: list(path)}) if record else None
     trail = [s]
     pos, at, steps, travelled, replans = start_xy, 0, 0, 0.0, 0
@@ -431,8 +438,10 @@ def navigate(
         if not blocked and not freed:
             continue
         planner.update(blocked, freed)
-        if _blocks_path(belief, [xy(c) for c in path[at:]], diagonal):
-            path, cpu, more = planner.replan(serial(*pos))
+        if planner.blocked_step(path[at:]) is not None:
+            path, cpu, more, gap = planner.replan(serial(*pos))
+            if not exact and math.isfinite(gap):
+                replan_gaps.append(gap)
             if log:
                 log.plans[steps] = list(path)
             steps_taken += more
@@ -446,7 +455,8 @@ def navigate(
     info = getattr(grid, "info", None)
     nav = Navigation(algorithm, diagonal, radius, prior_name, s, t, status, travelled, omniscient, steps, replans,
                      total_cpu, replan_cpu, trail, [xy(c) for c in trail], ant_steps=steps_taken,
-                     reuse=None if exact else reuse, seed=None if exact else int(seed), log=log)
+                     reuse=None if exact else reuse, seed=None if exact else int(seed), replan_gaps=replan_gaps,
+                     log=log)
     if info is not None:
         nav.resolution = float(info.resolution)
         nav.trail_world = [(float(p[0]), float(p[1])) for p in info.path_to_world(trail)]
