@@ -36,6 +36,7 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 from .common import REPO, RESULTS as ALL_RESULTS, read_jsonl_gz as read, scenarios, write_jsonl_gz as write
 
 RESULTS = ALL_RESULTS / "dynamic"
+DOCS_FIGURE = REPO / "docs" / "images" / "dynamic.png"
 MAPS = ["Berlin_0_256", "Boston_0_256", "Paris_1_256", "64room_005", "maze512-32-9", "random512-40-5"]
 SENSOR = 8.0
 RULE = "only_when_no_obstacle"
@@ -161,8 +162,59 @@ def table_rows(recs: List[dict]) -> List[str]:
     return out
 
 
+def reuse_rows(recs: List[dict]) -> List[str]:
+    """Per reuse, over every planner's drives of every family: what issue 25's targets read.
+    Travelled over D* Lite's (median, 90th percentile); each replan's gap to c* on its belief
+    (median, share within 1 % and 3 %, over every replan); CPU a replan over the cold plan's
+    (reuse none, the same planner and scenario) and over repeated A*'s (medians of the drives'
+    median replans)."""
+    key = lambda r: (r["map"], r["family"], r["scenario"])  # noqa: E731
+    dstar = {key(r): r for r in recs if r["algorithm"] == "dstar-lite"}
+    astar = {key(r): r for r in recs if r["algorithm"] == "astar"}
+    cold = {key(r) + (r["algorithm"],): r for r in recs if r.get("reuse") == "none"}
+    out = ["| reuse | drives | reached | travelled / D* Lite's, median | 90th pct | replan's gap on the belief, median | "
+           "within 1 % | within 3 % | CPU a replan / cold's | CPU a replan / A*'s |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for reuse in ("none", "path", "keep", "local"):
+        rs = [r for r in recs if r.get("reuse") == reuse]
+        if not rs:
+            continue
+        ratios = sorted(r["travelled"] / dstar[key(r)]["travelled"] for r in rs
+                        if r["reached"] and dstar.get(key(r), {}).get("reached") and dstar[key(r)]["travelled"] > 0)
+        gaps = [g for r in rs for g in r.get("replan_gaps") or ()]
+        to_cold = [r["replan_cpu_median"] / cold[key(r) + (r["algorithm"],)]["replan_cpu_median"] for r in rs
+                   if r["replan_cpu_median"] and cold.get(key(r) + (r["algorithm"],), {}).get("replan_cpu_median")]
+        to_astar = [r["replan_cpu_median"] / astar[key(r)]["replan_cpu_median"] for r in rs
+                    if r["replan_cpu_median"] and astar.get(key(r), {}).get("replan_cpu_median")]
+        share = (lambda t: f"{100 * sum(g <= t for g in gaps) / len(gaps):.1f} %") if gaps else (lambda t: "–")
+        out.append(f"| {reuse} | {len(rs)} | {100 * sum(r['reached'] for r in rs) / len(rs):.0f} % | "
+                   f"{_median(ratios):.3f} | {ratios[int(0.9 * (len(ratios) - 1))] if ratios else math.nan:.3f} | "
+                   f"{100 * _median(gaps):.2f} % | {share(0.01)} | {share(0.03)} | {_median(to_cold):.3g} | "
+                   f"{_median(to_astar):.3g} |")
+    return out
+
+
+def exact_rows(recs: List[dict]) -> List[str]:
+    """Per family: D* Lite's replans against repeated A*'s on the same scenarios, both counted by
+    navigate alike: expansions a replan and CPU a replan (medians over scenarios of the drives'
+    medians), and the scenarios each reached the goal in."""
+    key = lambda r: (r["map"], r["family"], r["scenario"])  # noqa: E731
+    astar = {key(r): r for r in recs if r["algorithm"] == "astar"}
+    out = ["| family | scenarios | D* Lite reached | A* reached | expansions a replan, D* Lite / A* | "
+           "CPU a replan, D* Lite / A* |", "|---|---|---|---|---|---|"]
+    for family in sorted({r["family"] for r in recs}):
+        rs = [r for r in recs if r["family"] == family and r["algorithm"] == "dstar-lite"]
+        pairs = [(r, astar[key(r)]) for r in rs if key(r) in astar]
+        expanded = [d["replan_expansions_median"] / a["replan_expansions_median"] for d, a in pairs
+                    if d.get("replan_expansions_median") is not None and a.get("replan_expansions_median")]
+        cpu = [d["replan_cpu_median"] / a["replan_cpu_median"] for d, a in pairs
+               if d["replan_cpu_median"] and a["replan_cpu_median"]]
+        out.append(f"| {family} | {len(pairs)} | {sum(d['reached'] for d, _ in pairs)} | {sum(a['reached'] for _, a in pairs)} | "
+                   f"{_median(expanded):.3g} | {_median(cpu):.3g} |")
+    return out
+
+
 def task_table(_args) -> None:
-    print("\n".join(table_rows(records())))
+    print("\n".join(table_rows(records()) + [""] + reuse_rows(records()) + [""] + exact_rows(records())))
 
 
 def task_figure(_args) -> None:
@@ -195,8 +247,9 @@ def task_figure(_args) -> None:
     fig.suptitle(f"Maps that change: every family, {len({key(r) for r in recs})} scenarios, sensor radius {SENSOR:g}")
     fig.tight_layout()
     RESULTS.mkdir(parents=True, exist_ok=True)
-    fig.savefig(RESULTS / "dynamic.png", dpi=110)
-    print(f"wrote {os.path.relpath(RESULTS / 'dynamic.png', REPO)}")
+    for out in (RESULTS / "dynamic.png", DOCS_FIGURE):  # the docs' own copy: Sphinx takes images under docs/
+        fig.savefig(out, dpi=110)
+        print(f"wrote {os.path.relpath(out, REPO)}")
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:

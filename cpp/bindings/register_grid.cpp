@@ -113,19 +113,27 @@ void register_grid(py::module_& m) {
       .def("goal_serial", [](const io::Scenario& s, const Grid& g) { return Grid::serial_of(s.goal_cell(g)); });
   m.def("read_scenarios", &io::read_scenarios, py::arg("path"), py::call_guard<py::gil_scoped_release>());
 
+  const auto search = [](const Grid& g, long long start, long long goal, const std::string& rule) {
+    const DiagonalRule r = parse_diagonal_rule(rule);
+    const Cell s = g.cell_of_serial(start, "start"), t = g.cell_of_serial(goal, "goal");
+    py::gil_scoped_release release;
+    return shortest_path(g, s, t, r);
+  };
   m.def(
       "shortest_path",
-      [](const Grid& g, long long start, long long goal, const std::string& rule) {
-        const DiagonalRule r = parse_diagonal_rule(rule);
-        const Cell s = g.cell_of_serial(start, "start"), t = g.cell_of_serial(goal, "goal");
-        ShortestPath sp;
-        {
-          py::gil_scoped_release release;
-          sp = shortest_path(g, s, t, r);
-        }
+      [search](const Grid& g, long long start, long long goal, const std::string& rule) {
+        const ShortestPath sp = search(g, start, goal, rule);
         return std::make_pair(sp.length, serials_of(sp.path));
       },
       py::arg("grid"), py::arg("start"), py::arg("goal"), py::arg("diagonal"));
+  m.def(
+      "astar",
+      [search](const Grid& g, long long start, long long goal, const std::string& rule) {
+        const ShortestPath sp = search(g, start, goal, rule);
+        return std::make_tuple(sp.length, serials_of(sp.path), sp.expansions);
+      },
+      py::arg("grid"), py::arg("start"), py::arg("goal"), py::arg("diagonal"),
+      "shortest_path with the cells the search expanded, counted as DStarLite.expansions counts its own.");
 
   m.def(
       "check_path",

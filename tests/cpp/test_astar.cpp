@@ -46,6 +46,20 @@ TEST(AStar, CornerRuleChangesTheOptimum) {
   EXPECT_TRUE(check_path(g, always, 1, 7, a.path));
 }
 
+// Expansions count the cells taken off the open list: on an open grid, with ties toward the
+// deeper node, just the path's cells; on a walled-off goal, every cell the start reaches.
+TEST(AStar, ExpansionsAreTheCellsTakenOffTheOpenList) {
+  const Grid open(12, 9);
+  for (DiagonalRule rule : all_diagonal_rules) {
+    const auto sp = shortest_path(open, open.index(1, 1), open.index(10, 7), rule);
+    EXPECT_EQ(sp.expansions, static_cast<long long>(sp.path.size())) << to_string(rule);
+  }
+  const Grid walled = test::drawn({"...#.", "...#.", "...#."});
+  const auto none = shortest_path(walled, walled.index(0, 0), walled.index(4, 0), DiagonalRule::always);
+  EXPECT_FALSE(none.reachable());
+  EXPECT_EQ(none.expansions, 9);
+}
+
 TEST(AStar, StartOrGoalOnObstacleIsAnError) {
   const Grid g = test::drawn({"..", "#."});
   EXPECT_THROW(shortest_path(g, 0, 3), InvalidArgument);

@@ -114,7 +114,32 @@ def check_first_hour(tmp_path):
     assert is_png(out / "convergence.png") and is_png(out / "paths.png")
 
 
+def check_drive_a_changing_map(tmp_path):
+    stdout, out = run("drive_a_changing_map.py", tmp_path)
+    with open(out / "drives.csv") as f:
+        rows = list(csv.DictReader(f))
+    # Two families, each driven by D* Lite, A* and the planner with reuse none and path.
+    assert [(r["family"], r["replanner"]) for r in rows] == [
+        (f, d) for f in ("unknown_terrain", "appearing_obstacles")
+        for d in ("dstar-lite", "astar", "aca-ga (none)", "aca-ga (path)")]
+    m = load_map(BENCHMARKS / "ros" / "nav2_system_tests" / "map_circular.yaml").inflated(0.2)
+    start, goal = m.info.serial_at(-2, -0.5), m.info.serial_at(1.8, 0.6)
+    c_star, _ = shortest_path(m.grid, start, goal, "only_when_no_obstacle")
+    for r in rows:
+        assert r["reached"] == "True" and (int(r["start"]), int(r["goal"])) == (start, goal)
+        # Nobody drives shorter than c* on the map known from the start (the boxes only add to it).
+        assert float(r["travelled"]) >= c_star - 1e-9
+        assert float(r["travelled_m"]) == pytest.approx(float(r["travelled"]) * 0.05)
+        if r["reuse"]:
+            assert float(r["replan_gap_median"] or 0) >= 0
+        shown = re.search(rf"^{r['family']} +{re.escape(r['replanner'])} +yes +([\d.]+) +([\d.]+) +(\d+)", stdout, re.M)
+        assert shown and float(shown[1]) == pytest.approx(float(r["travelled_m"]), abs=0.005)
+        assert int(shown[3]) == int(r["replans"])
+    assert (out / "drive.gif").read_bytes()[:6] == b"GIF89a"
+
+
 CHECKS = {
+    "drive_a_changing_map.py": check_drive_a_changing_map,
     "first_hour.py": check_first_hour,
     "plan_ros_in_metres.py": check_plan_ros_in_metres,
     "compare_planners_on_scenarios.py": check_compare_planners_on_scenarios,

@@ -135,6 +135,24 @@ def test_the_reference_measures_each_replan_and_changes_nothing_else(algorithm):
         navigate(g, start, goal, sensor_radius=3, algorithm="astar", reference=True)
 
 
+def test_the_exact_replanners_count_their_expansions_alike():
+    """Both exact replanners report the cells they expanded, plan by plan; on unknown maps D* Lite
+    repairs its search with fewer of them a replan than A* from scratch needs (every drive here)."""
+    rng = np.random.default_rng(8)
+    for _ in range(4):
+        g = random_grid(rng, 40, 30, 0.2)
+        start, goal = g.serial(0, 0), g.serial(39, 29)
+        if math.isinf(acoga.shortest_path(g, start, goal)[0]):
+            continue
+        drives = {a: navigate(g, start, goal, sensor_radius=3, algorithm=a) for a in REPLANNERS}
+        for n in drives.values():
+            assert len(n.replan_expansions) == n.replans and n.expansions >= sum(n.replan_expansions) > 0
+        record = {a: n.to_dict()["replan_expansions_median"] for a, n in drives.items()}
+        assert record["dstar-lite"] < record["astar"]
+    session = navigate(g, start, goal, sensor_radius=3, algorithm="ga", population=6, generations=3)
+    assert session.expansions is None and session.replan_expansions == []
+
+
 def test_a_walled_off_goal_is_unreachable_and_the_record_loads_into_pandas():
     g = acoga.Grid.from_array([[0, 0, 1, 0], [0, 0, 1, 0], [0, 0, 1, 0]])
     n = navigate(g, (0, 0), (3, 0), sensor_radius=1.5)

@@ -18,6 +18,7 @@ namespace acoga {
 struct ShortestPath {
   double length = std::numeric_limits<double>::infinity();  // infinity when unreachable
   Path path;                                                // empty when unreachable
+  long long expansions = 0;  // cells taken off the open list and expanded (or found to be the goal)
   bool reachable() const noexcept { return !path.empty(); }
 };
 
@@ -44,14 +45,17 @@ inline ShortestPath shortest_path(const Grid& grid, const MoveTable& moves, Cell
     }
   };
   std::priority_queue<Entry> open;
+  long long expansions = 0;
   via[static_cast<std::size_t>(start)] = start + 1;
   open.push({octile_distance(grid, start, goal, moves.rule()), 0, start});
   while (!open.empty()) {
     const Entry e = open.top();
     open.pop();
     if (e.g > g[static_cast<std::size_t>(e.cell)]) continue;  // stale entry
+    ++expansions;
     if (e.cell == goal) {
       ShortestPath result;
+      result.expansions = expansions;
       for (Cell c = goal;; c = via[static_cast<std::size_t>(c)] - 1) {
         result.path.push_back(c);
         if (c == start) break;
@@ -72,7 +76,9 @@ inline ShortestPath shortest_path(const Grid& grid, const MoveTable& moves, Cell
       }
     }
   }
-  return {};
+  ShortestPath none;
+  none.expansions = expansions;
+  return none;
 }
 
 inline ShortestPath shortest_path(const Grid& grid, Cell start, Cell goal,

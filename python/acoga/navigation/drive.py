@@ -20,10 +20,11 @@ import statistics
 import time
 from dataclasses import dataclass, field
 from pathlib import Path as FilePath
-from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, Iterable, List, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
+from .. import _core
 from ..dynamic import DEFAULT_RESET_RADIUS, DEFAULT_REUSE, DStarLite, Session, cells_of
 from ..errors import ArgumentTypeError, Error, FileFormatError
 from ..grid import CellLike, Grid, HasGrid, grid_of, serial_of
@@ -119,6 +120,12 @@ class Navigation:
     #: With ``reference=True``, each replan's gap to c* on the belief map it planned on, in
     #: order (empty otherwise, and for the exact replanners, whose gap is 0).
     replan_gaps: List[float] = field(default_factory=list)
+    #: The cells an exact replanner expanded over every plan, None for a planner; A* from
+    #: scratch each time and D* Lite repairing its search count them alike, a cell taken off
+    #: the open list and expanded.
+    expansions: Optional[int] = None
+    #: The same for each replan, in order.
+    replan_expansions: List[int] = field(default_factory=list)
     #: The drive step by step, with ``record=True`` (None otherwise; not part of :meth:`to_dict`).
     log: Optional[DriveLog] = field(default=None, repr=False)
 
@@ -142,6 +149,8 @@ class Navigation:
             "replan_gap_median": statistics.median(self.replan_gaps) if self.replan_gaps else None,
             "replan_gap_max": max(self.replan_gaps) if self.replan_gaps else None,
             "replan_gaps": list(self.replan_gaps),
+            "expansions": self.expansions,
+            "replan_expansions_median": statistics.median(self.replan_expansions) if self.replan_expansions else None,
             "ant_steps": self.ant_steps, "reuse": self.reuse, "seed": self.seed,
             "trail": list(self.trail), "trail_xy": [list(p) for p in self.trail_xy],
         }
@@ -150,6 +159,17 @@ class Navigation:
             d["travelled_m"] = self.travelled * self.resolution
             d["trail_world"] = [list(p) for p in self.trail_world or []]
         return d
+
+
+class _Plan(NamedTuple):
+    """What the drive reads of one plan: the path as serials, its CPU, the ant steps, the gap to
+    c* on the belief (NaN unmeasured) and the cells an exact search expanded (0 for a planner)."""
+
+    path: List[int]
+    cpu_seconds: float
+    ant_steps: int
+    gap: float
+    expansions: int
 
 
 class _AStarFromScratch:
@@ -161,7 +181,7 @@ class _AStarFromScratch:
         self._goal = 0
         self._grid: Optional[Grid] = None  # the belief as a Grid, once asked for since the last update
 
-    def plan(self, start: int, goal: int) -> Tuple[List[int], float, int, float]:
+    def plan(self, start: int, goal: int) -> _Plan:
         self._goal = goal
         return self.replan(start)
 
@@ -181,13 +201,13 @@ class _AStarFromScratch:
     def blocked_step(self, path: Sequence[int]) -> Optional[int]:
         return blocked_step(self.grid(), path, self._diagonal)
 
-    def replan(self, start: int) -> Tuple[List[int], float, int, float]:
+    def replan(self, start: int) -> _Plan:
         grid = self.grid()
         if not grid.is_free(self._goal):
-            return [], 0.0, 0, math.nan
+            return _Plan([], 0.0, 0, math.nan, 0)
         t0 = time.thread_time()
-        _, path = shortest_path(grid, start, self._goal, self._diagonal)
-        return path, time.thread_time() - t0, 0, math.nan
+        _, path, expanded = _core.astar(grid._core, start, self._goal, self._diagonal)
+        return _Plan(path.tolist(), time.thread_time() - t0, 0, math.nan, int(expanded))
 
 
 class _Verbs:
@@ -195,17 +215,21 @@ class _Verbs:
 
     def __init__(self, replanner: Any) -> None:
         self._replanner = replanner
+        self._expanded = 0  # DStarLite's expansions before the plan
 
-    def plan(self, start: int, goal: int) -> Tuple[List[int], float, int, float]:
-        r = self._replanner.plan(start, goal)
-        return r.path, r.cpu_seconds, r.ant_steps, r.gap
+    def _read(self, r: Any) -> _Plan:
+        total = getattr(self._replanner, "expansions", 0)
+        expanded, self._expanded = total - self._expanded, total
+        return _Plan(r.path, r.cpu_seconds, r.ant_steps, r.gap, expanded)
+
+    def plan(self, start: int, goal: int) -> _Plan:
+        return self._read(self._replanner.plan(start, goal))
 
     def update(self, blocked: Sequence[Tuple[int, int]], freed: Sequence[Tuple[int, int]]) -> None:
         self._replanner.update(blocked=list(blocked), freed=list(freed))
 
-    def replan(self, start: int) -> Tuple[List[int], float, int, float]:
-        r = self._replanner.replan(start)
-        return r.path, r.cpu_seconds, r.ant_steps, r.gap
+    def replan(self, start: int) -> _Plan:
+        return self._read(self._replanner.replan(start))
 
     def blocked_step(self, path: Sequence[int]) -> Optional[int]:
         return self._replanner.blocked_step(path)
@@ -409,10 +433,11 @@ def navigate(
                                  preset=preset, reference=bool(reference), reset_radius=reset_radius, **params))
     path: List[int] = []
     cpu = 0.0
-    steps_taken = 0
+    steps_taken = expansions = 0
     if not belief[h - 1 - goal_xy[1], goal_xy[0]]:  # a goal the prior says is blocked: unreachable at once
-        path, cpu, steps_taken, _ = planner.plan(s, t)
-    total_cpu, replan_cpu, replan_gaps = cpu, [], []
+        first = planner.plan(s, t)
+        path, cpu, steps_taken, expansions = first.path, first.cpu_seconds, first.ant_steps, first.expansions
+    total_cpu, replan_cpu, replan_gaps, replan_expansions = cpu, [], [], []
     log = DriveLog(belief.copy(), truth, plans={0: list(path)}) if record else None
     trail = [s]
     pos, at, steps, travelled, replans = start_xy, 0, 0, 0.0, 0
@@ -439,9 +464,12 @@ def navigate(
             continue
         planner.update(blocked, freed)
         if planner.blocked_step(path[at:]) is not None:
-            path, cpu, more, gap = planner.replan(serial(*pos))
-            if not exact and math.isfinite(gap):
-                replan_gaps.append(gap)
+            again = planner.replan(serial(*pos))
+            path, cpu, more = again.path, again.cpu_seconds, again.ant_steps
+            if not exact and math.isfinite(again.gap):
+                replan_gaps.append(again.gap)
+            expansions += again.expansions
+            replan_expansions.append(again.expansions)
             if log:
                 log.plans[steps] = list(path)
             steps_taken += more
@@ -456,7 +484,8 @@ def navigate(
     nav = Navigation(algorithm, diagonal, radius, prior_name, s, t, status, travelled, omniscient, steps, replans,
                      total_cpu, replan_cpu, trail, [xy(c) for c in trail], ant_steps=steps_taken,
                      reuse=None if exact else reuse, seed=None if exact else int(seed), replan_gaps=replan_gaps,
-                     log=log)
+                     expansions=expansions if exact else None,
+                     replan_expansions=replan_expansions if exact else [], log=log)
     if info is not None:
         nav.resolution = float(info.resolution)
         nav.trail_world = [(float(p[0]), float(p[1])) for p in info.path_to_world(trail)]
