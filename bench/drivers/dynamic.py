@@ -8,16 +8,18 @@ line, the trail left out).
 
 Maps: the six Moving AI maps of 256 x 256 and more below; queries: each map's scenario file, the
 bucket at half its largest, its first --scenarios scenarios (default 10); each family draws its
-changes from the scenario's index as seed. The committed records are a reduced protocol (the
-full one is days of CPU on 2 cores: unknown terrain on a 512 x 512 map is thousands of replans):
+changes from the scenario's index as seed. A planner's session runs the reference A* at each
+plan (timed apart) for its replans' gaps on the belief. The committed records leave out unknown
+terrain on the 512 x 512 maps (thousands of replans a drive: about half an hour of CPU a
+scenario on 2 cores); they come from
 
-    python3 bench/run.py dynamic run --maps Berlin_0_256,Boston_0_256,Paris_1_256 --scenarios 10
-    python3 bench/run.py dynamic run --maps 64room_005,maze512-32-9,random512-40-5 --scenarios 3 \
-        --families appearing_obstacles,stale_prior
+    python3 bench/run.py dynamic run --families appearing_obstacles,stale_prior
+    python3 bench/run.py dynamic run --maps Berlin_0_256,Boston_0_256,Paris_1_256 --families unknown_terrain
+    python3 bench/run.py dynamic run --replanners dstar-lite,astar    # the exact replanners again
 
-    python3 bench/run.py dynamic run [--maps NAME,...] [--scenarios N] [--families ...] [--jobs 2]
-    python3 bench/run.py dynamic table      # per family and replanner, against D* Lite and A*
-    python3 bench/run.py dynamic figure     # bench/results/dynamic/dynamic.png
+    python3 bench/run.py dynamic run [--maps NAME,...] [--scenarios N] [--families ...] [--replanners ...] [--jobs 2]
+    python3 bench/run.py dynamic table      # per family and replanner; per reuse; D* Lite against A*
+    python3 bench/run.py dynamic figure     # bench/results/dynamic/dynamic.png and docs/images/dynamic.png
 """
 from __future__ import annotations
 
@@ -63,7 +65,7 @@ def queries(name: str, n: int) -> List[Tuple[int, object]]:
     return picked
 
 
-def drive_scenario(name: str, index: int, family: str) -> List[dict]:
+def drive_scenario(name: str, index: int, family: str, only: Sequence[str] = ()) -> List[dict]:
     """Every replanner's drive of one scenario: the map's scenario `index` under `family`. A
     planner's session runs the reference A* at each plan for its gap on the belief (timed apart)."""
     import acoga
@@ -77,6 +79,8 @@ def drive_scenario(name: str, index: int, family: str) -> List[dict]:
     start, goal = sc.serials(m)
     scenario = FAMILIES[family](m.grid, start, goal, seed=index, sensor_radius=SENSOR)
     for algorithm, reuse in replanners():
+        if only and label({"algorithm": algorithm, "reuse": reuse}) not in only:
+            continue
         extra = {} if reuse is None else {"reuse": reuse, "seed": index, "reference": True}
         t0 = time.perf_counter()
         n_ = acoga.navigate(scenario.truth, start, goal, sensor_radius=SENSOR, algorithm=algorithm,
@@ -95,15 +99,18 @@ def drive_scenario(name: str, index: int, family: str) -> List[dict]:
 
 def task_run(args) -> None:
     """Each map's drives, a scenario and family a task (the jobs' loads even out), written to the
-    map's file when all of its tasks are done; a map's earlier records of other families kept."""
+    map's file when all of its tasks are done; a map's earlier records of other families (and,
+    with --replanners, of the other replanners) kept."""
     names = args.maps.split(",") if args.maps else MAPS
     families = args.families.split(",")
+    only = tuple(args.replanners.split(",")) if args.replanners else ()
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        futures = {name: [pool.submit(drive_scenario, name, index, family) for index, _ in queries(name, args.scenarios)
-                          for family in families] for name in names}
+        futures = {name: [pool.submit(drive_scenario, name, index, family, only)
+                          for index, _ in queries(name, args.scenarios) for family in families] for name in names}
         for name, fs in futures.items():
             path = RESULTS / f"{name}.jsonl.gz"
-            kept = [r for r in read(path) if r["family"] not in families] if path.exists() else []
+            kept = [r for r in read(path) if r["family"] not in families or (only and label(r) not in only)
+                    ] if path.exists() else []
             write(path, kept + [r for f in fs for r in f.result()])
             print(f"  {name}: done", flush=True)
 
@@ -261,7 +268,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     ap.add_argument("--maps", default="", help="only these maps (comma-separated names)")
     ap.add_argument("--scenarios", type=int, default=10, help="scenarios a map and family (default 10)")
     ap.add_argument("--families", default=",".join(FAMILIES), help="comma-separated families (default: all)")
-    ap.add_argument("--jobs", type=int, default=2, help="maps driven at once (default 2)")
+    ap.add_argument("--jobs", type=int, default=2, help="scenarios driven at once (default 2)")
+    ap.add_argument("--replanners", default="",
+                    help="only these replanners, as the table labels them (dstar-lite, astar, 'aca (path)', ...), "
+                         "their records replacing those of the same drives")
     args = ap.parse_args(argv)
     {"run": task_run, "table": task_table, "figure": task_figure}[args.task](args)
     return 0
