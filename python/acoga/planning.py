@@ -398,8 +398,8 @@ class Result:
 
     @property
     def walk_steps(self) -> int:
-        """Their steps (moves, backtracks and drops): walk_steps / walks is the mean construction
-        walk."""
+        """Their steps, moves, backtracks and drops alike; walk_steps / walks is the mean
+        construction walk."""
         return self._core.walk_steps
 
     @property

@@ -67,7 +67,7 @@ inline constexpr std::array<RecordField, 18> record_fields{{
      "The colony's construction walks on the grid over the run, one an ant and iteration (relay legs' and the "
      "corridor's abstract walks apart; 0 for the GA and SA).",
      [](const RunResult& r) -> FieldValue { return r.walks; }},
-    {"walk_steps", "Their steps (moves, backtracks and drops): walk_steps / walks is the mean construction walk.",
+    {"walk_steps", "Their steps, moves, backtracks and drops alike; walk_steps / walks is the mean construction walk.",
      [](const RunResult& r) -> FieldValue { return r.walk_steps; }},
     {"walks_cut", "How many of those walks the walk_limit stopped before they arrived or ran into a dead end.",
      [](const RunResult& r) -> FieldValue { return r.walks_cut; }},
