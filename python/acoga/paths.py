@@ -12,8 +12,13 @@ from ._internal import as_name, shared_doc
 from .errors import Error
 from .grid import CellLike, Grid, HasGrid, grid_of, serial_of
 
-# What the queries' docstrings say alike (shortest_path, check_path).
+# What the queries' docstrings say alike (shortest_path, check_path, blocked_step).
 _query_doc = shared_doc({
+    "path_and_rule": """
+        path : sequence of int
+            The path as serials.
+        diagonal : str, optional
+            The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).""",
     "query_type_errors": """
         ArgumentTypeError
             When the map is neither a Grid nor a LoadedMap, start or goal is neither an integer
@@ -87,10 +92,7 @@ def check_path(
         The cell the path must begin at: a serial or ``(x, y)``, y = 0 the bottom row.
     goal : int or tuple of int
         The cell the path must end at, as ``start``.
-    path : sequence of int
-        The path as serials.
-    diagonal : str, optional
-        The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
+    {path_and_rule}
 
     Returns
     -------
@@ -113,6 +115,7 @@ def check_path(
     )
 
 
+@_query_doc
 def blocked_step(grid: Union[Grid, HasGrid], path: Sequence[int], diagonal: str = DEFAULT_DIAGONAL_RULE) -> Optional[int]:
     """Where the map stops a path: the index i of the first step ``path[i] -> path[i + 1]``
     that is not a legal move under the rule (into an obstacle or off the map, not to a
@@ -125,10 +128,7 @@ def blocked_step(grid: Union[Grid, HasGrid], path: Sequence[int], diagonal: str 
     ----------
     grid : Grid or LoadedMap
         The map.
-    path : sequence of int
-        The path as serials.
-    diagonal : str, optional
-        The diagonal rule (one of :data:`acoga.DIAGONAL_RULES`).
+    {path_and_rule}
 
     Returns
     -------
