@@ -10,12 +10,16 @@ Maps: the six Moving AI maps of 256 x 256 and more below; queries: each map's sc
 bucket at half its largest, its first --scenarios scenarios (default 10); each family draws its
 changes from the scenario's index as seed. A planner's session runs the reference A* at each
 plan (timed apart) for its replans' gaps on the belief. The committed records leave out unknown
-terrain on the 512 x 512 maps (thousands of replans a drive: about half an hour of CPU a
-scenario on 2 cores); they come from
+terrain on random512-40-5 and maze512-32-9 (thousands of replans a drive: about half an hour of
+CPU a scenario on 2 cores) and run fewer scenarios of the other families there; they come from
 
-    python3 bench/run.py dynamic run --families appearing_obstacles,stale_prior
-    python3 bench/run.py dynamic run --maps Berlin_0_256,Boston_0_256,Paris_1_256 --families unknown_terrain
-    python3 bench/run.py dynamic run --replanners dstar-lite,astar    # the exact replanners again
+    python3 bench/run.py dynamic run --maps Berlin_0_256,Boston_0_256,Paris_1_256,64room_005 \
+        --families appearing_obstacles,stale_prior
+    python3 bench/run.py dynamic run --maps random512-40-5 --families appearing_obstacles,stale_prior --scenarios 5
+    python3 bench/run.py dynamic run --maps maze512-32-9 --families appearing_obstacles,stale_prior --scenarios 3
+    python3 bench/run.py dynamic run --maps Berlin_0_256,Boston_0_256,Paris_1_256,64room_005 --families unknown_terrain
+    python3 bench/run.py dynamic run --replanners dstar-lite,astar --maps Berlin_0_256,Boston_0_256,Paris_1_256,64room_005 \
+        --families appearing_obstacles,stale_prior    # the exact replanners again, counting expansions
 
     python3 bench/run.py dynamic run [--maps NAME,...] [--scenarios N] [--families ...] [--replanners ...] [--jobs 2]
     python3 bench/run.py dynamic table      # per family and replanner; per reuse; D* Lite against A*
