@@ -131,16 +131,43 @@ def _median(xs: List[float]) -> float:
     return statistics.median(xs) if xs else math.nan
 
 
+def scenario_key(r: dict) -> tuple:
+    return r["map"], r["family"], r["scenario"]
+
+
+def references(recs: List[dict]) -> Tuple[Dict[tuple, dict], Dict[tuple, dict], Dict[tuple, dict]]:
+    """Each scenario's D* Lite and repeated-A* drives, and each scenario and planner's cold one
+    (reuse none, keyed scenario_key + (algorithm,)): what the tables compare a drive with."""
+    dstar = {scenario_key(r): r for r in recs if r["algorithm"] == "dstar-lite"}
+    astar = {scenario_key(r): r for r in recs if r["algorithm"] == "astar"}
+    cold = {cold_key(r): r for r in recs if r.get("reuse") == "none"}
+    return dstar, astar, cold
+
+
+def cold_key(r: dict) -> tuple:
+    return scenario_key(r) + (r["algorithm"],)
+
+
+def travelled_ratios(rs: List[dict], dstar: Dict[tuple, dict]) -> List[float]:
+    """Travelled over D* Lite's on the same scenario, sorted, for the drives both reached."""
+    return sorted(r["travelled"] / dstar[scenario_key(r)]["travelled"] for r in rs
+                  if r["reached"] and dstar.get(scenario_key(r), {}).get("reached")
+                  and dstar[scenario_key(r)]["travelled"] > 0)
+
+
+def replan_cpu_ratios(rs: List[dict], other: Dict[tuple, dict], key: Callable[[dict], tuple]) -> List[float]:
+    """Each drive's median replan CPU over that of the drive `other[key(r)]`, where both replanned."""
+    return [r["replan_cpu_median"] / other[key(r)]["replan_cpu_median"] for r in rs
+            if r["replan_cpu_median"] and other.get(key(r), {}).get("replan_cpu_median")]
+
+
 def table_rows(recs: List[dict]) -> List[str]:
     """Per family and replanner: drives, reached, travelled over D* Lite's on the same scenario
     (median, 90th percentile), replans; each replan's gap to c* on the belief it planned on
     (median and share within 3 %, over every replan of the rows' drives); CPU per replan over the
     same planner's with reuse none (the cold plan) and over repeated A*'s (medians of the
     scenarios' median replans); the largest single replan in ms."""
-    key = lambda r: (r["map"], r["family"], r["scenario"])  # noqa: E731
-    dstar = {key(r): r for r in recs if r["algorithm"] == "dstar-lite"}
-    astar = {key(r): r for r in recs if r["algorithm"] == "astar"}
-    cold = {key(r) + (r["algorithm"],): r for r in recs if r.get("reuse") == "none"}
+    dstar, astar, cold = references(recs)
     out = ["| family | replanner | drives | reached | travelled / D* Lite's, median | 90th pct | replans, median | "
            "replan's gap on the belief, median | replans within 3 % | CPU a replan / cold's | CPU a replan / A*'s | "
            "largest replan, ms |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -149,27 +176,22 @@ def table_rows(recs: List[dict]) -> List[str]:
         if label(r) not in order:
             order.append(label(r))
 
-    def per_replan(rs: List[dict], other: Dict[tuple, dict], k: Callable[[dict], tuple]) -> float:
-        return _median([r["replan_cpu_median"] / other[k(r)]["replan_cpu_median"] for r in rs
-                        if r["replan_cpu_median"] and other.get(k(r), {}).get("replan_cpu_median")])
-
     for family in sorted({r["family"] for r in recs}):
         for name in order:
             rs = [r for r in recs if r["family"] == family and label(r) == name]
             if not rs:
                 continue
-            ratios = sorted(r["travelled"] / dstar[key(r)]["travelled"] for r in rs
-                            if r["reached"] and dstar.get(key(r), {}).get("reached") and dstar[key(r)]["travelled"] > 0)
+            ratios = travelled_ratios(rs, dstar)
             gaps = [g for r in rs for g in r.get("replan_gaps") or ()]
             exact = rs[0].get("reuse") is None
             largest = max((r["replan_cpu_max"] or 0) for r in rs) * 1e3
             p90 = ratios[min(len(ratios) - 1, int(0.9 * len(ratios)))] if ratios else math.nan
             gap_cells = ("– | –" if exact or not gaps else
                          f"{100 * _median(gaps):.2f} % | {100 * sum(g <= 0.03 for g in gaps) / len(gaps):.1f} %")
-            to_cold = "–" if exact else f"{per_replan(rs, cold, lambda r: key(r) + (r['algorithm'],)):.3g}"
+            to_cold = "–" if exact else f"{_median(replan_cpu_ratios(rs, cold, cold_key)):.3g}"
             out.append(f"| {family} | {name} | {len(rs)} | {100 * sum(r['reached'] for r in rs) / len(rs):.0f} % | "
                        f"{_median(ratios):.3f} | {p90:.3f} | {_median([r['replans'] for r in rs]):.0f} | {gap_cells} | "
-                       f"{to_cold} | {per_replan(rs, astar, key):.3g} | {largest:.1f} |")
+                       f"{to_cold} | {_median(replan_cpu_ratios(rs, astar, scenario_key)):.3g} | {largest:.1f} |")
     return out
 
 
@@ -179,23 +201,16 @@ def reuse_rows(recs: List[dict]) -> List[str]:
     (median, share within 1 % and 3 %, over every replan); CPU a replan over the cold plan's
     (reuse none, the same planner and scenario) and over repeated A*'s (medians of the drives'
     median replans)."""
-    key = lambda r: (r["map"], r["family"], r["scenario"])  # noqa: E731
-    dstar = {key(r): r for r in recs if r["algorithm"] == "dstar-lite"}
-    astar = {key(r): r for r in recs if r["algorithm"] == "astar"}
-    cold = {key(r) + (r["algorithm"],): r for r in recs if r.get("reuse") == "none"}
+    dstar, astar, cold = references(recs)
     out = ["| reuse | drives | reached | travelled / D* Lite's, median | 90th pct | replan's gap on the belief, median | "
            "within 1 % | within 3 % | CPU a replan / cold's | CPU a replan / A*'s |", "|---|---|---|---|---|---|---|---|---|---|"]
     for reuse in ("none", "path", "keep", "local"):
         rs = [r for r in recs if r.get("reuse") == reuse]
         if not rs:
             continue
-        ratios = sorted(r["travelled"] / dstar[key(r)]["travelled"] for r in rs
-                        if r["reached"] and dstar.get(key(r), {}).get("reached") and dstar[key(r)]["travelled"] > 0)
+        ratios = travelled_ratios(rs, dstar)
         gaps = [g for r in rs for g in r.get("replan_gaps") or ()]
-        to_cold = [r["replan_cpu_median"] / cold[key(r) + (r["algorithm"],)]["replan_cpu_median"] for r in rs
-                   if r["replan_cpu_median"] and cold.get(key(r) + (r["algorithm"],), {}).get("replan_cpu_median")]
-        to_astar = [r["replan_cpu_median"] / astar[key(r)]["replan_cpu_median"] for r in rs
-                    if r["replan_cpu_median"] and astar.get(key(r), {}).get("replan_cpu_median")]
+        to_cold, to_astar = replan_cpu_ratios(rs, cold, cold_key), replan_cpu_ratios(rs, astar, scenario_key)
         share = (lambda t: f"{100 * sum(g <= t for g in gaps) / len(gaps):.1f} %") if gaps else (lambda t: "–")
         out.append(f"| {reuse} | {len(rs)} | {100 * sum(r['reached'] for r in rs) / len(rs):.0f} % | "
                    f"{_median(ratios):.3f} | {ratios[int(0.9 * (len(ratios) - 1))] if ratios else math.nan:.3f} | "
@@ -208,13 +223,12 @@ def exact_rows(recs: List[dict]) -> List[str]:
     """Per family: D* Lite's replans against repeated A*'s on the same scenarios, both counted by
     navigate alike: expansions a replan and CPU a replan (medians over scenarios of the drives'
     medians), and the scenarios each reached the goal in."""
-    key = lambda r: (r["map"], r["family"], r["scenario"])  # noqa: E731
-    astar = {key(r): r for r in recs if r["algorithm"] == "astar"}
+    _, astar, _ = references(recs)
     out = ["| family | scenarios | D* Lite reached | A* reached | expansions a replan, D* Lite / A* | "
            "CPU a replan, D* Lite / A* |", "|---|---|---|---|---|---|"]
     for family in sorted({r["family"] for r in recs}):
         rs = [r for r in recs if r["family"] == family and r["algorithm"] == "dstar-lite"]
-        pairs = [(r, astar[key(r)]) for r in rs if key(r) in astar]
+        pairs = [(r, astar[scenario_key(r)]) for r in rs if scenario_key(r) in astar]
         expanded = [d["replan_expansions_median"] / a["replan_expansions_median"] for d, a in pairs
                     if d.get("replan_expansions_median") is not None and a.get("replan_expansions_median")]
         cpu = [d["replan_cpu_median"] / a["replan_cpu_median"] for d, a in pairs
@@ -225,7 +239,8 @@ def exact_rows(recs: List[dict]) -> List[str]:
 
 
 def task_table(_args) -> None:
-    print("\n".join(table_rows(records()) + [""] + reuse_rows(records()) + [""] + exact_rows(records())))
+    recs = records()
+    print("\n".join(table_rows(recs) + [""] + reuse_rows(recs) + [""] + exact_rows(recs)))
 
 
 def task_figure(_args) -> None:
@@ -235,18 +250,15 @@ def task_figure(_args) -> None:
     import matplotlib.pyplot as plt
 
     recs = records()
-    key = lambda r: (r["map"], r["family"], r["scenario"])  # noqa: E731
-    dstar = {key(r): r for r in recs if r["algorithm"] == "dstar-lite"}
-    astar = {key(r): r for r in recs if r["algorithm"] == "astar"}
+    dstar, astar, _ = references(recs)
     names = []
     for r in recs:
         if label(r) not in names and r["algorithm"] not in ("dstar-lite",):
             names.append(label(r))
     fig, axes = plt.subplots(1, 2, figsize=(13, 0.35 * len(names) + 1.8), sharey=True)
-    travelled = [[r["travelled"] / dstar[key(r)]["travelled"] for r in recs if label(r) == n and r["reached"]
-                  and dstar[key(r)]["reached"] and dstar[key(r)]["travelled"] > 0] for n in names]
-    cpu = [[r["replan_cpu_median"] / astar[key(r)]["replan_cpu_median"] for r in recs if label(r) == n
-            and r["replan_cpu_median"] and astar[key(r)]["replan_cpu_median"]] for n in names]
+    drives = [[r for r in recs if label(r) == n] for n in names]
+    travelled = [travelled_ratios(rs, dstar) for rs in drives]
+    cpu = [replan_cpu_ratios(rs, astar, scenario_key) for rs in drives]
     for ax, data, title, log in ((axes[0], travelled, "travelled / D* Lite's", False),
                                  (axes[1], cpu, "CPU a replan / repeated A*'s (median a drive)", True)):
         ax.boxplot([d if d else [math.nan] for d in data], vert=False, showfliers=False)
@@ -255,7 +267,7 @@ def task_figure(_args) -> None:
         ax.axvline(1, color="grey", lw=0.8)
         if log:
             ax.set_xscale("log")
-    fig.suptitle(f"Maps that change: every family, {len({key(r) for r in recs})} scenarios, sensor radius {SENSOR:g}")
+    fig.suptitle(f"Maps that change: every family, {len({scenario_key(r) for r in recs})} scenarios, sensor radius {SENSOR:g}")
     fig.tight_layout()
     RESULTS.mkdir(parents=True, exist_ok=True)
     for out in (RESULTS / "dynamic.png", DOCS_FIGURE):  # the docs' own copy: Sphinx takes images under docs/

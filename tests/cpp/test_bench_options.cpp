@@ -25,22 +25,7 @@ Args with_map(Args more) {
 
 // The message parse_options fails with ("" when it does not fail).
 std::string error_of(const Args& args) {
-  try {
-    parse_options(args);
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "";
-}
-
-template <class F>
-std::string failure_of(F&& f) {
-  try {
-    f();
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "";
+  return test::refusal_of([&] { parse_options(args); });
 }
 
 io::Scenario scenario(long long bucket) {
@@ -188,10 +173,11 @@ TEST(BenchCases, SelectionByRangeBucketAndPerBucket) {
   EXPECT_EQ(select_scenarios(scen, o), (std::vector<std::size_t>{7, 15, 19}));
   o.skip_per_bucket = 0;
   o.buckets = "9";
-  EXPECT_NE(failure_of([&] { select_scenarios(scen, o); }).find("no scenario of x.scen matches"), std::string::npos);
+  EXPECT_NE(test::refusal_of([&] { select_scenarios(scen, o); }).find("no scenario of x.scen matches"),
+            std::string::npos);
   o.buckets = "";
   o.scenarios = "10:21";
-  EXPECT_NE(failure_of([&] { select_scenarios(scen, o); }).find("not a range inside the file's 20 scenarios"),
+  EXPECT_NE(test::refusal_of([&] { select_scenarios(scen, o); }).find("not a range inside the file's 20 scenarios"),
             std::string::npos);
 }
 
@@ -211,7 +197,7 @@ TEST(BenchCases, CellsFromSerialsAndXYAndScenarioFiles) {
   EXPECT_EQ(one[0].start, 0);
   EXPECT_EQ(one[0].line, 0);
   o.start = "6,0";  // map04: (6, 0) is an obstacle
-  EXPECT_NE(failure_of([&] { cases_of(o, g); }).find("is an obstacle"), std::string::npos);
+  EXPECT_NE(test::refusal_of([&] { cases_of(o, g); }).find("is an obstacle"), std::string::npos);
 
   const std::string dir = test::repo_path("maps/benchmarks/movingai/");
   const Grid arena = io::read_map(dir + "arena.map");
@@ -229,5 +215,5 @@ TEST(BenchCases, CellsFromSerialsAndXYAndScenarioFiles) {
   s.scen = dir + "none.scen";
   EXPECT_THROW(cases_of(s, arena), FileNotFound);
   s.scen = dir + "arena.map.scen";  // a scenario file for another map size
-  EXPECT_NE(failure_of([&] { cases_of(s, g); }).find("is for a 49 x 49 map"), std::string::npos);
+  EXPECT_NE(test::refusal_of([&] { cases_of(s, g); }).find("is for a 49 x 49 map"), std::string::npos);
 }
