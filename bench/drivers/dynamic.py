@@ -40,10 +40,12 @@ from pathlib import Path
 from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 from .common import REPO, RESULTS as ALL_RESULTS, read_jsonl_gz as read, scenarios, write_jsonl_gz as write
+from .large_maps import ROS_MAPS, ROS_QUERIES
 
 RESULTS = ALL_RESULTS / "dynamic"
 DOCS_FIGURE = REPO / "docs" / "images" / "dynamic.png"
-MAPS = ["Berlin_0_256", "Boston_0_256", "Paris_1_256", "64room_005", "maze512-32-9", "random512-40-5"]
+MAPS = ["Berlin_0_256", "Boston_0_256", "Paris_1_256", "64room_005", "willow-full", "turtlebot3", "maze512-32-9",
+        "random512-40-5"]
 SENSOR = 8.0
 RULE = "only_when_no_obstacle"
 COLONY_REUSES = ("none", "path", "keep", "local")
@@ -60,27 +62,39 @@ def replanners() -> List[Tuple[str, Optional[str]]]:
     return out
 
 
-def queries(name: str, n: int) -> List[Tuple[int, object]]:
-    """The first n scenarios of the bucket at half the file's largest, with their indices."""
-    scen = f"maps/benchmarks/movingai/{name}.map.scen"
-    all_ = scenarios(scen)
+def map_file(name: str) -> Path:
+    """A map of the protocol by name: a Moving AI map, or one of large_maps's ROS maps."""
+    return REPO / (ROS_MAPS[name] if name in ROS_MAPS else f"maps/benchmarks/movingai/{name}.map")
+
+
+def queries(name: str, n: int) -> List[Tuple[int, int, int, Optional[int]]]:
+    """(index, start, goal, bucket) of the map's first n queries: on a Moving AI map, the
+    scenarios of the bucket at half its scenario file's largest; on a ROS map, the committed
+    queries of the large-maps protocol (bench/results/large_maps/ros_queries.json: 20 random pairs
+    from the top quarter by c*, seeded), which have no bucket."""
+    import acoga
+
+    if name in ROS_MAPS:
+        picked = json.loads(ROS_QUERIES.read_text())["queries"][name][:n]
+        return [(i, q["start"], q["goal"], None) for i, q in enumerate(picked)]
+    all_ = scenarios(f"maps/benchmarks/movingai/{name}.map.scen")
     middle = max(s.bucket for s in all_) // 2
-    picked = [(i, s) for i, s in enumerate(all_) if s.bucket == middle][:n]
-    return picked
+    m = acoga.load_map(str(map_file(name)))
+    return [(i, *s.serials(m), s.bucket) for i, s in enumerate(all_) if s.bucket == middle][:n]
 
 
-def drive_scenario(name: str, index: int, family: str, only: Sequence[str] = ()) -> List[dict]:
-    """Every replanner's drive of one scenario: the map's scenario `index` under `family`. A
+def drive_scenario(name: str, query: Tuple[int, int, int, Optional[int]], family: str,
+                   only: Sequence[str] = ()) -> List[dict]:
+    """Every replanner's drive of one scenario: the map's query (one of queries()) under `family`. A
     planner's session runs the reference A* at each plan for its gap on the belief (timed apart)."""
     import acoga
     from acoga.navigation import FAMILIES
 
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO, capture_output=True, text=True).stdout.strip()
 
-    m = acoga.load_map(str(REPO / "maps" / "benchmarks" / "movingai" / f"{name}.map"))
+    m = acoga.load_map(str(map_file(name)))
     out = []
-    sc = scenarios(f"maps/benchmarks/movingai/{name}.map.scen")[index]
-    start, goal = sc.serials(m)
+    index, start, goal, bucket = query
     scenario = FAMILIES[family](m.grid, start, goal, seed=index, sensor_radius=SENSOR)
     for algorithm, reuse in replanners():
         if only and label({"algorithm": algorithm, "reuse": reuse}) not in only:
@@ -92,7 +106,7 @@ def drive_scenario(name: str, index: int, family: str, only: Sequence[str] = ())
         rec = n_.to_dict()
         for k in ("trail", "trail_xy", "trail_world"):
             rec.pop(k, None)
-        rec.update(map=name, family=family, scenario=index, bucket=sc.bucket, wall_seconds=time.perf_counter() - t0,
+        rec.update(map=name, family=family, scenario=index, bucket=bucket, wall_seconds=time.perf_counter() - t0,
                    replan_cpu=n_.replan_cpu_seconds, version=acoga.__version__, host=platform.node(),
                    git_commit=commit, date=time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()))
         out.append(rec)
@@ -109,8 +123,8 @@ def task_run(args) -> None:
     families = args.families.split(",")
     only = tuple(args.replanners.split(",")) if args.replanners else ()
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        futures = {name: [pool.submit(drive_scenario, name, index, family, only)
-                          for index, _ in queries(name, args.scenarios) for family in families] for name in names}
+        futures = {name: [pool.submit(drive_scenario, name, query, family, only)
+                          for query in queries(name, args.scenarios) for family in families] for name in names}
         for name, fs in futures.items():
             path = RESULTS / f"{name}.jsonl.gz"
             kept = [r for r in read(path) if r["family"] not in families or (only and label(r) not in only)
