@@ -39,7 +39,7 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
-from .common import REPO, RESULTS as ALL_RESULTS, read_jsonl_gz as read, scenarios, write_jsonl_gz as write
+from .common import REPO, RESULTS as ALL_RESULTS, percentile, read_jsonl_gz as read, scenarios, write_jsonl_gz as write
 from .large_maps import ROS_MAPS, ROS_QUERIES
 
 RESULTS = ALL_RESULTS / "dynamic"
@@ -199,12 +199,11 @@ def table_rows(recs: List[dict]) -> List[str]:
             gaps = [g for r in rs for g in r.get("replan_gaps") or ()]
             exact = rs[0].get("reuse") is None
             largest = max((r["replan_cpu_max"] or 0) for r in rs) * 1e3
-            p90 = ratios[min(len(ratios) - 1, int(0.9 * len(ratios)))] if ratios else math.nan
             gap_cells = ("– | –" if exact or not gaps else
                          f"{100 * _median(gaps):.2f} % | {100 * sum(g <= 0.03 for g in gaps) / len(gaps):.1f} %")
             to_cold = "–" if exact else f"{_median(replan_cpu_ratios(rs, cold, cold_key)):.3g}"
             out.append(f"| {family} | {name} | {len(rs)} | {100 * sum(r['reached'] for r in rs) / len(rs):.0f} % | "
-                       f"{_median(ratios):.3f} | {p90:.3f} | {_median([r['replans'] for r in rs]):.0f} | {gap_cells} | "
+                       f"{_median(ratios):.3f} | {percentile(ratios, 0.9):.3f} | {_median([r['replans'] for r in rs]):.0f} | {gap_cells} | "
                        f"{to_cold} | {_median(replan_cpu_ratios(rs, astar, scenario_key)):.3g} | {largest:.1f} |")
     return out
 
@@ -227,7 +226,7 @@ def reuse_rows(recs: List[dict]) -> List[str]:
         to_cold, to_astar = replan_cpu_ratios(rs, cold, cold_key), replan_cpu_ratios(rs, astar, scenario_key)
         share = (lambda t: f"{100 * sum(g <= t for g in gaps) / len(gaps):.1f} %") if gaps else (lambda t: "–")
         out.append(f"| {reuse} | {len(rs)} | {100 * sum(r['reached'] for r in rs) / len(rs):.0f} % | "
-                   f"{_median(ratios):.3f} | {ratios[int(0.9 * (len(ratios) - 1))] if ratios else math.nan:.3f} | "
+                   f"{_median(ratios):.3f} | {percentile(ratios, 0.9):.3f} | "
                    f"{100 * _median(gaps):.2f} % | {share(0.01)} | {share(0.03)} | {_median(to_cold):.3g} | "
                    f"{_median(to_astar):.3g} |")
     return out

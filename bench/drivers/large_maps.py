@@ -51,7 +51,7 @@ import statistics
 from pathlib import Path
 from typing import Dict, List, Optional, Sequence
 
-from .common import REPO, bench as run_bench, map_size, planners_in, read_jsonl_gz as read, scenarios
+from .common import REPO, bench as run_bench, map_size, percentile, planners_in, read_jsonl_gz as read, scenarios
 from .common import write_jsonl_gz as write
 from .common import RESULTS as ALL_RESULTS
 
@@ -305,7 +305,7 @@ def summary_cells(big: Dict[str, List[dict]], planner: str) -> str:
     walked = f"{statistics.median(walks):.1f}" if walks else "–"  # a GA from random walks walks no ants
     return (f"{len(rs)} | {statistics.median(gaps):.2f} % | {100 * sum(g <= 1 for g in gaps) / len(gaps):.0f} % | "
             f"{100 * sum(g <= 3 for g in gaps) / len(gaps):.0f} % | {statistics.median(rat):.1f} | "
-            f"{rat[int(0.9 * (len(rat) - 1))]:.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | {walked}")
+            f"{percentile(rat, 0.9):.1f} | {max(r['cpu_seconds'] for r in rs):.2f} | {walked}")
 
 
 def summary_table(runs: Dict[str, List[dict]]) -> List[str]:
@@ -333,7 +333,7 @@ def targets_table(runs: Dict[str, List[dict]]) -> List[str]:
             medians = [statistics.median(v) for v in queries.values()]
             out.append(f"| {label} | {planner} | {len(rs)} | {statistics.median(gaps):.2f} % | "
                        f"{100 * sum(g <= 1 for g in gaps) / len(gaps):.1f} % | {100 * sum(g <= 3 for g in gaps) / len(gaps):.1f} % | "
-                       f"{gaps[min(len(gaps) - 1, int(0.9 * len(gaps)))]:.2f} % | "
+                       f"{percentile(gaps, 0.9):.2f} % | "
                        f"{sum(m > 5 for m in medians)} of {len(medians)} ({max(medians):.2f} %) |")
     return out
 
@@ -358,7 +358,7 @@ def walks_table(runs: Dict[str, List[dict]]) -> List[str]:
             cut = sum(r["walks_cut"] for r in rs) / sum(r["walks"] for r in rs)
             construction = sum(r["walk_steps"] for r in rs) / sum(r["ant_steps"] for r in rs)
             out.append(f"| {label} | {planner} | {len(rs)} | {statistics.median(walked):.2f} | "
-                       f"{walked[int(0.9 * (len(walked) - 1))]:.2f} | {100 * cut:.1f} % | {100 * construction:.0f} % |")
+                       f"{percentile(walked, 0.9):.2f} | {100 * cut:.1f} % | {100 * construction:.0f} % |")
     return out
 
 
