@@ -171,18 +171,22 @@ class _NoBar:
     def update(self, n: int) -> None:
         pass
 
+    def set_postfix_str(self, text: str, refresh: bool = True) -> None:
+        pass
+
     def close(self) -> None:
         pass
 
 
-def progress_bar(total: int, label: str, enabled: bool) -> Any:
-    """A tqdm bar on stderr (or one that shows nothing) counting runs."""
+def progress_bar(total: Optional[int], label: str, enabled: bool, unit: str = "run") -> Any:
+    """A tqdm bar on stderr (or one that shows nothing) counting runs, or other units; with no
+    total, a counter."""
     if not enabled:
         return _NoBar()
     from tqdm import tqdm
 
     # mininterval and delay keep short experiments quiet: the bar appears after a moment.
-    return tqdm(total=total, desc=label, unit="run", delay=1.0, mininterval=0.5, leave=False)
+    return tqdm(total=total, desc=label, unit=unit, delay=1.0, mininterval=0.5, leave=False)
 
 
 def lazy_submodules(package: str, path: Sequence[str]) -> Tuple[Callable[[str], Any], Callable[[], List[str]]]:

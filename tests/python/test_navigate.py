@@ -135,6 +135,38 @@ def test_the_reference_measures_each_replan_and_changes_nothing_else(algorithm):
         navigate(g, start, goal, sensor_radius=3, algorithm="astar", reference=True)
 
 
+def test_progress_counts_the_steps_and_replans_and_changes_nothing(monkeypatch):
+    """progress=True feeds a bar (tqdm on stderr) a step at a time and the replans as they come;
+    the drive is the same as without it."""
+    import acoga.navigation.drive as drive
+
+    seen = {"steps": 0, "postfix": [], "closed": 0, "enabled": []}
+
+    class Bar:
+        def update(self, n):
+            seen["steps"] += n
+
+        def set_postfix_str(self, text, refresh=True):
+            seen["postfix"].append(text)
+
+        def close(self):
+            seen["closed"] += 1
+
+    def bar(total, label, enabled, unit="run"):
+        seen["enabled"].append(enabled)
+        return Bar()
+
+    monkeypatch.setattr(drive, "progress_bar", bar)
+    g = random_grid(np.random.default_rng(9), 20, 14, 0.25)
+    kw = dict(sensor_radius=3, algorithm="aca", seed=1, ants=6, iterations=6, stall=3)
+    shown, quiet = navigate(g, g.serial(0, 0), g.serial(19, 13), progress=True, **kw), \
+        navigate(g, g.serial(0, 0), g.serial(19, 13), **kw)
+    assert shown.trail == quiet.trail and shown.replans == quiet.replans
+    assert seen["enabled"] == [True, False] and seen["closed"] == 2
+    assert seen["steps"] == shown.steps + quiet.steps and shown.replans >= 1
+    assert seen["postfix"][:shown.replans] == [f"{k} replans" for k in range(1, shown.replans + 1)]
+
+
 def test_the_exact_replanners_count_their_expansions_alike():
     """Both exact replanners report the cells they expanded, plan by plan; on unknown maps D* Lite
     repairs its search with fewer of them a replan than A* from scratch needs (every drive here)."""
@@ -203,7 +235,7 @@ def test_the_command_line_drives_and_prints_one_json_object(tmp_path):
     text = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "2", "--algorithm", "astar")
     assert text.returncode == 0 and "reached the goal" in text.stdout and "omniscient c*" in text.stdout
     aca = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "2", "--algorithm", "aca", "--reuse",
-                  "none", "--seed", "3", "--param", "ants=5", "--json")
+                  "none", "--seed", "3", "--param", "ants=5", "--json", "--no-progress")
     assert aca.returncode == 0, aca.stderr
     assert json.loads(aca.stdout)["reuse"] == "none" and json.loads(aca.stdout)["seed"] == 3
     exact = run_cli(m, "--start", "0,1", "--goal", "6,1", "--sensor-radius", "2", "--param", "ants=5")

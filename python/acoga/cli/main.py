@@ -342,7 +342,7 @@ def _cmd_navigate(args: argparse.Namespace) -> int:
         raise Error(f"--gif {args.gif}: the file must end in .gif")
     n = navigate(loaded, q.start, q.goal, sensor_radius=args.sensor_radius, algorithm=args.algorithm,
                  diagonal=args.diagonal, prior=prior, changes=changes, max_steps=args.max_steps,
-                 record=bool(args.gif), reference=args.reference, **planner)
+                 record=bool(args.gif), reference=args.reference, progress=not args.no_progress, **planner)
     if args.gif:
         from ..navigation import write_gif
 
@@ -481,6 +481,8 @@ def _parser() -> argparse.ArgumentParser:
                           "(printed; replan_gaps in --json)")
     nav.add_argument("--max-steps", type=int, metavar="N", help="stop after N moves (default 4 x the map's cells)")
     nav.add_argument("--json", action="store_true", help="print one JSON object")
+    nav.add_argument("--no-progress", action="store_true",
+                     help="no step counter on stderr (shown once a drive takes more than a second)")
     nav.add_argument("--gif", metavar="FILE",
                      help="also draw the drive into FILE.gif: the belief map growing, the sensed disc, the trail and "
                           "the current plan (at most 120 frames)")

@@ -26,6 +26,7 @@ import numpy as np
 
 from .. import _core
 from ..dynamic import DEFAULT_RESET_RADIUS, DEFAULT_REUSE, DStarLite, Session, cells_of
+from .._internal import progress_bar
 from ..errors import ArgumentTypeError, Error, FileFormatError
 from ..grid import CellLike, Grid, HasGrid, grid_of, serial_of
 from ..paths import DEFAULT_DIAGONAL_RULE, blocked_step, shortest_path
@@ -289,6 +290,7 @@ def navigate(
     reset_radius: float = DEFAULT_RESET_RADIUS,
     record: bool = False,
     reference: bool = False,
+    progress: bool = False,
     **params: ParamValue,
 ) -> Navigation:
     """Drive a robot from ``start`` to ``goal`` on ``grid`` (the true map at step 0) knowing
@@ -327,6 +329,9 @@ def navigate(
         A planner's session also runs A* at each plan, for the gap of each replan to c* on the
         belief map it planned on (:attr:`Navigation.replan_gaps`). A*'s time is its own, in
         neither the replans' CPU nor the robot's; off by default, as a robot would drive.
+    progress : bool, optional
+        Count the robot's steps and replans on stderr (tqdm) once the drive takes more than a
+        second; off by default (``acoga navigate`` turns it on).
 
     Returns
     -------
@@ -442,6 +447,7 @@ def navigate(
     trail = [s]
     pos, at, steps, travelled, replans = start_xy, 0, 0, 0.0, 0
     status = "reached" if s == t else ""
+    bar = progress_bar(None, f"{algorithm} drive", enabled=progress, unit="step")
     while not status:
         if not path:
             status = "unreachable"
@@ -452,6 +458,7 @@ def navigate(
         nxt = xy(path[at + 1])
         travelled += math.sqrt(2.0) if nxt[0] != pos[0] and nxt[1] != pos[1] else 1.0
         pos, at, steps = nxt, at + 1, steps + 1
+        bar.update(1)
         trail.append(serial(*pos))
         if pos == goal_xy:
             status = "reached"
@@ -477,6 +484,8 @@ def navigate(
             replans += 1
             total_cpu += cpu
             replan_cpu.append(cpu)
+            bar.set_postfix_str(f"{replans} replans", refresh=False)
+    bar.close()
     final = Grid.from_array(truth)
     reachable_now = final.is_free(s) and final.is_free(t)
     omniscient = shortest_path(final, s, t, diagonal)[0] if reachable_now else math.inf
