@@ -24,6 +24,7 @@ CPU a scenario on 2 cores) and run fewer scenarios of the other families there; 
     python3 bench/run.py dynamic run [--maps NAME,...] [--scenarios N] [--families ...] [--replanners ...] [--jobs 2]
     python3 bench/run.py dynamic table      # per family and replanner; per reuse; D* Lite against A*
     python3 bench/run.py dynamic figure     # bench/results/dynamic/dynamic.png and docs/images/dynamic.png
+    python3 bench/run.py dynamic update_cost [--maps ...] [--replans N]   # what an update adds to the next replan
 """
 from __future__ import annotations
 
@@ -256,6 +257,41 @@ def task_table(_args) -> None:
     print("\n".join(table_rows(recs) + [""] + reuse_rows(recs) + [""] + exact_rows(recs)))
 
 
+def task_update_cost(args) -> None:
+    """What an update costs the next replan: a session's warm replans (reuse path) right after
+    a one-cell update (a far cell blocked, then freed again) against replans with no update
+    between them, on each map's first query, beside A* from scratch on the same map. An update
+    drops the grid's derived data (the move table, the connectivity labels), which the next
+    replan rebuilds, inside its CPU; A* from scratch is timed on a grid that has them."""
+    import acoga
+
+    print("| map | planner | replans | CPU a replan after an update, median ms | without one | difference | "
+          "A* from scratch, ms |", "|---|---|---|---|---|---|---|", sep="\n")
+    for name in args.maps.split(",") if args.maps else MAPS:
+        grid = acoga.load_map(str(map_file(name))).grid
+        _, start, goal, _ = queries(name, 1)[0]
+        far = [c for c in range(1, grid.size + 1, 97) if grid.is_free(c) and c not in (start, goal)][:args.replans]
+        astar = []
+        for _ in range(args.replans):
+            t0 = time.thread_time()
+            acoga._core.astar(grid._core, start, goal, RULE)
+            astar.append(time.thread_time() - t0)
+        for p in acoga.PLANNERS:
+            s = acoga.Session(grid, p.name, RULE, seed=0, reuse="path")
+            s.plan(start, goal)
+            after, without = [], []
+            for c in far:  # a blocked far cell leaves the path as it was: only the update differs
+                s.update(blocked=[c])
+                after.append(s.replan(start).cpu_seconds)
+                without.append(s.replan(start).cpu_seconds)
+                s.update(freed=[c])
+                after.append(s.replan(start).cpu_seconds)
+                without.append(s.replan(start).cpu_seconds)
+            a, w = statistics.median(after), statistics.median(without)
+            print(f"| {name} | {p.name} | {len(after) + len(without)} | {1e3 * a:.2f} | {1e3 * w:.2f} | "
+                  f"{1e3 * (a - w):+.2f} | {1e3 * statistics.median(astar):.2f} |", flush=True)
+
+
 def task_figure(_args) -> None:
     import matplotlib
 
@@ -293,7 +329,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
 
     ap = argparse.ArgumentParser(prog="bench/run.py dynamic", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("task", choices=("run", "table", "figure"))
+    ap.add_argument("task", choices=("run", "table", "figure", "update_cost"))
     ap.add_argument("--maps", default="", help="only these maps (comma-separated names)")
     ap.add_argument("--scenarios", type=int, default=10, help="scenarios a map and family (default 10)")
     ap.add_argument("--families", default=",".join(FAMILIES), help="comma-separated families (default: all)")
@@ -301,6 +337,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     ap.add_argument("--replanners", default="",
                     help="only these replanners, as the table labels them (dstar-lite, astar, 'aca (path)', ...), "
                          "their records replacing those of the same drives")
+    ap.add_argument("--replans", type=int, default=20,
+                    help="update_cost: one-cell updates a planner, each followed by two replans (default 20)")
     args = ap.parse_args(argv)
-    {"run": task_run, "table": task_table, "figure": task_figure}[args.task](args)
+    {"run": task_run, "table": task_table, "figure": task_figure, "update_cost": task_update_cost}[args.task](args)
     return 0
