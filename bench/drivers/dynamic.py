@@ -21,7 +21,7 @@ CPU a scenario on 2 cores) and run fewer scenarios of the other families there; 
     python3 bench/run.py dynamic run --replanners dstar-lite,astar --maps Berlin_0_256,Boston_0_256,Paris_1_256,64room_005 \
         --families appearing_obstacles,stale_prior    # the exact replanners again, counting expansions
 
-    python3 bench/run.py dynamic run [--maps NAME,...] [--scenarios N] [--families ...] [--replanners ...] [--jobs 2]
+    python3 bench/run.py dynamic run [--maps NAME,...] [--scenarios N] [--families ...] [--replanners ...] [--skip-recorded] [--jobs 2]
     python3 bench/run.py dynamic table      # per family and replanner; per reuse; D* Lite against A*
     python3 bench/run.py dynamic figure     # bench/results/dynamic/dynamic.png and docs/images/dynamic.png
     python3 bench/run.py dynamic update_cost [--maps ...] [--replans N]   # what an update adds to the next replan
@@ -118,20 +118,30 @@ def drive_scenario(name: str, query: Tuple[int, int, int, Optional[int]], family
 
 def task_run(args) -> None:
     """Each map's drives, a scenario and family a task (the jobs' loads even out), written to the
-    map's file when all of its tasks are done; a map's earlier records of other families (and,
-    with --replanners, of the other replanners) kept."""
+    map's file when all of its tasks are done, in place of the records of the same drives (the
+    map's other records kept); with --skip-recorded, a scenario and family already on record is
+    not driven again."""
     names = args.maps.split(",") if args.maps else MAPS
     families = args.families.split(",")
     only = tuple(args.replanners.split(",")) if args.replanners else ()
+
+    def redone(r: dict, tasks: set) -> bool:
+        return (r["scenario"], r["family"]) in tasks and (not only or label(r) in only)
+
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        futures = {name: [pool.submit(drive_scenario, name, query, family, only)
-                          for query in queries(name, args.scenarios) for family in families] for name in names}
-        for name, fs in futures.items():
+        futures = {}
+        for name in names:
             path = RESULTS / f"{name}.jsonl.gz"
-            kept = [r for r in read(path) if r["family"] not in families or (only and label(r) not in only)
-                    ] if path.exists() else []
+            old = read(path) if path.exists() else []
+            recorded = {(r["scenario"], r["family"]) for r in old} if args.skip_recorded else set()
+            tasks = [(q, f) for q in queries(name, args.scenarios) for f in families if (q[0], f) not in recorded]
+            futures[name] = ({(q[0], f) for q, f in tasks},
+                             [pool.submit(drive_scenario, name, q, f, only) for q, f in tasks])
+        for name, (tasks, fs) in futures.items():
+            path = RESULTS / f"{name}.jsonl.gz"
+            kept = [r for r in read(path) if not redone(r, tasks)] if path.exists() else []
             write(path, kept + [r for f in fs for r in f.result()])
-            print(f"  {name}: done", flush=True)
+            print(f"  {name}: {len(fs)} scenarios and families driven", flush=True)
 
 
 def records() -> List[dict]:
@@ -339,6 +349,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                          "their records replacing those of the same drives")
     ap.add_argument("--replans", type=int, default=20,
                     help="update_cost: one-cell updates a planner, each followed by two replans (default 20)")
+    ap.add_argument("--skip-recorded", action="store_true",
+                    help="run: leave out each scenario and family the map's records already hold")
     args = ap.parse_args(argv)
     {"run": task_run, "table": task_table, "figure": task_figure, "update_cost": task_update_cost}[args.task](args)
     return 0
