@@ -149,6 +149,53 @@ TEST(Session, ABlockedGoalIsUnreachableAndBadCallsAreClearErrors) {
             std::string::npos);
 }
 
+// An update patches the session's move table around the cells it changed instead of dropping
+// it: after every update of random change sequences, under every rule, the table the next plan
+// reads is the one a fresh copy of the map builds.
+TEST(Session, AnUpdatePatchesTheMoveTableToWhatARebuildGives) {
+  std::mt19937_64 rng(41);
+  for (DiagonalRule rule : all_diagonal_rules) {
+    for (int m = 0; m < 6; ++m) {
+      const Grid truth = test::random_grid(14, 11, 0.2, rng);
+      const Cell a = 0, b = truth.size() - 1;
+      if (truth.blocked(a) || truth.blocked(b)) continue;
+      Session s(truth, Algorithm::sa, rule, small(), static_cast<std::uint64_t>(m), Reuse::path, false);
+      s.plan(a, b);
+      for (int k = 0; k < 12; ++k) {
+        const Cell c = free_cell(s.grid(), rng);
+        std::vector<Cell> freed;
+        for (int tries = 0; tries < 3; ++tries)
+          if (const Cell f = static_cast<Cell>(rng() % static_cast<std::uint64_t>(truth.size()));
+              s.grid().blocked(f) && f != c)
+            freed.push_back(f);
+        if (c == a || c == b) continue;
+        s.update({c}, freed);
+        const auto cached = s.grid().derived().find<MoveTable>(detail::DerivedCache::moves, static_cast<std::size_t>(rule));
+        ASSERT_TRUE(cached) << "the update dropped the table instead of patching it";
+        const MoveTable fresh(Grid(s.grid()), rule);
+        for (Cell x = 0; x < truth.size(); ++x) ASSERT_EQ(cached->mask(x), fresh.mask(x)) << "cell " << x;
+        const RunResult r = s.replan(a).result;
+        if (r.status == Status::solved)
+          EXPECT_TRUE(check_path(s.grid(), fresh, a, b, r.path)) << to_string(rule) << " map " << m;
+        else
+          EXPECT_FALSE(shortest_path(s.grid(), a, b, rule).reachable()) << "a reachable goal reported " << to_string(r.status);
+      }
+    }
+  }
+}
+
+// With no path to carry over, a replan that cannot reach the goal says so (the labels, which the
+// update dropped, built again for it).
+TEST(Session, AGoalWalledOffByAnUpdateIsUnreachable) {
+  const Grid g = test::drawn({"......", "......", "......"});
+  Session s(g, Algorithm::aca, DiagonalRule::always, small(), 0, Reuse::path, false);
+  ASSERT_EQ(s.plan(0, 17).result.status, Status::solved);
+  s.update({10, 11, 16}, {});
+  EXPECT_EQ(s.replan(0).result.status, Status::unreachable);
+  s.update({}, {16});
+  EXPECT_EQ(s.replan(0).result.status, Status::solved);
+}
+
 TEST(Session, ACarriedPathIsThePlannersToBeat) {
   std::mt19937_64 rng(31);
   int compared = 0;

@@ -87,4 +87,14 @@ inline std::shared_ptr<const MoveTable> move_table(const Grid& grid, DiagonalRul
                                        [&] { return std::make_shared<const MoveTable>(grid, rule); });
 }
 
+// After the cells `changed` of `grid` changed (which dropped the grid's derived data): `before`,
+// the grid's move table under `rule` as it was, patched around each changed cell and put back
+// in the grid's cache, so that the next query pays for a few neighbourhoods, not a table.
+inline void patch_move_table(const Grid& grid, DiagonalRule rule, const MoveTable& before,
+                             const std::vector<Cell>& changed) {
+  auto table = std::make_shared<MoveTable>(before);
+  for (Cell c : changed) table->refresh_around(grid, grid.x_of(c), grid.y_of(c));
+  grid.derived().put<MoveTable>(detail::DerivedCache::moves, static_cast<std::size_t>(rule), std::move(table));
+}
+
 }  // namespace acoga

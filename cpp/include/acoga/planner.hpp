@@ -90,7 +90,10 @@ inline PlanOutput run_timed(const Stopwatch& clock, const Problem& problem, Algo
     reachable = use.optimum.reachable();
   } else {
     r.optimal_length = std::numeric_limits<double>::quiet_NaN();
-    reachable = components(problem.grid(), problem.rule())->connected(problem.start(), problem.goal());
+    // A warm path (a session's, checked on this map) already says the goal is reachable: the
+    // labels, which the session's change dropped, are not built again for it.
+    const bool warm = problem.warm_paths() && !problem.warm_paths()->empty();
+    reachable = warm || components(problem.grid(), problem.rule())->connected(problem.start(), problem.goal());
   }
   if (!reachable) {
     r.status = Status::unreachable;

@@ -35,6 +35,7 @@
 #include "acoga/detail/cpu_clock.hpp"
 #include "acoga/detail/names.hpp"
 #include "acoga/map_change.hpp"
+#include "acoga/moves.hpp"
 #include "acoga/ops/repair.hpp"
 #include "acoga/planner.hpp"
 
@@ -94,8 +95,12 @@ class Session {
     return keep(run(start));
   }
 
+  // The move table the next plan needs is patched around the changed cells, not rebuilt: on a
+  // 256 x 256 map a rebuild is a millisecond or two, about what a warm replan's search costs.
   void update(const std::vector<Cell>& blocked, const std::vector<Cell>& freed) {
     check_change(grid_, blocked, freed);
+    const auto moves = grid_.derived().find<MoveTable>(detail::DerivedCache::moves, static_cast<std::size_t>(rule_));
+    const std::size_t before = changed_.size();
     for (Cell c : blocked) {
       if (grid_.free(c)) changed_.push_back(c);
       grid_.set_blocked(c, true);
@@ -104,6 +109,9 @@ class Session {
       if (grid_.blocked(c)) changed_.push_back(c);
       grid_.set_blocked(c, false);
     }
+    if (moves)
+      patch_move_table(grid_, rule_, *moves, std::vector<Cell>(changed_.begin() + static_cast<std::ptrdiff_t>(before),
+                                                             changed_.end()));
   }
 
   PlanOutput replan(Cell start) {

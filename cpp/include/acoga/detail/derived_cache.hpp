@@ -40,6 +40,22 @@ class DerivedCache {
     return std::static_pointer_cast<const T>(slot);
   }
 
+  // The slot's value if it has one (null if not), made by nothing.
+  template <class T>
+  std::shared_ptr<const T> find(Kind kind, std::size_t rule, std::size_t key = 0) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return std::static_pointer_cast<const T>(slots_[(kind * rules + rule) * keys + key]);
+  }
+
+  // Fills the slot with a value made elsewhere: data the caller brought up to date after a
+  // change of the grid, which dropped it (a session's move table, patched around the cells it
+  // changed, session.hpp). The value must be what get's make() would build now.
+  template <class T>
+  void put(Kind kind, std::size_t rule, std::shared_ptr<const T> value, std::size_t key = 0) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    slots_[(kind * rules + rule) * keys + key] = std::move(value);
+  }
+
   void clear() noexcept {
     const std::lock_guard<std::mutex> lock(mutex_);
     for (auto& s : slots_) s.reset();
