@@ -51,6 +51,8 @@ GENERATORS: Dict[str, Tuple[str, Callable[..., List[str]]]] = {
                 lambda: dynamic.table_rows(dynamic.records())),
     "dynamic_reuse": ("maps that change: per reuse, the planners' drives against D* Lite, the cold plan and A*",
                       lambda: dynamic.reuse_rows(dynamic.records())),
+    "dynamic_maps": ("maps that change: per map, the planners' drives with reuse path against D* Lite, the cold plan and A*",
+                     lambda: dynamic.map_rows(dynamic.records())),
     "dynamic_exact": ("maps that change: D* Lite's replans against repeated A*'s, expansions and CPU",
                       lambda: dynamic.exact_rows(dynamic.records())),
     "thesis": ("the thesis's cases: share at c* and median CPU ms, per planner", lambda: quality.thesis_table()),

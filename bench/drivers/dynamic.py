@@ -6,23 +6,27 @@ A* from scratch at each replan. Default preset, rule only_when_no_obstacle, sens
 SENSOR cells, one thread a drive; results in bench/results/dynamic/NAME.jsonl.gz (one drive a
 line, the trail left out).
 
-Maps: the six Moving AI maps of 256 x 256 and more below; queries: each map's scenario file, the
-bucket at half its largest, its first --scenarios scenarios (default 10); each family draws its
-changes from the scenario's index as seed. A planner's session runs the reference A* at each
-plan (timed apart) for its replans' gaps on the belief. The committed records leave out unknown
+Maps: MAPS below, six Moving AI maps and two ROS maps of 256 x 256 and more; queries (queries()):
+on a Moving AI map its scenario file's bucket at half its largest, on a ROS map the large-maps
+protocol's committed queries; the first --scenarios of them (default 10). Each family draws its
+changes from the query's index as seed. A planner's session runs the reference A* at each plan
+(timed apart) for its replans' gaps on the belief. The committed records leave out unknown
 terrain on random512-40-5 and maze512-32-9 (thousands of replans a drive: about half an hour of
-CPU a scenario on 2 cores) and run fewer scenarios of the other families there; they come from
+CPU a scenario on 2 cores) and run three scenarios of the other families on maze512-32-9; they
+come from
 
     python3 bench/run.py dynamic run --maps Berlin_0_256,Boston_0_256,Paris_1_256,64room_005 \
         --families appearing_obstacles,stale_prior
-    python3 bench/run.py dynamic run --maps random512-40-5 --families appearing_obstacles,stale_prior --scenarios 5
     python3 bench/run.py dynamic run --maps maze512-32-9 --families appearing_obstacles,stale_prior --scenarios 3
     python3 bench/run.py dynamic run --maps Berlin_0_256,Boston_0_256,Paris_1_256,64room_005 --families unknown_terrain
     python3 bench/run.py dynamic run --replanners dstar-lite,astar --maps Berlin_0_256,Boston_0_256,Paris_1_256,64room_005 \
         --families appearing_obstacles,stale_prior    # the exact replanners again, counting expansions
+    python3 bench/run.py dynamic run --maps willow-full,turtlebot3
+    python3 bench/run.py dynamic run --maps random512-40-5 --families appearing_obstacles,stale_prior --skip-recorded
+                                          # its first five scenarios from an earlier run with --scenarios 5
 
     python3 bench/run.py dynamic run [--maps NAME,...] [--scenarios N] [--families ...] [--replanners ...] [--skip-recorded] [--jobs 2]
-    python3 bench/run.py dynamic table      # per family and replanner; per reuse; D* Lite against A*
+    python3 bench/run.py dynamic table      # per family and replanner; per reuse; per map; D* Lite against A*
     python3 bench/run.py dynamic figure     # bench/results/dynamic/dynamic.png and docs/images/dynamic.png
     python3 bench/run.py dynamic update_cost [--maps ...] [--replans N]   # what an update adds to the next replan
 """
@@ -243,6 +247,21 @@ def reuse_rows(recs: List[dict]) -> List[str]:
     return out
 
 
+def map_rows(recs: List[dict]) -> List[str]:
+    """Per map, the planners' drives with reuse path over every family: scenarios, travelled over
+    D* Lite's, CPU a replan over the cold plan's and over repeated A*'s (medians of the drives'
+    median replans), as reuse_rows reads them."""
+    dstar, astar, cold = references(recs)
+    out = ["| map | scenarios | drives (path) | travelled / D* Lite's, median | CPU a replan / cold's | "
+           "CPU a replan / A*'s |", "|---|---|---|---|---|---|"]
+    for name in [m for m in MAPS if any(r["map"] == m for r in recs)]:
+        rs = [r for r in recs if r["map"] == name and r.get("reuse") == "path"]
+        out.append(f"| {name} | {len({scenario_key(r) for r in recs if r['map'] == name})} | {len(rs)} | "
+                   f"{_median(travelled_ratios(rs, dstar)):.3f} | {_median(replan_cpu_ratios(rs, cold, cold_key)):.3g} | "
+                   f"{_median(replan_cpu_ratios(rs, astar, scenario_key)):.3g} |")
+    return out
+
+
 def exact_rows(recs: List[dict]) -> List[str]:
     """Per family: D* Lite's replans against repeated A*'s on the same scenarios, both counted by
     navigate alike: expansions a replan and CPU a replan (medians over scenarios of the drives'
@@ -264,7 +283,7 @@ def exact_rows(recs: List[dict]) -> List[str]:
 
 def task_table(_args) -> None:
     recs = records()
-    print("\n".join(table_rows(recs) + [""] + reuse_rows(recs) + [""] + exact_rows(recs)))
+    print("\n".join(table_rows(recs) + [""] + reuse_rows(recs) + [""] + map_rows(recs) + [""] + exact_rows(recs)))
 
 
 def task_update_cost(args) -> None:
