@@ -139,12 +139,11 @@ def task_run(args) -> None:
             old = read(path) if path.exists() else []
             recorded = {(r["scenario"], r["family"]) for r in old} if args.skip_recorded else set()
             tasks = [(q, f) for q in queries(name, args.scenarios) for f in families if (q[0], f) not in recorded]
-            futures[name] = ({(q[0], f) for q, f in tasks},
+            futures[name] = (old, {(q[0], f) for q, f in tasks},
                              [pool.submit(drive_scenario, name, q, f, only) for q, f in tasks])
-        for name, (tasks, fs) in futures.items():
-            path = RESULTS / f"{name}.jsonl.gz"
-            kept = [r for r in read(path) if not redone(r, tasks)] if path.exists() else []
-            write(path, kept + [r for f in fs for r in f.result()])
+        for name, (old, tasks, fs) in futures.items():
+            kept = [r for r in old if not redone(r, tasks)]
+            write(RESULTS / f"{name}.jsonl.gz", kept + [r for f in fs for r in f.result()])
             print(f"  {name}: {len(fs)} scenarios and families driven", flush=True)
 
 
@@ -288,10 +287,11 @@ def task_table(_args) -> None:
 
 def task_update_cost(args) -> None:
     """What an update costs the next replan: a session's warm replans (reuse path) right after
-    a one-cell update (a far cell blocked, then freed again) against replans with no update
-    between them, on each map's first query, beside A* from scratch on the same map. An update
-    drops the grid's derived data (the move table, the connectivity labels), which the next
-    replan rebuilds, inside its CPU; A* from scratch is timed on a grid that has them."""
+    a one-cell update (--replans far cells, each blocked, then freed again) against replans with
+    no update between them, on each map's first query, beside A* from scratch on the same map
+    (timed on a grid that has its move table). Whatever of the grid's derived data an update
+    drops (before 635d755 the move table too; now the connectivity labels, which a replan with
+    a carried path does not need), the next replan rebuilds inside its CPU."""
     import acoga
 
     print("| map | planner | replans | CPU a replan after an update, median ms | without one | difference | "
@@ -310,12 +310,10 @@ def task_update_cost(args) -> None:
             s.plan(start, goal)
             after, without = [], []
             for c in far:  # a blocked far cell leaves the path as it was: only the update differs
-                s.update(blocked=[c])
-                after.append(s.replan(start).cpu_seconds)
-                without.append(s.replan(start).cpu_seconds)
-                s.update(freed=[c])
-                after.append(s.replan(start).cpu_seconds)
-                without.append(s.replan(start).cpu_seconds)
+                for change in ({"blocked": [c]}, {"freed": [c]}):
+                    s.update(**change)
+                    after.append(s.replan(start).cpu_seconds)
+                    without.append(s.replan(start).cpu_seconds)
             a, w = statistics.median(after), statistics.median(without)
             print(f"| {name} | {p.name} | {len(after) + len(without)} | {1e3 * a:.2f} | {1e3 * w:.2f} | "
                   f"{1e3 * (a - w):+.2f} | {1e3 * statistics.median(astar):.2f} |", flush=True)
@@ -367,7 +365,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                     help="only these replanners, as the table labels them (dstar-lite, astar, 'aca (path)', ...), "
                          "their records replacing those of the same drives")
     ap.add_argument("--replans", type=int, default=20,
-                    help="update_cost: one-cell updates a planner, each followed by two replans (default 20)")
+                    help="update_cost: far cells a planner, each blocked then freed, each update followed by a "
+                         "replan and a replan with no update (default 20)")
     ap.add_argument("--skip-recorded", action="store_true",
                     help="run: leave out each scenario and family the map's records already hold")
     args = ap.parse_args(argv)
